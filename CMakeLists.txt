@@ -1,0 +1,31 @@
+cmake_minimum_required(VERSION 3.25)
+project(Easel VERSION 0.1 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "" FORCE)
+endif()
+
+option(EASEL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(EASEL_TESTS "Build the test suite" ON)
+option(EASEL_BENCHMARKS "Build the benchmarks" ON)
+
+if(EASEL_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+include(cmake/EaselWarnings.cmake)
+include(third_party/dependencies.cmake)
+
+set(EASEL_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+add_subdirectory(core)
+add_subdirectory(ui)
+add_subdirectory(app)
+if(EASEL_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

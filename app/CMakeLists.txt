@@ -1,0 +1,6 @@
+file(GLOB EASEL_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(EASEL_APP_SOURCES)
+  add_executable(easel ${EASEL_APP_SOURCES})
+  target_link_libraries(easel PRIVATE easel_render easel_ui easel_imgui_backends)
+  easel_target_warnings(easel)
+endif()

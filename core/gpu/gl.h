@@ -1,0 +1,3 @@
+#pragma once
+// The one place that includes the generated OpenGL loader.
+#include <glad/gl.h>

@@ -1,0 +1,125 @@
+#pragma once
+// The scene model: nodes, meshes, materials, textures, cameras, lights and Easel's art-direction state.
+// GL-free and ImGui-free: tested without a context.
+#include "scene/material.h"
+#include "scene/mesh.h"
+#include "style/param.h"
+
+#include <glm/glm.hpp>
+#include <glm/gtc/quaternion.hpp>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace easel {
+
+struct Transform {
+    // glTF allows either TRS or a matrix; `useMatrix` remembers which the file used, for round trips.
+    glm::vec3 translation{0.0f};
+    glm::quat rotation{1.0f, 0.0f, 0.0f, 0.0f}; // w, x, y, z
+    glm::vec3 scale{1.0f};
+    bool useMatrix = false;
+    glm::mat4 matrix{1.0f};
+    glm::mat4 local() const;
+};
+
+struct Node {
+    std::string name;
+    Transform transform;
+    int mesh = -1;
+    int camera = -1;
+    int light = -1;
+    std::vector<int> children;
+    bool visible = true;
+};
+
+struct Camera {
+    std::string name;
+    bool orthographic = false;
+    float yfov = 0.8f;        // radians (perspective)
+    float aspectRatio = 0.0f; // 0 = use the viewport's
+    float xmag = 1.0f, ymag = 1.0f; // orthographic half extents
+    float znear = 0.01f;
+    float zfar = 0.0f; // 0 = infinite (perspective)
+};
+
+enum class LightType { Directional, Point, Spot };
+
+struct Light {
+    std::string name;
+    LightType type = LightType::Directional;
+    glm::vec3 color{1.0f};
+    float intensity = 1.0f;
+    float range = 0.0f; // 0 = infinite
+    float innerConeAngle = 0.0f;
+    float outerConeAngle = 0.7853982f;
+    bool castShadows = true;
+};
+
+struct Texture {
+    std::string name;
+    std::string uri;      // as written in the file (relative to it), empty when embedded
+    std::string mimeType; // "image/png", "image/jpeg"
+    std::vector<unsigned char> encoded; // the encoded file bytes (PNG/JPEG), kept for lossless export
+    int width = 0, height = 0, channels = 0;
+    std::vector<unsigned char> pixels; // decoded 8-bit pixels, row 0 at the top
+    int sampler = -1;
+};
+
+// Keys on a declared parameter (style, framework or material attribute).
+struct ParamKey {
+    double time = 0.0;
+    ParamValue value;
+    Interpolation interpolation = Interpolation::Linear;
+    friend bool operator==(const ParamKey&, const ParamKey&) = default;
+};
+struct ParamTrack {
+    std::string target; // "style" or "material:<index>"
+    std::string param;  // declared name
+    std::vector<ParamKey> keys;
+    friend bool operator==(const ParamTrack&, const ParamTrack&) = default;
+};
+
+struct Timeline {
+    double fps = 24.0;
+    int firstFrame = 1;
+    int lastFrame = 120;
+    double time = 0.0; // seconds
+};
+
+// Easel's scene-level stylization state: the active style and every declared global value that differs
+// from its default (framework parameters such as substrate and colour adjustments included).
+struct Stylization {
+    std::string style = "watercolor";
+    ParamValues params;
+};
+
+struct Scene {
+    std::string name;
+    std::vector<Node> nodes;
+    std::vector<int> roots;
+    std::vector<Mesh> meshes;
+    std::vector<Material> materials;
+    std::vector<Texture> textures;
+    std::vector<Camera> cameras;
+    std::vector<Light> lights;
+
+    Stylization stylization;
+    std::vector<ParamTrack> paramTracks;
+    Timeline timeline;
+
+    std::vector<std::string> warnings; // import warnings, for `easel info` and the editor's log
+
+    // World matrix of each node (identity for unreachable ones). Traverses from the roots.
+    std::vector<glm::mat4> worldMatrices() const;
+    // World-space bounds of all visible geometry; nullopt when there is none.
+    struct Bounds {
+        glm::vec3 min, max;
+    };
+    std::optional<Bounds> bounds() const;
+    size_t triangleCount() const;
+    size_t vertexCount() const;
+};
+
+} // namespace easel

@@ -1,0 +1,89 @@
+#include "style/param.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace easel {
+
+const ParamDecl* ParamSet::find(const std::string& name) const {
+    for (const auto& d : decls_)
+        if (d.name == name) return &d;
+    return nullptr;
+}
+
+namespace {
+const ParamValue* lookup(const ParamValues& values, const ParamDecl& decl) {
+    auto it = values.find(decl.name);
+    return it == values.end() ? nullptr : &it->second;
+}
+} // namespace
+
+double paramNumber(const ParamValues& values, const ParamDecl& decl) {
+    const ParamValue* v = lookup(values, decl);
+    if (v && std::holds_alternative<double>(*v)) return std::get<double>(*v);
+    if (std::holds_alternative<double>(decl.defaultValue)) return std::get<double>(decl.defaultValue);
+    return 0.0;
+}
+
+bool paramBool(const ParamValues& values, const ParamDecl& decl) {
+    const ParamValue* v = lookup(values, decl);
+    if (v && std::holds_alternative<bool>(*v)) return std::get<bool>(*v);
+    return std::holds_alternative<bool>(decl.defaultValue) && std::get<bool>(decl.defaultValue);
+}
+
+glm::vec3 paramColor(const ParamValues& values, const ParamDecl& decl) {
+    const ParamValue* v = lookup(values, decl);
+    if (v && std::holds_alternative<glm::vec3>(*v)) return std::get<glm::vec3>(*v);
+    if (std::holds_alternative<glm::vec3>(decl.defaultValue)) return std::get<glm::vec3>(decl.defaultValue);
+    return glm::vec3(0.0f);
+}
+
+std::string paramEnum(const ParamValues& values, const ParamDecl& decl) {
+    const ParamValue* v = lookup(values, decl);
+    if (v && std::holds_alternative<std::string>(*v)) return std::get<std::string>(*v);
+    if (std::holds_alternative<std::string>(decl.defaultValue)) return std::get<std::string>(decl.defaultValue);
+    return decl.options.empty() ? std::string() : decl.options.front();
+}
+
+std::optional<std::string> validateParam(const ParamDecl& decl, ParamValue& value, bool& clamped) {
+    clamped = false;
+    switch (decl.type) {
+    case ParamType::Float:
+    case ParamType::Int: {
+        if (!std::holds_alternative<double>(value)) return "parameter '" + decl.name + "' expects a number";
+        double& x = std::get<double>(value);
+        if (!std::isfinite(x)) return "parameter '" + decl.name + "' is not a finite number";
+        double y = std::clamp(x, decl.hardMin, decl.hardMax);
+        if (decl.type == ParamType::Int) y = std::round(y);
+        clamped = y != x;
+        x = y;
+        return std::nullopt;
+    }
+    case ParamType::Bool:
+        if (!std::holds_alternative<bool>(value)) return "parameter '" + decl.name + "' expects true or false";
+        return std::nullopt;
+    case ParamType::Color: {
+        if (!std::holds_alternative<glm::vec3>(value))
+            return "parameter '" + decl.name + "' expects a colour [r, g, b]";
+        glm::vec3& c = std::get<glm::vec3>(value);
+        for (int i = 0; i < 3; ++i) {
+            if (!std::isfinite(c[i])) return "parameter '" + decl.name + "' has a non-finite colour component";
+            float y = std::clamp(c[i], static_cast<float>(decl.hardMin), static_cast<float>(decl.hardMax));
+            clamped = clamped || y != c[i];
+            c[i] = y;
+        }
+        return std::nullopt;
+    }
+    case ParamType::Enum: {
+        if (!std::holds_alternative<std::string>(value))
+            return "parameter '" + decl.name + "' expects one of its option names";
+        const auto& s = std::get<std::string>(value);
+        if (std::find(decl.options.begin(), decl.options.end(), s) == decl.options.end())
+            return "parameter '" + decl.name + "' has no option '" + s + "'";
+        return std::nullopt;
+    }
+    }
+    return std::nullopt;
+}
+
+} // namespace easel

@@ -1,0 +1,57 @@
+#pragma once
+// Declared parameters: one mechanism for style globals, framework settings and material attributes.
+// The parameter panel, presets, `--param` and the file format all read these declarations.
+#include <glm/glm.hpp>
+
+#include <map>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace easel {
+
+enum class ParamType { Float, Int, Bool, Color, Enum };
+
+// Numbers (Float, Int) are double; Color is linear RGB; Enum holds the option's name.
+using ParamValue = std::variant<double, bool, glm::vec3, std::string>;
+
+struct ParamDecl {
+    std::string name;  // identifier used in files, scripts and --param, e.g. "bleedingRadius"
+    std::string label; // UI label, e.g. "Bleeding radius"
+    ParamType type = ParamType::Float;
+    ParamValue defaultValue = 0.0;
+    double hardMin = 0.0, hardMax = 1.0; // values are clamped to the hard range
+    double softMin = 0.0, softMax = 1.0; // the slider's range; typing may go up to the hard range
+    std::string unit;                    // "px", "deg", "" ...
+    bool scalesWithRenderScale = false;  // measured in pixels: multiplied by the render scale
+    std::vector<std::string> options;    // Enum only
+    std::string group;                   // UI grouping, e.g. "Substrate"
+};
+
+using ParamValues = std::map<std::string, ParamValue>;
+
+// A set of declarations with lookups; values absent from a ParamValues map take the declared default.
+class ParamSet {
+  public:
+    ParamSet() = default;
+    explicit ParamSet(std::vector<ParamDecl> decls) : decls_(std::move(decls)) {}
+    const std::vector<ParamDecl>& decls() const { return decls_; }
+    const ParamDecl* find(const std::string& name) const;
+    void add(ParamDecl d) { decls_.push_back(std::move(d)); }
+
+  private:
+    std::vector<ParamDecl> decls_;
+};
+
+// Reading values with their declared defaults.
+double paramNumber(const ParamValues& values, const ParamDecl& decl);
+bool paramBool(const ParamValues& values, const ParamDecl& decl);
+glm::vec3 paramColor(const ParamValues& values, const ParamDecl& decl);
+std::string paramEnum(const ParamValues& values, const ParamDecl& decl);
+
+// Coerces and clamps a value to a declaration. Returns an error message (naming the parameter and the
+// problem) when the value's type does not fit; sets `clamped` when a number was brought into range.
+std::optional<std::string> validateParam(const ParamDecl& decl, ParamValue& value, bool& clamped);
+
+} // namespace easel
