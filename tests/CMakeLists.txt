@@ -1,13 +1,42 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# GL-free unit tests: no context needed.
-file(GLOB EASEL_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
-add_executable(easel_unit_tests ${EASEL_UNIT_TESTS})
-target_link_libraries(easel_unit_tests PRIVATE easel_model GTest::gtest_main)
-target_compile_definitions(easel_unit_tests PRIVATE EASEL_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
-easel_target_warnings(easel_unit_tests)
-gtest_discover_tests(easel_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+# One executable per test file, so that each area builds and runs on its own.
+# unit/: GL-free tests (no context). gpu/: headless EGL tests. ui/: editor smoke tests under Xvfb.
+function(easel_add_test_dir dir label libs)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/test_*.cpp)
+  foreach(src ${sources})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_link_libraries(${name} PRIVATE ${libs} GTest::gtest_main)
+    target_compile_definitions(${name} PRIVATE EASEL_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+                                               EASEL_BINARY_DIR="${CMAKE_BINARY_DIR}")
+    easel_target_warnings(${name})
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES LABELS ${label} TIMEOUT 600)
+  endforeach()
+endfunction()
+
+easel_add_test_dir(unit unit easel_model)
 
 add_test(NAME model_is_gl_free
          COMMAND ${CMAKE_COMMAND} -DROOT=${EASEL_SOURCE_DIR}/core -P ${EASEL_SOURCE_DIR}/cmake/CheckGlFree.cmake)
+set_tests_properties(model_is_gl_free PROPERTIES LABELS unit)
+
+if(TARGET easel_render)
+  add_library(easel_gpu_testing STATIC ${CMAKE_CURRENT_SOURCE_DIR}/gpu/gpu_fixture.cpp)
+  target_include_directories(easel_gpu_testing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/gpu)
+  target_link_libraries(easel_gpu_testing PUBLIC easel_render GTest::gtest)
+  easel_target_warnings(easel_gpu_testing)
+  easel_add_test_dir(gpu gpu easel_gpu_testing)
+endif()
+
+if(EASEL_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_*.cpp)
+  foreach(src ${bench_sources})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_link_libraries(${name} PRIVATE easel_model benchmark::benchmark_main)
+    easel_target_warnings(${name})
+  endforeach()
+endif()

@@ -45,6 +45,12 @@ std::string paramEnum(const ParamValues& values, const ParamDecl& decl) {
     return decl.options.empty() ? std::string() : decl.options.front();
 }
 
+std::string paramString(const ParamValues& values, const ParamDecl& decl) {
+    const ParamValue* v = lookup(values, decl);
+    if (v && std::holds_alternative<std::string>(*v)) return std::get<std::string>(*v);
+    return std::holds_alternative<std::string>(decl.defaultValue) ? std::get<std::string>(decl.defaultValue) : std::string();
+}
+
 std::optional<std::string> validateParam(const ParamDecl& decl, ParamValue& value, bool& clamped) {
     clamped = false;
     switch (decl.type) {
@@ -82,6 +88,9 @@ std::optional<std::string> validateParam(const ParamDecl& decl, ParamValue& valu
             return "parameter '" + decl.name + "' has no option '" + s + "'";
         return std::nullopt;
     }
+    case ParamType::String:
+        if (!std::holds_alternative<std::string>(value)) return "parameter '" + decl.name + "' expects a string";
+        return std::nullopt;
     }
     return std::nullopt;
 }

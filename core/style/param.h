@@ -11,9 +11,10 @@
 
 namespace easel {
 
-enum class ParamType { Float, Int, Bool, Color, Enum };
+enum class ParamType { Float, Int, Bool, Color, Enum, String };
 
-// Numbers (Float, Int) are double; Color is linear RGB; Enum holds the option's name.
+// Numbers (Float, Int) are double; Color is linear RGB; Enum holds the option's name; String is free text
+// (a file path, for example).
 using ParamValue = std::variant<double, bool, glm::vec3, std::string>;
 
 struct ParamDecl {
@@ -49,6 +50,7 @@ double paramNumber(const ParamValues& values, const ParamDecl& decl);
 bool paramBool(const ParamValues& values, const ParamDecl& decl);
 glm::vec3 paramColor(const ParamValues& values, const ParamDecl& decl);
 std::string paramEnum(const ParamValues& values, const ParamDecl& decl);
+std::string paramString(const ParamValues& values, const ParamDecl& decl);
 
 // Coerces and clamps a value to a declaration. Returns an error message (naming the parameter and the
 // problem) when the value's type does not fit; sets `clamped` when a number was brought into range.

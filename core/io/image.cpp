@@ -1,0 +1,86 @@
+#include "io/image.h"
+
+#include "io/atomic_file.h"
+
+#include <OpenImageIO/filesystem.h>
+#include <OpenImageIO/imageio.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+namespace easel {
+namespace {
+
+Image readFrom(std::unique_ptr<OIIO::ImageInput> in, const std::string& name) {
+    if (!in) throw std::runtime_error(name + ": cannot read image (" + OIIO::geterror() + ")");
+    const OIIO::ImageSpec& spec = in->spec();
+    if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
+        throw std::runtime_error(name + ": image has no pixels");
+    if (static_cast<long long>(spec.width) * spec.height > (1LL << 28))
+        throw std::runtime_error(name + ": image is too large (" + std::to_string(spec.width) + "x" +
+                                 std::to_string(spec.height) + ")");
+    Image img;
+    img.width = spec.width;
+    img.height = spec.height;
+    img.channels = spec.nchannels;
+    img.pixels.resize(static_cast<size_t>(img.width) * static_cast<size_t>(img.height) *
+                      static_cast<size_t>(img.channels));
+    if (!in->read_image(0, 0, 0, img.channels, OIIO::TypeDesc::FLOAT, img.pixels.data()))
+        throw std::runtime_error(name + ": cannot decode image (" + in->geterror() + ")");
+    in->close();
+    for (float& p : img.pixels)
+        if (!std::isfinite(p)) p = 0.0f; // no NaN or Inf enters the renderer from a file
+    return img;
+}
+
+} // namespace
+
+Image readImage(const std::string& path) {
+    if (!OIIO::Filesystem::exists(path)) throw std::runtime_error(path + ": file not found");
+    return readFrom(OIIO::ImageInput::open(path), path);
+}
+
+Image decodeImage(const std::vector<unsigned char>& bytes, const std::string& name) {
+    if (bytes.empty()) throw std::runtime_error(name + ": empty image data");
+    OIIO::Filesystem::IOMemReader reader(bytes.data(), bytes.size());
+    OIIO::ImageSpec config;
+    void* proxy = &reader;
+    config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
+    // The format is sniffed from the bytes; the name only has to carry a plausible extension.
+    std::string ext = (bytes.size() > 3 && bytes[0] == 0x89 && bytes[1] == 'P') ? ".png" : ".jpg";
+    return readFrom(OIIO::ImageInput::open("memory" + ext, &config), name);
+}
+
+void writeImage(const std::string& path, const Image& image) {
+    if (image.width <= 0 || image.height <= 0 || image.channels <= 0)
+        throw std::runtime_error(path + ": nothing to write (empty image)");
+    std::string ext = OIIO::Filesystem::extension(path);
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    bool exr = ext == ".exr";
+    if (!exr && ext != ".png") throw std::runtime_error(path + ": unsupported output format '" + ext + "' (use .png or .exr)");
+    writeFileAtomically(path, [&](const std::string& temp) {
+        // OIIO picks the format from the name: give the temporary file the same extension.
+        std::string tempNamed = temp + ext;
+        auto out = OIIO::ImageOutput::create(tempNamed);
+        if (!out) throw std::runtime_error(path + ": cannot create an image writer (" + OIIO::geterror() + ")");
+        OIIO::ImageSpec spec(image.width, image.height, image.channels, exr ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::UINT8);
+        if (exr) spec.attribute("compression", "zip");
+        if (!out->open(tempNamed, spec)) throw std::runtime_error(path + ": cannot open for writing (" + out->geterror() + ")");
+        std::vector<float> data = image.pixels;
+        for (float& p : data) {
+            if (!std::isfinite(p)) p = 0.0f;
+            if (!exr) p = std::clamp(p, 0.0f, 1.0f);
+        }
+        bool ok = out->write_image(OIIO::TypeDesc::FLOAT, data.data());
+        ok = out->close() && ok;
+        if (!ok) {
+            std::remove(tempNamed.c_str());
+            throw std::runtime_error(path + ": write failed (" + out->geterror() + ")");
+        }
+        if (std::rename(tempNamed.c_str(), temp.c_str()) != 0) throw std::runtime_error(path + ": cannot stage the file");
+    });
+}
+
+} // namespace easel

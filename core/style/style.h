@@ -1,0 +1,76 @@
+#pragma once
+// Style declarations: a style is its passes, its extra targets and its global parameters, plus a folder of
+// shaders. The renderer, the parameter panel, presets, `--param` and the file format all read these.
+#include "scene/control.h"
+#include "style/param.h"
+
+#include <string>
+#include <vector>
+
+namespace easel {
+
+enum class TargetFormat { RGBA8, RGBA16F, RGBA32F, RG16F, R16F, Depth32F };
+enum class TargetSize {
+    Scaled, // viewport x render scale (internal targets)
+    Output, // viewport size (anti-aliased output and present)
+};
+
+struct TargetDecl {
+    std::string name; // shown in the debug view and accepted by --target
+    TargetFormat format = TargetFormat::RGBA8;
+    TargetSize size = TargetSize::Scaled;
+    std::string description;
+};
+
+enum class PassKind {
+    Scene,      // rasterises the scene into its outputs (the multi-target scene pass)
+    Fullscreen, // a full-screen fragment shader: samples its inputs, writes its outputs
+};
+
+struct PassDecl {
+    std::string name;  // e.g. "edgeDetection"
+    std::string label; // e.g. "Edge detection"
+    PassKind kind = PassKind::Fullscreen;
+    std::string shader;                  // fragment shader under shaders/, e.g. "framework/edge_detection.frag"
+    std::vector<std::string> defines;    // preprocessor defines for this pass's program variant
+    std::vector<std::string> inputs;     // targets sampled, bound as `sampler2D u_<name>`
+    std::vector<std::string> outputs;    // targets written, in location order
+    std::string enabledBy;               // optional Bool parameter that switches the pass (e.g. "antiAliasing")
+};
+
+// A control channel under the style's own effect name ("Bleeding" -> abstraction.blending).
+struct EffectName {
+    std::string label;
+    ControlChannel channel;
+};
+
+struct StyleDecl {
+    std::string name;  // "watercolor"
+    std::string label; // "Watercolor"
+    std::vector<TargetDecl> targets; // extra targets of the style
+    std::vector<PassDecl> passes;    // style passes, run between edge detection and anti-aliasing
+    ParamSet params;                 // global parameters of the style
+    std::vector<EffectName> effects; // what the style calls each control channel it uses
+};
+
+// The framework around every style: its targets, the passes before the style (scene, adjust-load, edge
+// detection) and after it (anti-aliasing, substrate lighting), and its parameters (colour adjustments,
+// substrate, lighting, atmosphere, depth range).
+struct FrameworkDecl {
+    std::vector<TargetDecl> targets;
+    std::vector<PassDecl> before;
+    std::vector<PassDecl> after;
+    ParamSet params;
+};
+
+const FrameworkDecl& frameworkDecl();
+// Every registered style, in menu order; "framework" (no style passes) is always the first.
+const std::vector<StyleDecl>& styleDecls();
+const StyleDecl* findStyle(const std::string& name);
+
+// The declaration of a parameter by name, looked up in the framework first, then in `style`.
+const ParamDecl* findParam(const StyleDecl& style, const std::string& name);
+// The effect label for a channel in this style, or the canonical channel name when the style has none.
+std::string effectLabel(const StyleDecl& style, ControlChannel c);
+
+} // namespace easel
