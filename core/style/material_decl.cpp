@@ -1,0 +1,326 @@
+#include "style/material_decl.h"
+
+#include "scene/control.h"
+#include "scene/scene.h"
+
+#include <algorithm>
+#include <cctype>
+
+namespace easel {
+namespace {
+
+ParamDecl number(std::string name, std::string label, double def, double hardMin, double hardMax,
+                 double softMin, double softMax, std::string group, std::string unit = "") {
+    ParamDecl d;
+    d.name = std::move(name);
+    d.label = std::move(label);
+    d.type = ParamType::Float;
+    d.defaultValue = def;
+    d.hardMin = hardMin;
+    d.hardMax = hardMax;
+    d.softMin = softMin;
+    d.softMax = softMax;
+    d.unit = std::move(unit);
+    d.group = std::move(group);
+    return d;
+}
+
+ParamDecl unit01(std::string name, std::string label, double def, std::string group) {
+    return number(std::move(name), std::move(label), def, 0.0, 1.0, 0.0, 1.0, std::move(group));
+}
+
+ParamDecl toggle(std::string name, std::string label, bool def, std::string group) {
+    ParamDecl d;
+    d.name = std::move(name);
+    d.label = std::move(label);
+    d.type = ParamType::Bool;
+    d.defaultValue = def;
+    d.group = std::move(group);
+    return d;
+}
+
+ParamDecl color(std::string name, std::string label, glm::vec3 def, std::string group) {
+    ParamDecl d;
+    d.name = std::move(name);
+    d.label = std::move(label);
+    d.type = ParamType::Color;
+    d.defaultValue = def;
+    d.hardMin = 0.0;
+    d.hardMax = 1.0;
+    d.softMin = 0.0;
+    d.softMax = 1.0;
+    d.group = std::move(group);
+    return d;
+}
+
+ParamDecl choice(std::string name, std::string label, std::vector<std::string> options, std::string def,
+                 std::string group) {
+    ParamDecl d;
+    d.name = std::move(name);
+    d.label = std::move(label);
+    d.type = ParamType::Enum;
+    d.defaultValue = std::move(def);
+    d.options = std::move(options);
+    d.group = std::move(group);
+    return d;
+}
+
+ParamSet makePainterly() {
+    using namespace painterly;
+    const std::string shading = "Shading", paint = "Painterly", highlight = "Highlight",
+                      specular = "Specular", transparency = "Transparency", textures = "Textures",
+                      geometry = "Geometry";
+    return ParamSet({
+        // Shading: the light response that the painterly colour chain starts from.
+        choice(kReflectanceModel, "Reflectance model",
+               {"lambert", "halfLambert", "extendedLambert", "angularLambert"}, "lambert", shading),
+        color("colorTint", "Colour tint", glm::vec3(1.0f), shading),
+        unit01("diffuseFactor", "Diffuse factor", 0.2, shading),
+        color("shadeColor", "Shade colour", glm::vec3(0.0f), shading),
+        toggle("shadeOverride", "Shade override", false, shading),
+        unit01("shadeWrap", "Shade wrap", 0.0, shading),
+        // Painterly colour: cangiante (hue shift toward light) and dilution (toward the dilute colour).
+        number("cangiante", "Cangiante", 0.2, -1.0, 1.0, 0.0, 1.0, paint),
+        unit01("cangianteArea", "Cangiante area", 1.0, paint),
+        color("diluteColor", "Dilute colour", glm::vec3(1.0f), paint),
+        unit01("dilutePaint", "Dilute paint", 0.8, paint),
+        unit01("diluteArea", "Dilute area", 1.0, paint),
+        // Painterly highlight (diluted paint in the brightest light), written to the specular target.
+        unit01("highlightRollOff", "Highlight roll-off", 0.0, highlight),
+        unit01("highlightTransparency", "Highlight transparency", 0.0, highlight),
+        // Specular reflection.
+        choice(kSpecularModel, "Specular model", {"none", "blinn", "ward"}, "none", specular),
+        color("specularColor", "Specular colour", glm::vec3(1.0f), specular),
+        number("specularRollOff", "Specular roll-off", 0.3, 0.001, 1.0, 0.01, 1.0, specular),
+        number("specularRollOffU", "Specular roll-off U", 0.3, 0.001, 1.0, 0.01, 1.0, specular),
+        number("specularRollOffV", "Specular roll-off V", 0.3, 0.001, 1.0, 0.01, 1.0, specular),
+        unit01("specularDiffusion", "Specular diffusion", 0.0, specular),
+        unit01("specularTransparency", "Specular transparency", 0.0, specular),
+        toggle(kSpecularMap, "Specular map", true, specular),
+        // Transparency.
+        toggle(kTransparent, "Transparent", false, transparency),
+        unit01("transparency", "Transparency", 0.0, transparency),
+        color("transparentTint", "Transparent tint", glm::vec3(1.0f), transparency),
+        // Textures.
+        toggle(kAlbedoTexture, "Albedo texture", true, textures),
+        toggle(kNormalMap, "Normal map", true, textures),
+        number("bumpDepth", "Bump depth", 1.0, -5.0, 5.0, -5.0, 5.0, textures),
+        toggle("invertU", "Invert U", false, textures),
+        toggle("invertV", "Invert V", false, textures),
+        toggle(kAlphaMask, "Alpha mask", false, textures),
+        unit01(kAlphaMaskCutoff, "Alpha mask cutoff", 0.5, textures),
+        // Geometry and shadows.
+        toggle(kFlipBackFaces, "Flip back faces", false, geometry),
+        toggle(kCastShadows, "Cast shadows", true, geometry),
+        toggle(kReceiveShadows, "Receive shadows", true, geometry),
+    });
+}
+
+ParamSet makeProxy() {
+    using namespace proxy;
+    const std::string g = "Proxy";
+    return ParamSet({
+        number(kFeathering, "Feathering", 1.0, 0.0, 64.0, 0.0, 8.0, g),
+        toggle(kCookie, "Cookie texture", true, g),
+        toggle(kCookieInvert, "Invert cookie", false, g),
+        number("controlScale", "Control scale", 1.0, -10.0, 10.0, 0.0, 2.0, g),
+    });
+}
+
+ParamSet makeNoise() {
+    const std::string g = "NoiseFX";
+    return ParamSet({
+        toggle("enabled", "Enabled", false, g),
+        choice("space", "Space", {"uv", "object", "world"}, "uv", g),
+        number("scale", "Scale", 1.0, 0.0, 1000.0, 0.0, 10.0, g),
+        number("intensity", "Intensity", 1.0, -10.0, 10.0, 0.0, 2.0, g),
+        number("shift", "Shift", 0.0, -10.0, 10.0, -1.0, 1.0, g),
+    });
+}
+
+bool validTexture(const TextureRef& t, const Scene& scene) {
+    return t.texture >= 0 && static_cast<size_t>(t.texture) < scene.textures.size();
+}
+
+} // namespace
+
+const ParamSet& painterlyParams() {
+    static const ParamSet s = makePainterly();
+    return s;
+}
+
+const ParamSet& proxyParams() {
+    static const ParamSet s = makeProxy();
+    return s;
+}
+
+const ParamSet& materialParams(MaterialKind kind) {
+    return kind == MaterialKind::Proxy ? proxyParams() : painterlyParams();
+}
+
+const ParamSet& noiseParams() {
+    static const ParamSet s = makeNoise();
+    return s;
+}
+
+const char* noiseSpaceName(NoiseSpace s) {
+    switch (s) {
+    case NoiseSpace::UV:
+        return "uv";
+    case NoiseSpace::Object:
+        return "object";
+    case NoiseSpace::World:
+        return "world";
+    }
+    return "uv";
+}
+
+bool parseNoiseSpace(const std::string& name, NoiseSpace& out) {
+    for (NoiseSpace s : {NoiseSpace::UV, NoiseSpace::Object, NoiseSpace::World})
+        if (name == noiseSpaceName(s)) {
+            out = s;
+            return true;
+        }
+    return false;
+}
+
+const char* materialKindName(MaterialKind k) {
+    return k == MaterialKind::Proxy ? "proxy" : "painterly";
+}
+
+bool parseMaterialKind(const std::string& name, MaterialKind& out) {
+    if (name == "painterly")
+        out = MaterialKind::Painterly;
+    else if (name == "proxy")
+        out = MaterialKind::Proxy;
+    else
+        return false;
+    return true;
+}
+
+std::string noiseDefineStem(int channelIndex) {
+    std::string_view n = controlChannelName(ControlChannel::fromIndex(channelIndex));
+    std::string out;
+    for (char c : n) {
+        if (c == '.')
+            out += '_';
+        else if (std::isupper(static_cast<unsigned char>(c))) {
+            out += '_';
+            out += c;
+        } else
+            out += static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    }
+    return out;
+}
+
+std::vector<std::string> materialDefines(const Material& m, const Scene& scene) {
+    std::vector<std::string> d;
+    const ParamValues& v = m.painterly;
+    if (m.kind == MaterialKind::Proxy) {
+        const ParamSet& p = proxyParams();
+        d.push_back("MATERIAL_PROXY");
+        if (paramBool(v, *p.find(proxy::kCookie)) && validTexture(m.cookieTexture, scene))
+            d.push_back("USE_COOKIE");
+    } else {
+        const ParamSet& p = painterlyParams();
+        d.push_back("MATERIAL_PAINTERLY");
+        const std::string refl = paramEnum(v, *p.find(painterly::kReflectanceModel));
+        if (refl == "halfLambert")
+            d.push_back("REFLECTANCE_HALF_LAMBERT");
+        else if (refl == "extendedLambert")
+            d.push_back("REFLECTANCE_EXTENDED_LAMBERT");
+        else if (refl == "angularLambert")
+            d.push_back("REFLECTANCE_ANGULAR_LAMBERT");
+        else
+            d.push_back("REFLECTANCE_LAMBERT");
+        const std::string spec = paramEnum(v, *p.find(painterly::kSpecularModel));
+        const bool specOn = spec == "blinn" || spec == "ward";
+        if (spec == "blinn") d.push_back("SPECULAR_BLINN");
+        if (spec == "ward") d.push_back("SPECULAR_WARD");
+        if (specOn && paramBool(v, *p.find(painterly::kSpecularMap)) &&
+            validTexture(m.specularTexture, scene))
+            d.push_back("USE_SPECULAR_MAP");
+        if (paramBool(v, *p.find(painterly::kTransparent))) d.push_back("USE_TRANSPARENCY");
+        if (paramBool(v, *p.find(painterly::kReceiveShadows))) {
+            bool shadowLight = std::any_of(scene.lights.begin(), scene.lights.end(), [](const Light& l) {
+                return l.castShadows && (l.type == LightType::Directional || l.type == LightType::Spot);
+            });
+            if (shadowLight) d.push_back("USE_SHADOWS");
+        }
+        if (paramBool(v, *p.find(painterly::kFlipBackFaces))) d.push_back("FLIP_BACK_FACES");
+        if (paramBool(v, *p.find(painterly::kAlbedoTexture)) && validTexture(m.baseColorTexture, scene))
+            d.push_back("USE_ALBEDO_TEXTURE");
+        if (paramBool(v, *p.find(painterly::kNormalMap)) && validTexture(m.normalTexture, scene))
+            d.push_back("USE_NORMAL_MAP");
+        if (paramBool(v, *p.find(painterly::kAlphaMask))) d.push_back("USE_ALPHA_MASK");
+    }
+    bool anyNoise = false;
+    for (int i = 0; i < kControlChannelCount; ++i) {
+        const NoiseFx& n = m.noise[static_cast<size_t>(i)];
+        if (!n.enabled) continue;
+        anyNoise = true;
+        std::string space = noiseSpaceName(n.space);
+        std::transform(space.begin(), space.end(), space.begin(),
+                       [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
+        d.push_back("NOISE_" + noiseDefineStem(i) + "_" + space);
+    }
+    if (anyNoise) d.push_back("USE_NOISE");
+    std::sort(d.begin(), d.end());
+    d.erase(std::unique(d.begin(), d.end()), d.end());
+    return d;
+}
+
+std::optional<std::string> validateMaterialParams(Material& material, std::vector<std::string>& warnings) {
+    const ParamSet& set = materialParams(material.kind);
+    ParamValues out;
+    std::vector<std::string> w;
+    for (const auto& [name, value] : material.painterly) {
+        const ParamDecl* decl = set.find(name);
+        if (!decl) {
+            w.push_back("material '" + material.name + "': unknown " + materialKindName(material.kind) +
+                        " attribute '" + name + "' ignored");
+            continue;
+        }
+        ParamValue v = value;
+        bool clamped = false;
+        if (auto err = validateParam(*decl, v, clamped)) {
+            if (decl->type == ParamType::Enum && std::holds_alternative<std::string>(v)) {
+                w.push_back("material '" + material.name + "': " + *err + "; using the default");
+                continue;
+            }
+            return "material '" + material.name + "': " + *err;
+        }
+        if (clamped)
+            w.push_back("material '" + material.name + "': attribute '" + name +
+                        "' was out of range; clamped");
+        out[name] = v;
+    }
+    material.painterly = std::move(out);
+    warnings.insert(warnings.end(), w.begin(), w.end());
+    return std::nullopt;
+}
+
+void dropDefaultMaterialParams(Material& material) {
+    const ParamSet& set = materialParams(material.kind);
+    for (auto it = material.painterly.begin(); it != material.painterly.end();) {
+        const ParamDecl* decl = set.find(it->first);
+        if (decl && it->second == decl->defaultValue)
+            it = material.painterly.erase(it);
+        else
+            ++it;
+    }
+}
+
+void painterlyFromGltf(Material& material) {
+    if (material.kind != MaterialKind::Painterly) return;
+    if (material.alphaMode == AlphaMode::Mask) {
+        material.painterly[painterly::kAlphaMask] = true;
+        material.painterly[painterly::kAlphaMaskCutoff] = static_cast<double>(material.alphaCutoff);
+    } else if (material.alphaMode == AlphaMode::Blend) {
+        material.painterly[painterly::kTransparent] = true;
+    }
+    if (material.doubleSided) material.painterly[painterly::kFlipBackFaces] = true;
+    dropDefaultMaterialParams(material);
+}
+
+} // namespace easel
