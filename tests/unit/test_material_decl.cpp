@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <fstream>
 #include <functional>
 #include <set>
 
@@ -251,4 +252,14 @@ TEST(MaterialParams, GltfMapping) {
     Material opaque;
     painterlyFromGltf(opaque);
     EXPECT_TRUE(opaque.painterly.empty());
+}
+
+TEST(MaterialDecl, DocumentedInMaterialsMd) {
+    std::ifstream in(std::string(EASEL_SOURCE_DIR) + "/docs/materials.md");
+    ASSERT_TRUE(in) << "docs/materials.md missing";
+    std::string doc((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    for (const ParamSet* set : {&painterlyParams(), &proxyParams(), &noiseParams()})
+        for (const ParamDecl& d : set->decls())
+            EXPECT_NE(doc.find("| `" + d.name + "` |"), std::string::npos)
+                << d.name << " has no row in docs/materials.md";
 }
