@@ -52,7 +52,8 @@ void GLAPIENTRY onDebugMessage(GLenum, GLenum type, GLuint, GLenum severity, GLs
 void loadGl(GLADloadfunc loader, const char* backend) {
     int version = gladLoadGL(loader);
     if (version == 0) throw std::runtime_error(std::string(backend) + ": could not load OpenGL functions");
-    if (GLAD_VERSION_MAJOR(version) < 4 || (GLAD_VERSION_MAJOR(version) == 4 && GLAD_VERSION_MINOR(version) < 5))
+    if (GLAD_VERSION_MAJOR(version) < 4 ||
+        (GLAD_VERSION_MAJOR(version) == 4 && GLAD_VERSION_MINOR(version) < 5))
         throw std::runtime_error(std::string(backend) + ": OpenGL 4.5 core is required");
     if (debugWanted()) installDebugOutput({});
 }
@@ -103,7 +104,9 @@ class EglContext final : public Context {
 
 } // namespace
 
-std::unique_ptr<Context> createHeadlessContext() { return std::make_unique<EglContext>(); }
+std::unique_ptr<Context> createHeadlessContext() {
+    return std::make_unique<EglContext>();
+}
 
 WindowContext::WindowContext(int width, int height, const std::string& title, bool visible) {
     if (!glfwInit()) throw std::runtime_error("GLFW: cannot initialise (is a display available?)");
@@ -128,10 +131,18 @@ WindowContext::~WindowContext() {
     glfwTerminate();
 }
 
-void WindowContext::makeCurrent() { glfwMakeContextCurrent(window_); }
-void WindowContext::swapBuffers() { glfwSwapBuffers(window_); }
-bool WindowContext::shouldClose() const { return glfwWindowShouldClose(window_); }
-void WindowContext::framebufferSize(int& w, int& h) const { glfwGetFramebufferSize(window_, &w, &h); }
+void WindowContext::makeCurrent() {
+    glfwMakeContextCurrent(window_);
+}
+void WindowContext::swapBuffers() {
+    glfwSwapBuffers(window_);
+}
+bool WindowContext::shouldClose() const {
+    return glfwWindowShouldClose(window_);
+}
+void WindowContext::framebufferSize(int& w, int& h) const {
+    glfwGetFramebufferSize(window_, &w, &h);
+}
 
 void installDebugOutput(const std::function<void(const std::string&)>& sink) {
     if (sink) debugSink() = sink;

@@ -5,54 +5,94 @@
 
 namespace easel::gpu {
 
-void deleteTexture(GLuint id) { glDeleteTextures(1, &id); }
-void deleteFramebuffer(GLuint id) { glDeleteFramebuffers(1, &id); }
-void deleteBuffer(GLuint id) { glDeleteBuffers(1, &id); }
-void deleteVertexArray(GLuint id) { glDeleteVertexArrays(1, &id); }
-void deleteProgram(GLuint id) { glDeleteProgram(id); }
-void deleteShader(GLuint id) { glDeleteShader(id); }
-void deleteQuery(GLuint id) { glDeleteQueries(1, &id); }
+void deleteTexture(GLuint id) {
+    glDeleteTextures(1, &id);
+}
+void deleteFramebuffer(GLuint id) {
+    glDeleteFramebuffers(1, &id);
+}
+void deleteBuffer(GLuint id) {
+    glDeleteBuffers(1, &id);
+}
+void deleteVertexArray(GLuint id) {
+    glDeleteVertexArrays(1, &id);
+}
+void deleteProgram(GLuint id) {
+    glDeleteProgram(id);
+}
+void deleteShader(GLuint id) {
+    glDeleteShader(id);
+}
+void deleteQuery(GLuint id) {
+    glDeleteQueries(1, &id);
+}
 
 GLenum internalFormat(Format f) {
     switch (f) {
-    case Format::RGBA8: return GL_RGBA8;
-    case Format::RGBA16F: return GL_RGBA16F;
-    case Format::RGBA32F: return GL_RGBA32F;
-    case Format::RG16F: return GL_RG16F;
-    case Format::RG32F: return GL_RG32F;
-    case Format::R16F: return GL_R16F;
-    case Format::R32F: return GL_R32F;
-    case Format::Depth32F: return GL_DEPTH_COMPONENT32F;
+    case Format::RGBA8:
+        return GL_RGBA8;
+    case Format::RGBA16F:
+        return GL_RGBA16F;
+    case Format::RGBA32F:
+        return GL_RGBA32F;
+    case Format::RG16F:
+        return GL_RG16F;
+    case Format::RG32F:
+        return GL_RG32F;
+    case Format::R16F:
+        return GL_R16F;
+    case Format::R32F:
+        return GL_R32F;
+    case Format::Depth32F:
+        return GL_DEPTH_COMPONENT32F;
     }
     return GL_RGBA8;
 }
 
 size_t bytesPerPixel(Format f) {
     switch (f) {
-    case Format::RGBA8: return 4;
-    case Format::RGBA16F: return 8;
-    case Format::RGBA32F: return 16;
-    case Format::RG16F: return 4;
-    case Format::RG32F: return 8;
-    case Format::R16F: return 2;
-    case Format::R32F: return 4;
-    case Format::Depth32F: return 4;
+    case Format::RGBA8:
+        return 4;
+    case Format::RGBA16F:
+        return 8;
+    case Format::RGBA32F:
+        return 16;
+    case Format::RG16F:
+        return 4;
+    case Format::RG32F:
+        return 8;
+    case Format::R16F:
+        return 2;
+    case Format::R32F:
+        return 4;
+    case Format::Depth32F:
+        return 4;
     }
     return 4;
 }
 
-bool isFloatFormat(Format f) { return f != Format::RGBA8; }
+bool isFloatFormat(Format f) {
+    return f != Format::RGBA8;
+}
 
 const char* formatName(Format f) {
     switch (f) {
-    case Format::RGBA8: return "RGBA8";
-    case Format::RGBA16F: return "RGBA16F";
-    case Format::RGBA32F: return "RGBA32F";
-    case Format::RG16F: return "RG16F";
-    case Format::RG32F: return "RG32F";
-    case Format::R16F: return "R16F";
-    case Format::R32F: return "R32F";
-    case Format::Depth32F: return "Depth32F";
+    case Format::RGBA8:
+        return "RGBA8";
+    case Format::RGBA16F:
+        return "RGBA16F";
+    case Format::RGBA32F:
+        return "RGBA32F";
+    case Format::RG16F:
+        return "RG16F";
+    case Format::RG32F:
+        return "RG32F";
+    case Format::R16F:
+        return "R16F";
+    case Format::R32F:
+        return "R32F";
+    case Format::Depth32F:
+        return "Depth32F";
     }
     return "?";
 }
@@ -65,14 +105,15 @@ Texture2D::Texture2D(int width, int height, Format format, bool linearFilter, in
     handle_ = Handle<deleteTexture>(id);
     glTextureStorage2D(id, levels, internalFormat(format), width, height);
     GLenum filter = linearFilter ? GL_LINEAR : GL_NEAREST;
-    glTextureParameteri(id, GL_TEXTURE_MIN_FILTER, static_cast<GLint>(levels > 1 ? GL_LINEAR_MIPMAP_LINEAR : filter));
+    glTextureParameteri(id, GL_TEXTURE_MIN_FILTER,
+                        static_cast<GLint>(levels > 1 ? GL_LINEAR_MIPMAP_LINEAR : filter));
     glTextureParameteri(id, GL_TEXTURE_MAG_FILTER, static_cast<GLint>(filter));
     setWrap(GL_CLAMP_TO_EDGE);
 }
 
 void Texture2D::upload(const void* data, GLenum dataFormat, GLenum dataType, int level) {
-    glTextureSubImage2D(id(), level, 0, 0, std::max(1, width_ >> level), std::max(1, height_ >> level), dataFormat,
-                        dataType, data);
+    glTextureSubImage2D(id(), level, 0, 0, std::max(1, width_ >> level), std::max(1, height_ >> level),
+                        dataFormat, dataType, data);
 }
 
 void Texture2D::setWrap(GLenum wrap) {
@@ -90,12 +131,14 @@ std::vector<float> Texture2D::readRGBA() const {
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     if (format_ == Format::Depth32F) {
         std::vector<float> d(static_cast<size_t>(width_) * static_cast<size_t>(height_));
-        glGetTextureImage(id(), 0, GL_DEPTH_COMPONENT, GL_FLOAT, static_cast<GLsizei>(d.size() * sizeof(float)),
-                          d.data());
-        for (size_t i = 0; i < d.size(); ++i) out[i * 4] = out[i * 4 + 1] = out[i * 4 + 2] = d[i], out[i * 4 + 3] = 1.0f;
+        glGetTextureImage(id(), 0, GL_DEPTH_COMPONENT, GL_FLOAT,
+                          static_cast<GLsizei>(d.size() * sizeof(float)), d.data());
+        for (size_t i = 0; i < d.size(); ++i)
+            out[i * 4] = out[i * 4 + 1] = out[i * 4 + 2] = d[i], out[i * 4 + 3] = 1.0f;
         return out;
     }
-    glGetTextureImage(id(), 0, GL_RGBA, GL_FLOAT, static_cast<GLsizei>(out.size() * sizeof(float)), out.data());
+    glGetTextureImage(id(), 0, GL_RGBA, GL_FLOAT, static_cast<GLsizei>(out.size() * sizeof(float)),
+                      out.data());
     return out;
 }
 
@@ -111,7 +154,9 @@ void Framebuffer::attachColor(int index, const Texture2D& tex) {
     glNamedFramebufferTexture(id(), static_cast<GLenum>(GL_COLOR_ATTACHMENT0 + index), tex.id(), 0);
 }
 
-void Framebuffer::attachDepth(const Texture2D& tex) { glNamedFramebufferTexture(id(), GL_DEPTH_ATTACHMENT, tex.id(), 0); }
+void Framebuffer::attachDepth(const Texture2D& tex) {
+    glNamedFramebufferTexture(id(), GL_DEPTH_ATTACHMENT, tex.id(), 0);
+}
 
 void Framebuffer::setDrawBuffers(int count) {
     std::vector<GLenum> bufs;
@@ -123,10 +168,14 @@ std::string Framebuffer::status() const {
     GLenum s = glCheckNamedFramebufferStatus(id(), GL_FRAMEBUFFER);
     if (s == GL_FRAMEBUFFER_COMPLETE) return {};
     switch (s) {
-    case GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT: return "incomplete attachment";
-    case GL_FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT: return "missing attachment";
-    case GL_FRAMEBUFFER_UNSUPPORTED: return "unsupported";
-    default: return "incomplete (status " + std::to_string(s) + ")";
+    case GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT:
+        return "incomplete attachment";
+    case GL_FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT:
+        return "missing attachment";
+    case GL_FRAMEBUFFER_UNSUPPORTED:
+        return "unsupported";
+    default:
+        return "incomplete (status " + std::to_string(s) + ")";
     }
 }
 
@@ -151,15 +200,19 @@ VertexArray VertexArray::create() {
     return va;
 }
 
-void VertexArray::attribute(GLuint location, const Buffer& buffer, int components, size_t stride, size_t offset) {
+void VertexArray::attribute(GLuint location, const Buffer& buffer, int components, size_t stride,
+                            size_t offset) {
     GLuint binding = nextBinding_++;
-    glVertexArrayVertexBuffer(id(), binding, buffer.id(), static_cast<GLintptr>(offset), static_cast<GLsizei>(stride));
+    glVertexArrayVertexBuffer(id(), binding, buffer.id(), static_cast<GLintptr>(offset),
+                              static_cast<GLsizei>(stride));
     glEnableVertexArrayAttrib(id(), location);
     glVertexArrayAttribFormat(id(), location, components, GL_FLOAT, GL_FALSE, 0);
     glVertexArrayAttribBinding(id(), location, binding);
 }
 
-void VertexArray::indices(const Buffer& buffer) { glVertexArrayElementBuffer(id(), buffer.id()); }
+void VertexArray::indices(const Buffer& buffer) {
+    glVertexArrayElementBuffer(id(), buffer.id());
+}
 
 TimerQuery TimerQuery::create() {
     TimerQuery q;
@@ -172,8 +225,8 @@ TimerQuery TimerQuery::create() {
 }
 
 void TimerQuery::begin() {
-    // Collect the older result first so at most two queries are ever in flight.
-    resultMs();
+    // The query about to be reused was issued two uses ago; its result is normally ready by now.
+    collect(next_);
     glBeginQuery(GL_TIME_ELAPSED, queries_[next_].id());
 }
 
@@ -183,16 +236,12 @@ void TimerQuery::end() {
     next_ = 1 - next_;
 }
 
-double TimerQuery::resultMs() {
-    int older = next_; // the one that will be reused next holds the oldest measurement
-    if (issued_[older]) {
-        // The result of the frame before last is normally ready; if not, waiting is the price of reuse.
-        GLuint64 ns = 0;
-        glGetQueryObjectui64v(queries_[older].id(), GL_QUERY_RESULT, &ns);
-        lastMs_ = static_cast<double>(ns) / 1e6;
-        issued_[older] = false;
-    }
-    return lastMs_;
+void TimerQuery::collect(int index) {
+    if (!issued_[index]) return;
+    GLuint64 ns = 0;
+    glGetQueryObjectui64v(queries_[index].id(), GL_QUERY_RESULT, &ns);
+    lastMs_ = static_cast<double>(ns) / 1e6;
+    issued_[index] = false;
 }
 
 } // namespace easel::gpu

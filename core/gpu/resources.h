@@ -62,7 +62,9 @@ class Texture2D {
     int width() const { return width_; }
     int height() const { return height_; }
     Format format() const { return format_; }
-    size_t bytes() const { return static_cast<size_t>(width_) * static_cast<size_t>(height_) * bytesPerPixel(format_); }
+    size_t bytes() const {
+        return static_cast<size_t>(width_) * static_cast<size_t>(height_) * bytesPerPixel(format_);
+    }
     explicit operator bool() const { return static_cast<bool>(handle_); }
     void upload(const void* data, GLenum dataFormat, GLenum dataType, int level = 0);
     void setWrap(GLenum wrap);
@@ -132,10 +134,11 @@ class TimerQuery {
     static TimerQuery create();
     void begin();
     void end();
-    // Milliseconds of the last completed measurement; negative when none is available yet.
-    double resultMs();
+    // Milliseconds of the last collected measurement (from two uses ago); negative when none yet.
+    double lastMs() const { return lastMs_; }
 
   private:
+    void collect(int index);
     Handle<deleteQuery> queries_[2];
     int next_ = 0;
     double lastMs_ = -1.0;

@@ -9,9 +9,13 @@
 
 namespace easel {
 
-glm::vec3 ViewCamera::position() const { return glm::vec3(glm::inverse(view)[3]); }
+glm::vec3 ViewCamera::position() const {
+    return glm::vec3(glm::inverse(view)[3]);
+}
 
-glm::vec3 ViewCamera::forward() const { return -glm::normalize(glm::vec3(glm::inverse(view)[2])); }
+glm::vec3 ViewCamera::forward() const {
+    return -glm::normalize(glm::vec3(glm::inverse(view)[2]));
+}
 
 Ray ViewCamera::rayThrough(glm::vec2 n) const {
     glm::vec2 ndc(n.x * 2.0f - 1.0f, 1.0f - n.y * 2.0f);
@@ -53,7 +57,8 @@ void OrbitCamera::pan(float dxPixels, float dyPixels, int viewportHeight) {
     glm::vec3 back = orbitDirection(yaw, pitch);
     glm::vec3 right = glm::normalize(glm::cross(glm::vec3(0, 1, 0), back));
     glm::vec3 up = glm::cross(back, right);
-    float worldPerPixel = 2.0f * distance * std::tan(yfov * 0.5f) / static_cast<float>(std::max(viewportHeight, 1));
+    float worldPerPixel =
+        2.0f * distance * std::tan(yfov * 0.5f) / static_cast<float>(std::max(viewportHeight, 1));
     target += (-dxPixels * right + dyPixels * up) * worldPerPixel;
 }
 
@@ -95,7 +100,8 @@ ViewCamera viewFromCamera(const Camera& camera, const glm::mat4& world, int widt
     v.width = std::max(width, 1);
     v.height = std::max(height, 1);
     v.view = glm::inverse(world);
-    float aspect = camera.aspectRatio > 0.0f ? camera.aspectRatio : static_cast<float>(v.width) / static_cast<float>(v.height);
+    float aspect = camera.aspectRatio > 0.0f ? camera.aspectRatio
+                                             : static_cast<float>(v.width) / static_cast<float>(v.height);
     v.znear = std::max(camera.znear, 1e-6f);
     v.zfar = camera.zfar > v.znear ? camera.zfar : v.znear * 1e6f;
     v.orthographic = camera.orthographic;

@@ -38,14 +38,14 @@ struct ViewCamera {
 struct OrbitCamera {
     glm::vec3 target{0.0f};
     float distance = 10.0f;
-    float yaw = 0.6f;    // radians around +Y
+    float yaw = 0.6f;     // radians around +Y
     float pitch = -0.35f; // radians, negative looks down
     float yfov = 0.8f;
     bool orthographic = false;
 
-    void orbit(float dx, float dy);      // radians
+    void orbit(float dx, float dy); // radians
     void pan(float dxPixels, float dyPixels, int viewportHeight);
-    void dolly(float amount);            // > 0 moves closer (multiplicative)
+    void dolly(float amount); // > 0 moves closer (multiplicative)
     // Frames a world-space box so it fills the view.
     void frame(glm::vec3 boundsMin, glm::vec3 boundsMax);
     // Near/far planes follow the distance and the scene size so tiny and huge scenes keep their precision.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 
 namespace easel {
 
@@ -41,14 +42,16 @@ glm::vec3 paramColor(const ParamValues& values, const ParamDecl& decl) {
 std::string paramEnum(const ParamValues& values, const ParamDecl& decl) {
     const ParamValue* v = lookup(values, decl);
     if (v && std::holds_alternative<std::string>(*v)) return std::get<std::string>(*v);
-    if (std::holds_alternative<std::string>(decl.defaultValue)) return std::get<std::string>(decl.defaultValue);
+    if (std::holds_alternative<std::string>(decl.defaultValue))
+        return std::get<std::string>(decl.defaultValue);
     return decl.options.empty() ? std::string() : decl.options.front();
 }
 
 std::string paramString(const ParamValues& values, const ParamDecl& decl) {
     const ParamValue* v = lookup(values, decl);
     if (v && std::holds_alternative<std::string>(*v)) return std::get<std::string>(*v);
-    return std::holds_alternative<std::string>(decl.defaultValue) ? std::get<std::string>(decl.defaultValue) : std::string();
+    return std::holds_alternative<std::string>(decl.defaultValue) ? std::get<std::string>(decl.defaultValue)
+                                                                  : std::string();
 }
 
 std::optional<std::string> validateParam(const ParamDecl& decl, ParamValue& value, bool& clamped) {
@@ -66,14 +69,16 @@ std::optional<std::string> validateParam(const ParamDecl& decl, ParamValue& valu
         return std::nullopt;
     }
     case ParamType::Bool:
-        if (!std::holds_alternative<bool>(value)) return "parameter '" + decl.name + "' expects true or false";
+        if (!std::holds_alternative<bool>(value))
+            return "parameter '" + decl.name + "' expects true or false";
         return std::nullopt;
     case ParamType::Color: {
         if (!std::holds_alternative<glm::vec3>(value))
             return "parameter '" + decl.name + "' expects a colour [r, g, b]";
         glm::vec3& c = std::get<glm::vec3>(value);
         for (int i = 0; i < 3; ++i) {
-            if (!std::isfinite(c[i])) return "parameter '" + decl.name + "' has a non-finite colour component";
+            if (!std::isfinite(c[i]))
+                return "parameter '" + decl.name + "' has a non-finite colour component";
             float y = std::clamp(c[i], static_cast<float>(decl.hardMin), static_cast<float>(decl.hardMax));
             clamped = clamped || y != c[i];
             c[i] = y;
@@ -89,10 +94,59 @@ std::optional<std::string> validateParam(const ParamDecl& decl, ParamValue& valu
         return std::nullopt;
     }
     case ParamType::String:
-        if (!std::holds_alternative<std::string>(value)) return "parameter '" + decl.name + "' expects a string";
+        if (!std::holds_alternative<std::string>(value))
+            return "parameter '" + decl.name + "' expects a string";
         return std::nullopt;
     }
     return std::nullopt;
+}
+
+std::optional<std::string> parseParamText(const ParamDecl& decl, const std::string& text, ParamValue& out,
+                                          bool& clamped) {
+    auto number = [&](const std::string& t, double& x) {
+        char* end = nullptr;
+        x = std::strtod(t.c_str(), &end);
+        return !t.empty() && end && *end == '\0';
+    };
+    switch (decl.type) {
+    case ParamType::Float:
+    case ParamType::Int: {
+        double x = 0.0;
+        if (!number(text, x)) return "parameter '" + decl.name + "' expects a number, got '" + text + "'";
+        out = x;
+        break;
+    }
+    case ParamType::Bool:
+        if (text == "true" || text == "1" || text == "on")
+            out = true;
+        else if (text == "false" || text == "0" || text == "off")
+            out = false;
+        else
+            return "parameter '" + decl.name + "' expects true or false, got '" + text + "'";
+        break;
+    case ParamType::Color: {
+        glm::vec3 c(0.0f);
+        size_t start = 0;
+        for (int i = 0; i < 3; ++i) {
+            size_t comma = text.find(',', start);
+            if ((i < 2) != (comma != std::string::npos))
+                return "parameter '" + decl.name + "' expects a colour r,g,b, got '" + text + "'";
+            double x = 0.0;
+            if (!number(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start),
+                        x))
+                return "parameter '" + decl.name + "' expects a colour r,g,b, got '" + text + "'";
+            c[i] = static_cast<float>(x);
+            start = comma + 1;
+        }
+        out = c;
+        break;
+    }
+    case ParamType::Enum:
+    case ParamType::String:
+        out = text;
+        break;
+    }
+    return validateParam(decl, out, clamped);
 }
 
 } // namespace easel

@@ -56,4 +56,9 @@ std::string paramString(const ParamValues& values, const ParamDecl& decl);
 // problem) when the value's type does not fit; sets `clamped` when a number was brought into range.
 std::optional<std::string> validateParam(const ParamDecl& decl, ParamValue& value, bool& clamped);
 
+// Parses a value written as text (command line `--param NAME=VALUE`): numbers, true/false/1/0, colours as
+// "r,g,b", option names. Then validates it as validateParam does. Returns an error message on failure.
+std::optional<std::string> parseParamText(const ParamDecl& decl, const std::string& text, ParamValue& out,
+                                          bool& clamped);
+
 } // namespace easel

@@ -3,8 +3,9 @@
 namespace easel {
 namespace {
 
-ParamDecl number(std::string name, std::string label, double def, double hardMin, double hardMax, double softMin,
-                 double softMax, std::string unit = "", bool scales = false, std::string group = "") {
+ParamDecl number(std::string name, std::string label, double def, double hardMin, double hardMax,
+                 double softMin, double softMax, std::string unit = "", bool scales = false,
+                 std::string group = "") {
     ParamDecl d;
     d.name = std::move(name);
     d.label = std::move(label);
@@ -20,9 +21,10 @@ ParamDecl number(std::string name, std::string label, double def, double hardMin
     return d;
 }
 
-ParamDecl integer(std::string name, std::string label, double def, double lo, double hi, std::string unit = "",
-                  bool scales = false, std::string group = "") {
-    ParamDecl d = number(std::move(name), std::move(label), def, lo, hi, lo, hi, std::move(unit), scales, std::move(group));
+ParamDecl integer(std::string name, std::string label, double def, double lo, double hi,
+                  std::string unit = "", bool scales = false, std::string group = "") {
+    ParamDecl d = number(std::move(name), std::move(label), def, lo, hi, lo, hi, std::move(unit), scales,
+                         std::move(group));
     d.type = ParamType::Int;
     return d;
 }
@@ -62,7 +64,8 @@ ParamDecl text(std::string name, std::string label, std::string def, std::string
 }
 
 PassDecl pass(std::string name, std::string label, std::string shader, std::vector<std::string> inputs,
-              std::vector<std::string> outputs, std::vector<std::string> defines = {}, std::string enabledBy = "") {
+              std::vector<std::string> outputs, std::vector<std::string> defines = {},
+              std::string enabledBy = "") {
     PassDecl p;
     p.name = std::move(name);
     p.label = std::move(label);
@@ -82,13 +85,17 @@ FrameworkDecl makeFramework() {
         {"colour", F::RGBA8, TargetSize::Scaled, "painterly albedo; alpha = coverage"},
         {"diffuse", F::RGBA16F, TargetSize::Scaled, "lighting factor (linear)"},
         {"specular", F::RGBA16F, TargetSize::Scaled, "specular rgb; alpha = painterly mask"},
-        {"pigmentCtrl", F::RGBA16F, TargetSize::Scaled, "signed pigment control: variation, application, density"},
-        {"substrateCtrl", F::RGBA16F, TargetSize::Scaled, "signed substrate control: distortion, U, V inclination"},
+        {"pigmentCtrl", F::RGBA16F, TargetSize::Scaled,
+         "signed pigment control: variation, application, density"},
+        {"substrateCtrl", F::RGBA16F, TargetSize::Scaled,
+         "signed substrate control: distortion, U, V inclination"},
         {"edgeCtrl", F::RGBA16F, TargetSize::Scaled, "signed edge control: intensity, width, transition"},
-        {"abstractionCtrl", F::RGBA16F, TargetSize::Scaled, "signed abstraction control: detail, shape, blending"},
+        {"abstractionCtrl", F::RGBA16F, TargetSize::Scaled,
+         "signed abstraction control: detail, shape, blending"},
         {"velocity", F::RG16F, TargetSize::Scaled, "screen-space motion in pixels"},
         {"depth", F::Depth32F, TargetSize::Scaled, "hardware depth"},
-        {"linearDepth", F::RG16F, TargetSize::Scaled, "R: linear depth (0 near..1 far of the scene); G: previous frame"},
+        {"linearDepth", F::RG16F, TargetSize::Scaled,
+         "R: linear depth (0 near..1 far of the scene); G: previous frame"},
         {"substrate", F::RGBA8, TargetSize::Scaled, "paper: RG slope (0.5 flat), B height"},
         {"stylization", F::RGBA16F, TargetSize::Scaled, "the stylized image (before anti-aliasing)"},
         {"edges", F::RGBA16F, TargetSize::Scaled, "Sobel edges of colour and linear depth"},
@@ -99,23 +106,24 @@ FrameworkDecl makeFramework() {
     scene.label = "Scene";
     scene.kind = PassKind::Scene;
     scene.shader = "framework/scene";
-    scene.outputs = {"colour", "diffuse", "specular", "pigmentCtrl", "substrateCtrl", "edgeCtrl", "abstractionCtrl",
-                     "velocity", "depth"};
+    scene.outputs = {"colour",   "diffuse",         "specular", "pigmentCtrl", "substrateCtrl",
+                     "edgeCtrl", "abstractionCtrl", "velocity", "depth"};
     f.before = {
         scene,
         pass("adjustLoad", "Adjust-load", "framework/adjust_load.frag",
-             {"colour", "diffuse", "specular", "depth", "linearDepth"}, {"stylization", "linearDepth", "substrate"}),
-        pass("edgeDetection", "Edge detection", "framework/edge_detection.frag", {"stylization", "linearDepth"},
-             {"edges"}),
+             {"colour", "diffuse", "specular", "depth", "linearDepth"},
+             {"stylization", "linearDepth", "substrate"}),
+        pass("edgeDetection", "Edge detection", "framework/edge_detection.frag",
+             {"stylization", "linearDepth"}, {"edges"}),
     };
     f.after = {
         pass("antiAliasing", "Anti-aliasing (FXAA)", "framework/fxaa.frag", {"stylization"}, {"output"}, {},
              "antiAliasing"),
-        pass("substrateLighting", "Substrate lighting", "framework/substrate_lighting.frag", {"output", "substrate"},
-             {"output"}),
+        pass("substrateLighting", "Substrate lighting", "framework/substrate_lighting.frag",
+             {"output", "substrate"}, {"output"}),
     };
-    const std::string colourG = "Colour", substrateG = "Substrate", atmosphereG = "Atmosphere", depthG = "Depth",
-                      outputG = "Output";
+    const std::string colourG = "Colour", substrateG = "Substrate", atmosphereG = "Atmosphere",
+                      depthG = "Depth", outputG = "Output";
     f.params = ParamSet({
         number("saturation", "Saturation", 1.0, 0.0, 10.0, 0.0, 2.0, "", false, colourG),
         number("contrast", "Contrast", 1.0, 0.0, 10.0, 0.0, 2.0, "", false, colourG),
@@ -124,11 +132,14 @@ FrameworkDecl makeFramework() {
         text("substrateTexture", "Paper height map", "", substrateG),
         number("substrateScale", "Paper scale", 1.0, 0.01, 100.0, 0.25, 4.0, "", true, substrateG),
         number("substrateRoughness", "Paper roughness", 1.0, 0.0, 10.0, 0.0, 2.0, "", false, substrateG),
-        number("substrateLightDir", "Paper light direction", 0.0, 0.0, 360.0, 0.0, 360.0, "deg", false, substrateG),
-        number("substrateLightTilt", "Paper light tilt", 45.0, 0.0, 89.0, 0.0, 89.0, "deg", false, substrateG),
+        number("substrateLightDir", "Paper light direction", 0.0, 0.0, 360.0, 0.0, 360.0, "deg", false,
+               substrateG),
+        number("substrateLightTilt", "Paper light tilt", 45.0, 0.0, 89.0, 0.0, 89.0, "deg", false,
+               substrateG),
         number("substrateShading", "Paper shading", 1.0, 0.0, 10.0, 0.0, 1.0, "", false, substrateG),
         color("atmosphereTint", "Atmosphere tint", glm::vec3(1.0f, 1.0f, 1.0f), atmosphereG),
-        number("atmosphereStart", "Atmosphere start", 25.0, 0.0, 1e6, 0.0, 100.0, "units", false, atmosphereG),
+        number("atmosphereStart", "Atmosphere start", 25.0, 0.0, 1e6, 0.0, 100.0, "units", false,
+               atmosphereG),
         number("atmosphereEnd", "Atmosphere end", 300.0, 0.0, 1e6, 0.0, 1000.0, "units", false, atmosphereG),
         number("atmosphereAmount", "Atmosphere amount", 0.0, 0.0, 1.0, 0.0, 1.0, "", false, atmosphereG),
         number("depthRangeMargin", "Depth range margin", 0.05, 0.0, 10.0, 0.0, 1.0, "", false, depthG),
@@ -155,15 +166,17 @@ StyleDecl makeWatercolor() {
         {"edgeBlur", F::RGBA16F, TargetSize::Scaled,
          "R: Sobel, G: edge-darkening width blur, B: gaps/overlaps tent, A: bleed mask"},
     };
-    const std::vector<std::string> sepIn = {"stylization", "edges", "linearDepth", "edgeCtrl", "abstractionCtrl"};
+    const std::vector<std::string> sepIn = {"stylization", "edges", "linearDepth", "edgeCtrl",
+                                            "abstractionCtrl"};
     s.passes = {
-        pass("pigmentDensity", "Pigment density", "watercolor/pigment_density.frag", {"stylization", "pigmentCtrl"},
-             {"stylization"}),
+        pass("pigmentDensity", "Pigment density", "watercolor/pigment_density.frag",
+             {"stylization", "pigmentCtrl"}, {"stylization"}),
         pass("separableH", "Separable H", "watercolor/separable.frag", sepIn, {"bleeding", "edgeBlur"},
              {"HORIZONTAL"}),
         pass("separableV", "Separable V", "watercolor/separable.frag",
              {"bleeding", "edgeBlur", "linearDepth", "edgeCtrl"}, {"bleeding", "edgeBlur"}, {"VERTICAL"}),
-        pass("bleeding", "Bleeding", "watercolor/bleeding.frag", {"stylization", "bleeding"}, {"stylization"}),
+        pass("bleeding", "Bleeding", "watercolor/bleeding.frag", {"stylization", "bleeding"},
+             {"stylization"}),
         pass("edgeDarkening", "Edge darkening", "watercolor/edge_darkening.frag",
              {"stylization", "edgeBlur", "edgeCtrl", "bleeding"}, {"stylization"}),
         pass("gapsOverlaps", "Gaps and overlaps", "watercolor/gaps_overlaps.frag",
@@ -185,10 +198,14 @@ StyleDecl makeWatercolor() {
         number("substrateDistortion", "Substrate distortion", 1.0, 0.0, 100.0, 0.0, 10.0, "px", true, g),
     });
     s.effects = {
-        {"Pigment variation", {ControlMap::Pigment, 0}},  {"Dry brush / granulation", {ControlMap::Pigment, 1}},
-        {"Pigment density", {ControlMap::Pigment, 2}},    {"Substrate distortion", {ControlMap::Substrate, 0}},
-        {"Edge darkening", {ControlMap::Edge, 0}},        {"Edge width", {ControlMap::Edge, 1}},
-        {"Gaps and overlaps", {ControlMap::Edge, 2}},     {"Bleeding", {ControlMap::Abstraction, 2}},
+        {"Pigment variation", {ControlMap::Pigment, 0}},
+        {"Dry brush / granulation", {ControlMap::Pigment, 1}},
+        {"Pigment density", {ControlMap::Pigment, 2}},
+        {"Substrate distortion", {ControlMap::Substrate, 0}},
+        {"Edge darkening", {ControlMap::Edge, 0}},
+        {"Edge width", {ControlMap::Edge, 1}},
+        {"Gaps and overlaps", {ControlMap::Edge, 2}},
+        {"Bleeding", {ControlMap::Abstraction, 2}},
     };
     return s;
 }

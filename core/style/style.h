@@ -31,11 +31,11 @@ struct PassDecl {
     std::string name;  // e.g. "edgeDetection"
     std::string label; // e.g. "Edge detection"
     PassKind kind = PassKind::Fullscreen;
-    std::string shader;                  // fragment shader under shaders/, e.g. "framework/edge_detection.frag"
-    std::vector<std::string> defines;    // preprocessor defines for this pass's program variant
-    std::vector<std::string> inputs;     // targets sampled, bound as `sampler2D u_<name>`
-    std::vector<std::string> outputs;    // targets written, in location order
-    std::string enabledBy;               // optional Bool parameter that switches the pass (e.g. "antiAliasing")
+    std::string shader;               // fragment shader under shaders/, e.g. "framework/edge_detection.frag"
+    std::vector<std::string> defines; // preprocessor defines for this pass's program variant
+    std::vector<std::string> inputs;  // targets sampled, bound as `sampler2D u_<name>`
+    std::vector<std::string> outputs; // targets written, in location order
+    std::string enabledBy;            // optional Bool parameter that switches the pass (e.g. "antiAliasing")
 };
 
 // A control channel under the style's own effect name ("Bleeding" -> abstraction.blending).
@@ -45,8 +45,8 @@ struct EffectName {
 };
 
 struct StyleDecl {
-    std::string name;  // "watercolor"
-    std::string label; // "Watercolor"
+    std::string name;                // "watercolor"
+    std::string label;               // "Watercolor"
     std::vector<TargetDecl> targets; // extra targets of the style
     std::vector<PassDecl> passes;    // style passes, run between edge detection and anti-aliasing
     ParamSet params;                 // global parameters of the style

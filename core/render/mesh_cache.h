@@ -1,0 +1,45 @@
+#pragma once
+// GPU copies of the scene's primitives. Uploads a primitive once; afterwards only changed ranges of its
+// painted control values. A control map that was never painted has no buffer: the shader reads a constant 0.
+#include "gpu/resources.h"
+#include "scene/scene.h"
+
+#include <array>
+#include <map>
+
+namespace easel::render {
+
+struct GpuPrimitive {
+    gpu::VertexArray vao;
+    gpu::Buffer positions, normals, texcoords, colors, indices;
+    std::array<gpu::Buffer, kControlMapCount> controls; // empty = constant 0
+    GLsizei indexCount = 0;
+    size_t vertexCount = 0;
+};
+
+struct UploadStats {
+    size_t primitivesUploaded = 0; // whole-primitive uploads
+    size_t controlRangeUploads = 0;
+    size_t bytesUploaded = 0;
+};
+
+class MeshCache {
+  public:
+    // The GPU primitive, uploaded on first use.
+    GpuPrimitive& get(const Primitive& p);
+    // Uploads vertices [first, first + count) of one painted map (allocating its buffer on first paint).
+    void updateControls(const Primitive& p, ControlMap map, size_t first, size_t count);
+    // Re-uploads all painted maps of a primitive (after undo of a large change, keyframe evaluation...).
+    void updateAllControls(const Primitive& p);
+    void clear() { cache_.clear(); }
+    size_t size() const { return cache_.size(); }
+    const UploadStats& stats() const { return stats_; }
+    size_t gpuBytes() const;
+
+  private:
+    void upload(GpuPrimitive& g, const Primitive& p);
+    std::map<const Primitive*, GpuPrimitive> cache_;
+    UploadStats stats_;
+};
+
+} // namespace easel::render

@@ -1,0 +1,406 @@
+#include "render/renderer.h"
+
+#include "style/substrate.h"
+
+#include <glm/gtc/matrix_inverse.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+namespace easel::render {
+namespace {
+
+constexpr const char* kFullscreenVs = "common/fullscreen.vert";
+
+std::vector<TargetDecl> allTargets(const StyleDecl& style) {
+    std::vector<TargetDecl> t = frameworkDecl().targets;
+    t.insert(t.end(), style.targets.begin(), style.targets.end());
+    return t;
+}
+
+float paramOr(const ParamValues& values, const ParamDecl* decl, float fallback) {
+    return decl ? static_cast<float>(paramNumber(values, *decl)) : fallback;
+}
+
+} // namespace
+
+Renderer::Renderer(gpu::ShaderLibrary& shaders) : shaders_(shaders) {
+    emptyVao_ = gpu::VertexArray::create();
+    presentFbo_ = gpu::Framebuffer::create();
+    graph_.setCopyFunction([this](const gpu::Texture2D& from, Extent to) {
+        const gpu::Program* prog = shaders_.program(kFullscreenVs, "common/copy.frag");
+        if (!prog) return;
+        prog->use();
+        prog->set("u_targetSize", glm::vec2(to.width, to.height));
+        from.bind(0);
+        prog->set("u_source", 0);
+        glBindVertexArray(emptyVao_.id());
+        glDrawArrays(GL_TRIANGLES, 0, 3);
+    });
+}
+
+void Renderer::invalidateScene() {
+    meshes_.clear();
+    textures_.clear();
+    previousMvp_.clear();
+}
+
+RenderCounts Renderer::counts() const {
+    RenderCounts c;
+    c.framesRendered = frames_;
+    c.graphBuilds = graphBuilds_;
+    c.targetsAllocated = graph_.targets().size();
+    c.targetBytes = graph_.targetBytes();
+    c.shaderVariants = shaders_.variantCount();
+    c.shaderCompiles = shaders_.compileCount();
+    c.uploads = meshes_.stats();
+    return c;
+}
+
+glm::vec2 Renderer::depthRange(const Scene& scene, const ViewCamera& camera, float margin) {
+    auto b = scene.bounds();
+    if (!b) return {camera.znear, std::max(camera.zfar, camera.znear + 1.0f)};
+    float lo = std::numeric_limits<float>::max(), hi = -std::numeric_limits<float>::max();
+    for (int i = 0; i < 8; ++i) {
+        glm::vec3 c((i & 1) ? b->max.x : b->min.x, (i & 2) ? b->max.y : b->min.y,
+                    (i & 4) ? b->max.z : b->min.z);
+        float z = -(camera.view * glm::vec4(c, 1.0f)).z;
+        lo = std::min(lo, z);
+        hi = std::max(hi, z);
+    }
+    lo = std::max(lo, camera.orthographic ? lo : camera.znear);
+    if (!(hi > lo)) hi = lo + 1e-6f * std::max(1.0f, std::abs(lo));
+    float span = hi - lo;
+    return {lo - span * margin, hi + span * margin};
+}
+
+void Renderer::ensureGraph(const StyleDecl& style, Extent scaled, Extent output) {
+    if (graph_.built() && styleName_ == style.name) {
+        graph_.resize(scaled, output);
+        return;
+    }
+    std::vector<GraphPass> passes;
+    auto add = [&](const PassDecl& d) {
+        GraphPass p;
+        p.decl = d;
+        if (d.kind == PassKind::Scene)
+            p.execute = [this](PassContext& ctx) { runScene(ctx); };
+        else
+            p.execute = [this, d](PassContext& ctx) { runFullscreen(d, ctx); };
+        passes.push_back(std::move(p));
+    };
+    for (const auto& d : frameworkDecl().before) add(d);
+    for (const auto& d : style.passes) add(d);
+    for (const auto& d : frameworkDecl().after) add(d);
+    graph_.build(std::move(passes), allTargets(style), scaled, output);
+    styleName_ = style.name;
+    ++graphBuilds_;
+}
+
+void Renderer::render(const Scene& scene, const ViewCamera& camera, Extent viewport, float renderScale) {
+    const StyleDecl* style = findStyle(scene.stylization.style);
+    if (!style) throw std::runtime_error("unknown style '" + scene.stylization.style + "'");
+    const ParamValues& params = scene.stylization.params;
+    const ParamSet& fw = frameworkDecl().params;
+    float scale = renderScale > 0.0f ? renderScale : paramOr(params, fw.find("renderScale"), 1.0f);
+    scale = std::clamp(std::isfinite(scale) ? scale : 1.0f, 0.25f, 2.0f);
+    viewport.width = std::clamp(viewport.width, 1, 16384);
+    viewport.height = std::clamp(viewport.height, 1, 16384);
+    Extent scaled{std::max(1, static_cast<int>(std::lround(viewport.width * scale))),
+                  std::max(1, static_cast<int>(std::lround(viewport.height * scale)))};
+    scene_ = &scene;
+    style_ = style;
+    camera_ = camera;
+    viewport_ = viewport;
+    renderScale_ = scale;
+    depthRange_ = depthRange(scene, camera, paramOr(params, fw.find("depthRangeMargin"), 0.05f));
+    ensureGraph(*style, scaled, viewport);
+    if (const ParamDecl* aa = fw.find("antiAliasing"))
+        graph_.setEnabled("antiAliasing", paramBool(params, *aa));
+    updatePaper();
+
+    GLint unpack = 0;
+    glGetIntegerv(GL_UNPACK_ALIGNMENT, &unpack);
+    glDisable(GL_BLEND);
+    glDisable(GL_SCISSOR_TEST);
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_CULL_FACE);
+    graph_.execute();
+    previousViewProj_ = camera.projection * camera.view;
+    ++frames_;
+    scene_ = nullptr;
+}
+
+void Renderer::updatePaper() {
+    const ParamDecl* decl = frameworkDecl().params.find("substrateTexture");
+    std::string file = decl ? paramString(scene_->stylization.params, *decl) : std::string();
+    if (paper_ && file == paperSource_) return;
+    Image img;
+    if (!file.empty()) {
+        try {
+            img = loadPaper(file);
+        } catch (const std::exception& e) {
+            std::fprintf(stderr, "easel: %s; using the procedural paper\n", e.what());
+        }
+    }
+    if (img.pixels.empty()) img = makeProceduralPaper();
+    std::vector<float> rgba(static_cast<size_t>(img.width) * static_cast<size_t>(img.height) * 4, 1.0f);
+    for (size_t i = 0, n = static_cast<size_t>(img.width) * static_cast<size_t>(img.height); i < n; ++i)
+        for (size_t c = 0; c < 3; ++c) rgba[i * 4 + c] = img.pixels[i * 3 + c];
+    paper_ = gpu::Texture2D(img.width, img.height, gpu::Format::RGBA8, true);
+    paper_.setWrap(GL_REPEAT);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    paper_.upload(rgba.data(), GL_RGBA, GL_FLOAT);
+    paperSource_ = file;
+}
+
+void Renderer::setParameters(const gpu::Program& program) const {
+    const ParamValues& values = scene_->stylization.params;
+    auto apply = [&](const ParamDecl& d) {
+        std::string u = "u_" + d.name;
+        if (!program.has(u)) return;
+        switch (d.type) {
+        case ParamType::Float:
+        case ParamType::Int: {
+            double v = paramNumber(values, d);
+            if (d.scalesWithRenderScale) v *= renderScale_;
+            program.set(u, static_cast<float>(v));
+            break;
+        }
+        case ParamType::Bool:
+            program.set(u, paramBool(values, d) ? 1 : 0);
+            break;
+        case ParamType::Color:
+            program.set(u, paramColor(values, d));
+            break;
+        case ParamType::Enum: {
+            std::string s = paramEnum(values, d);
+            auto it = std::find(d.options.begin(), d.options.end(), s);
+            program.set(u, static_cast<int>(it == d.options.end() ? 0 : it - d.options.begin()));
+            break;
+        }
+        case ParamType::String:
+            break;
+        }
+    };
+    for (const auto& d : frameworkDecl().params.decls()) apply(d);
+    for (const auto& d : style_->params.decls()) apply(d);
+}
+
+void Renderer::runFullscreen(const PassDecl& pass, PassContext& ctx) {
+    const gpu::Program* prog = shaders_.program(kFullscreenVs, pass.shader, pass.defines);
+    if (!prog) return; // never compiled: the diagnostic is shown; the target keeps its last contents
+    prog->use();
+    int unit = 0;
+    for (const auto& [name, tex] : ctx.inputs) {
+        if (!tex) continue;
+        tex->bind(unit);
+        prog->set("u_" + name, unit);
+        ++unit;
+    }
+    if (prog->has("u_paper")) {
+        paper_.bind(unit);
+        prog->set("u_paper", unit);
+        ++unit;
+    }
+    prog->set("u_targetSize", glm::vec2(ctx.extent.width, ctx.extent.height));
+    prog->set("u_renderScale", renderScale_);
+    prog->set("u_invProjection", glm::inverse(camera_.projection));
+    prog->set("u_depthRange", depthRange_);
+    prog->set("u_substrateOffset", glm::vec2(0.0f));
+    setParameters(*prog);
+    glBindVertexArray(emptyVao_.id());
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+}
+
+const gpu::Texture2D* Renderer::sceneTexture(int index) {
+    if (index < 0 || static_cast<size_t>(index) >= scene_->textures.size()) return nullptr;
+    auto it = textures_.find(index);
+    if (it != textures_.end()) return &it->second;
+    const Texture& t = scene_->textures[static_cast<size_t>(index)];
+    if (t.width <= 0 || t.height <= 0 ||
+        t.pixels.size() < static_cast<size_t>(t.width * t.height * std::max(t.channels, 1)))
+        return nullptr;
+    std::vector<unsigned char> rgba(static_cast<size_t>(t.width) * static_cast<size_t>(t.height) * 4, 255);
+    for (size_t i = 0, n = static_cast<size_t>(t.width) * static_cast<size_t>(t.height); i < n; ++i)
+        for (size_t c = 0; c < 4; ++c) {
+            auto ch = static_cast<size_t>(t.channels);
+            if (c < ch)
+                rgba[i * 4 + c] = t.pixels[i * ch + c];
+            else if (c < 3 && ch < 3)
+                rgba[i * 4 + c] = t.pixels[i * ch]; // grey
+        }
+    int levels = 1 + static_cast<int>(std::floor(std::log2(std::max(t.width, t.height))));
+    gpu::Texture2D tex(t.width, t.height, gpu::Format::RGBA8, true, levels);
+    tex.setWrap(GL_REPEAT);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    tex.upload(rgba.data(), GL_RGBA, GL_UNSIGNED_BYTE);
+    glGenerateTextureMipmap(tex.id());
+    return &textures_.emplace(index, std::move(tex)).first->second;
+}
+
+void Renderer::runScene(PassContext& ctx) {
+    const Scene& scene = *scene_;
+    const float zero[4] = {0, 0, 0, 0};
+    for (int i = 0; i < 8; ++i) glClearBufferfv(GL_COLOR, i, zero);
+    const float one = 1.0f;
+    glClearBufferfv(GL_DEPTH, 0, &one);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDepthMask(GL_TRUE);
+
+    const gpu::Program* prog = shaders_.program("framework/scene.vert", "framework/scene.frag");
+    if (!prog) return;
+    prog->use();
+    const glm::mat4 viewProj = camera_.projection * camera_.view;
+    prog->set("u_viewProj", viewProj);
+    prog->set("u_cameraPosition", camera_.position());
+    prog->set("u_viewport", glm::vec2(ctx.extent.width, ctx.extent.height));
+
+    // Lights: the scene's, or a default key light from the upper left of the view.
+    const auto world = scene.worldMatrices();
+    int count = 0;
+    for (size_t n = 0; n < scene.nodes.size() && count < 4; ++n) {
+        int li = scene.nodes[n].light;
+        if (li < 0 || static_cast<size_t>(li) >= scene.lights.size()) continue;
+        const Light& l = scene.lights[static_cast<size_t>(li)];
+        glm::vec4 pos =
+            l.type == LightType::Directional
+                ? glm::vec4(glm::normalize(glm::vec3(world[n] * glm::vec4(0, 0, 1, 0)) + 1e-30f), 0.0f)
+                : glm::vec4(glm::vec3(world[n][3]), 1.0f);
+        std::string i = "[" + std::to_string(count) + "]";
+        prog->set("u_lightPosition" + i, pos);
+        float intensity =
+            l.type == LightType::Directional ? l.intensity : std::min(l.intensity / 100.0f, 10.0f);
+        prog->set("u_lightColor" + i, l.color * std::min(intensity, 10.0f));
+        ++count;
+    }
+    if (count == 0) {
+        glm::mat4 invView = glm::inverse(camera_.view);
+        glm::vec3 dir = glm::normalize(glm::vec3(invView * glm::vec4(-0.5f, 0.7f, 0.6f, 0.0f)));
+        prog->set("u_lightPosition[0]", glm::vec4(dir, 0.0f));
+        prog->set("u_lightColor[0]", glm::vec3(0.9f));
+        count = 1;
+    }
+    prog->set("u_lightCount", count);
+    prog->set("u_ambient", glm::vec3(0.15f));
+    for (GLuint loc = 4; loc < 8; ++loc) glVertexAttrib3f(loc, 0.0f, 0.0f, 0.0f); // unpainted maps read 0
+
+    std::map<size_t, glm::mat4> currentMvp;
+    for (size_t n = 0; n < scene.nodes.size(); ++n) {
+        const Node& node = scene.nodes[n];
+        if (!node.visible || node.mesh < 0 || static_cast<size_t>(node.mesh) >= scene.meshes.size()) continue;
+        const glm::mat4& model = world[n];
+        glm::mat4 mvp = viewProj * model;
+        auto prev = previousMvp_.find(n);
+        currentMvp[n] = mvp;
+        prog->set("u_model", model);
+        prog->set("u_normalMatrix", glm::mat3(glm::inverseTranspose(model)));
+        prog->set("u_prevModelViewProj", prev == previousMvp_.end() ? mvp : prev->second);
+        for (const Primitive& p : scene.meshes[static_cast<size_t>(node.mesh)].primitives) {
+            const Material* mat = p.material >= 0 && static_cast<size_t>(p.material) < scene.materials.size()
+                                      ? &scene.materials[static_cast<size_t>(p.material)]
+                                      : nullptr;
+            if (mat && mat->kind == MaterialKind::Proxy) continue; // proxies draw in their own pass
+            glm::vec4 base = mat ? mat->baseColorFactor : glm::vec4(0.8f, 0.8f, 0.8f, 1.0f);
+            prog->set("u_baseColor", base);
+            const gpu::Texture2D* albedo =
+                mat && p.hasTexcoords ? sceneTexture(mat->baseColorTexture.texture) : nullptr;
+            prog->set("u_hasAlbedo", albedo ? 1 : 0);
+            if (albedo) {
+                albedo->bind(0);
+                prog->set("u_albedo", 0);
+            }
+            glm::mat3 uvT(1.0f);
+            if (mat && mat->baseColorTexture.hasTransform) {
+                const TextureRef& r = mat->baseColorTexture;
+                float c = std::cos(r.rotation), s = std::sin(r.rotation);
+                glm::mat3 t(1, 0, 0, 0, 1, 0, r.offset.x, r.offset.y, 1);
+                glm::mat3 rot(c, -s, 0, s, c, 0, 0, 0, 1);
+                glm::mat3 sc(r.scale.x, 0, 0, 0, r.scale.y, 0, 0, 0, 1);
+                uvT = t * rot * sc;
+            }
+            prog->set("u_uvTransform", uvT);
+            prog->set("u_hasVertexColor", p.hasColors ? 1 : 0);
+            prog->set("u_alphaCutoff", mat && mat->alphaMode == AlphaMode::Mask ? mat->alphaCutoff : -1.0f);
+            if (mat && !mat->doubleSided) {
+                glEnable(GL_CULL_FACE);
+                glCullFace(GL_BACK);
+            } else {
+                glDisable(GL_CULL_FACE);
+            }
+            GpuPrimitive& g = meshes_.get(p);
+            if (g.indexCount == 0) continue;
+            g.vao.bind();
+            glDrawElements(GL_TRIANGLES, g.indexCount, GL_UNSIGNED_INT, nullptr);
+        }
+    }
+    previousMvp_ = std::move(currentMvp);
+    glDisable(GL_CULL_FACE);
+    glDisable(GL_DEPTH_TEST);
+    glBindVertexArray(0);
+}
+
+const gpu::Texture2D& Renderer::present(const DebugView& view) {
+    if (!present_ || present_.width() != viewport_.width || present_.height() != viewport_.height) {
+        present_ = gpu::Texture2D(viewport_.width, viewport_.height, gpu::Format::RGBA8, true);
+        presentFbo_.attachColor(0, present_);
+        presentFbo_.setDrawBuffers(1);
+    }
+    const gpu::Texture2D* src = graph_.target(view.target);
+    if (!src) src = graph_.target("output");
+    const gpu::Program* prog = shaders_.program(kFullscreenVs, "debug/present.frag");
+    presentFbo_.bind();
+    glViewport(0, 0, viewport_.width, viewport_.height);
+    if (!prog || !src) {
+        const float grey[4] = {0.3f, 0.3f, 0.3f, 1.0f};
+        glClearBufferfv(GL_COLOR, 0, grey);
+    } else {
+        prog->use();
+        src->bind(0);
+        prog->set("u_source", 0);
+        prog->set("u_targetSize", glm::vec2(viewport_.width, viewport_.height));
+        prog->set("u_channelMask", glm::vec4(view.channels));
+        prog->set("u_negative", view.negative ? 1 : 0);
+        prog->set("u_toSrgb", view.toSrgb ? 1 : 0);
+        prog->set("u_lab", view.lab ? 1 : 0);
+        prog->set("u_isDepth", src->format() == gpu::Format::Depth32F ? 1 : 0);
+        prog->set("u_exposure", view.exposure);
+        glBindVertexArray(emptyVao_.id());
+        glDrawArrays(GL_TRIANGLES, 0, 3);
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    return present_;
+}
+
+namespace {
+Image toImage(const gpu::Texture2D& tex) {
+    Image img;
+    img.width = tex.width();
+    img.height = tex.height();
+    img.channels = 4;
+    std::vector<float> raw = tex.readRGBA();
+    img.pixels.resize(raw.size());
+    const size_t row = static_cast<size_t>(img.width) * 4;
+    for (int y = 0; y < img.height; ++y) // GL rows start at the bottom
+        std::copy_n(raw.data() + static_cast<size_t>(img.height - 1 - y) * row, row,
+                    img.pixels.data() + static_cast<size_t>(y) * row);
+    return img;
+}
+} // namespace
+
+Image Renderer::readTarget(const std::string& name) const {
+    const gpu::Texture2D* tex = graph_.target(name);
+    if (!tex) throw std::runtime_error("no render target named '" + name + "' in style '" + styleName_ + "'");
+    return toImage(*tex);
+}
+
+Image Renderer::readPresented() const {
+    if (!present_) throw std::runtime_error("nothing has been presented yet");
+    return toImage(present_);
+}
+
+} // namespace easel::render

@@ -1,0 +1,100 @@
+#pragma once
+// The renderer: builds the pass graph for the active style (framework passes around the style's passes),
+// draws the scene into the multi-target scene pass, runs the full-screen passes and presents any target.
+// The same code serves the editor window and headless rendering.
+#include "gpu/shader_library.h"
+#include "io/image.h"
+#include "render/mesh_cache.h"
+#include "render/pass_graph.h"
+#include "scene/camera_view.h"
+#include "scene/scene.h"
+#include "style/style.h"
+
+#include <map>
+#include <optional>
+#include <string>
+
+namespace easel::render {
+
+struct DebugView {
+    std::string target = "output";
+    glm::bvec4 channels{true, true, true, false}; // channel mask; a single channel shows as grey
+    bool negative = false;                        // signed view: positive blue, negative red
+    bool toSrgb = false;                          // encode linear values for display
+    bool lab = false;                             // CIE Lab view
+    float exposure = 1.0f;
+};
+
+struct RenderCounts {
+    size_t framesRendered = 0;
+    size_t graphBuilds = 0;
+    size_t targetsAllocated = 0;
+    size_t targetBytes = 0;
+    size_t shaderVariants = 0;
+    size_t shaderCompiles = 0;
+    UploadStats uploads;
+};
+
+class Renderer {
+  public:
+    explicit Renderer(gpu::ShaderLibrary& shaders);
+
+    // Renders one frame of `scene` through `camera` at viewport size `viewport`, using the scene's style
+    // and parameters. `renderScale` overrides the declared "renderScale" parameter when > 0.
+    // Throws std::runtime_error (naming the style) when the style is unknown.
+    void render(const Scene& scene, const ViewCamera& camera, Extent viewport, float renderScale = 0.0f);
+
+    // Draws a target through the debug/present pass into an RGBA8 texture at viewport size.
+    const gpu::Texture2D& present(const DebugView& view);
+
+    // Reads a target back as float RGBA, row 0 at the top. Throws when the graph has no such target.
+    Image readTarget(const std::string& name) const;
+    // Reads the presented image (after present()).
+    Image readPresented() const;
+
+    PassGraph& graph() { return graph_; }
+    const PassGraph& graph() const { return graph_; }
+    MeshCache& meshes() { return meshes_; }
+    gpu::ShaderLibrary& shaders() { return shaders_; }
+    const std::string& styleName() const { return styleName_; }
+    float renderScale() const { return renderScale_; }
+    RenderCounts counts() const;
+
+    // Drops GPU copies of meshes and textures (call when the scene is replaced or its topology changes).
+    void invalidateScene();
+
+    // Depth range (view distances mapped to 0 and 1) derived from the scene bounds and the camera.
+    static glm::vec2 depthRange(const Scene& scene, const ViewCamera& camera, float margin);
+
+  private:
+    void ensureGraph(const StyleDecl& style, Extent scaled, Extent output);
+    void runFullscreen(const PassDecl& pass, PassContext& ctx);
+    void runScene(PassContext& ctx);
+    void setParameters(const gpu::Program& program) const;
+    void updatePaper();
+    const gpu::Texture2D* sceneTexture(int index);
+
+    gpu::ShaderLibrary& shaders_;
+    PassGraph graph_;
+    MeshCache meshes_;
+    std::map<int, gpu::Texture2D> textures_;
+    gpu::Texture2D paper_;
+    std::string paperSource_ = "<none>";
+    gpu::Texture2D present_;
+    gpu::Framebuffer presentFbo_;
+    gpu::VertexArray emptyVao_;
+
+    // Per frame
+    const Scene* scene_ = nullptr;
+    const StyleDecl* style_ = nullptr;
+    ViewCamera camera_;
+    Extent viewport_;
+    float renderScale_ = 1.0f;
+    glm::vec2 depthRange_{0.0f, 1.0f};
+    std::map<size_t, glm::mat4> previousMvp_;
+    glm::mat4 previousViewProj_{1.0f};
+    std::string styleName_;
+    size_t frames_ = 0, graphBuilds_ = 0;
+};
+
+} // namespace easel::render

@@ -1,0 +1,54 @@
+// Debug/present: shows any target with a channel mask, a negative view (positive blue, negative red, as in
+// the paper's Fig. 7), linear or sRGB display and a Lab view.
+#include "../common/common.glsl"
+
+uniform sampler2D u_source;
+uniform vec4 u_channelMask;   // 1 = shown
+uniform int u_negative;       // 1: show signed values, positive blue, negative red
+uniform int u_toSrgb;         // 1: encode linear values for display
+uniform int u_lab;            // 1: show CIE Lab (L/100, 0.5 + a/254, 0.5 + b/254)
+uniform int u_isDepth;        // depth targets: show as grey
+uniform float u_exposure;
+
+layout(location = 0) out vec4 o_colour;
+
+vec3 srgbToLinear(vec3 c) { return mix(c / 12.92, pow((c + 0.055) / 1.055, vec3(2.4)), step(0.04045, c)); }
+vec3 linearToSrgb(vec3 c) {
+    c = max(c, vec3(0.0));
+    return mix(c * 12.92, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(0.0031308, c));
+}
+
+vec3 rgbToLab(vec3 c) {
+    vec3 lin = srgbToLinear(clamp(c, 0.0, 1.0));
+    mat3 m = mat3(0.4124, 0.2126, 0.0193, 0.3576, 0.7152, 0.1192, 0.1805, 0.0722, 0.9505);
+    vec3 xyz = m * lin / vec3(0.95047, 1.0, 1.08883);
+    vec3 f = mix(7.787 * xyz + 16.0 / 116.0, pow(max(xyz, vec3(1e-9)), vec3(1.0 / 3.0)), step(0.008856, xyz));
+    return vec3(116.0 * f.y - 16.0, 500.0 * (f.x - f.y), 200.0 * (f.y - f.z));
+}
+
+void main() {
+    vec4 v = finiteOr0(texture(u_source, v_uv)) * u_exposure;
+    if (u_isDepth != 0) v = vec4(v.rrr, 1.0);
+    if (u_lab != 0) {
+        vec3 lab = rgbToLab(v.rgb);
+        v.rgb = vec3(lab.x / 100.0, 0.5 + lab.y / 254.0, 0.5 + lab.z / 254.0);
+    }
+    int shown = int(u_channelMask.r + u_channelMask.g + u_channelMask.b + u_channelMask.a + 0.5);
+    vec3 c;
+    if (shown == 1) {
+        // A single channel shows as grey (or signed when negative is on).
+        float s = dot(v, u_channelMask);
+        c = u_negative != 0 ? vec3(max(-s, 0.0), 0.0, max(s, 0.0)) : vec3(s);
+    } else {
+        vec3 m = v.rgb * u_channelMask.rgb;
+        if (u_negative != 0) {
+            // Each channel's sign, summed: a signed control map reads blue where positive, red where negative.
+            c = vec3(max(-m.r, 0.0) + max(-m.g, 0.0) + max(-m.b, 0.0), 0.0,
+                     max(m.r, 0.0) + max(m.g, 0.0) + max(m.b, 0.0));
+        } else {
+            c = m;
+        }
+    }
+    if (u_toSrgb != 0) c = linearToSrgb(c);
+    o_colour = vec4(clamp(c, 0.0, 1.0), 1.0);
+}
