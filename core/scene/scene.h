@@ -64,7 +64,10 @@ struct Texture {
     std::vector<unsigned char> encoded; // the encoded file bytes (PNG/JPEG), kept for lossless export
     int width = 0, height = 0, channels = 0;
     std::vector<unsigned char> pixels; // decoded 8-bit pixels, row 0 at the top
-    int sampler = -1;
+    int sampler = -1; // glTF sampler index in the source file, -1 = none
+    // Sampler state (glTF/OpenGL enums; -1 = unset, 10497 = REPEAT), written back on export.
+    int magFilter = -1, minFilter = -1;
+    int wrapS = 10497, wrapT = 10497;
 };
 
 // Keys on a declared parameter (style, framework or material attribute).

@@ -1,0 +1,357 @@
+#include "io/easel_extension.h"
+
+#include <stdexcept>
+
+namespace easel {
+namespace {
+
+using nlohmann::json;
+
+[[noreturn]] void bad(const std::string& ptr, const std::string& problem) {
+    throw std::runtime_error(ptr + ": " + problem);
+}
+
+const json& member(const json& obj, const char* key, const std::string& ptr) {
+    if (!obj.contains(key)) bad(ptr + "/" + key, "missing");
+    return obj[key];
+}
+
+double number(const json& j, const std::string& ptr) {
+    if (!j.is_number()) bad(ptr, "expected a number");
+    return j.get<double>();
+}
+float numberF(const json& j, const std::string& ptr) {
+    return static_cast<float>(number(j, ptr));
+}
+
+bool boolean(const json& j, const std::string& ptr) {
+    if (!j.is_boolean()) bad(ptr, "expected a boolean");
+    return j.get<bool>();
+}
+
+std::string string(const json& j, const std::string& ptr) {
+    if (!j.is_string()) bad(ptr, "expected a string");
+    return j.get<std::string>();
+}
+
+void requireObject(const json& j, const std::string& ptr) {
+    if (!j.is_object()) bad(ptr, "expected an object");
+}
+
+Interpolation parseInterpolation(const json& j, const std::string& ptr) {
+    const std::string s = string(j, ptr);
+    if (s == "step") return Interpolation::Step;
+    if (s == "linear") return Interpolation::Linear;
+    if (s == "smooth") return Interpolation::Smooth;
+    bad(ptr, "unknown interpolation '" + s + "' (step, linear or smooth)");
+}
+
+ParamValues readParams(const json& j, const std::string& ptr) {
+    requireObject(j, ptr);
+    ParamValues out;
+    for (auto it = j.begin(); it != j.end(); ++it)
+        out[it.key()] = paramFromJson(it.value(), ptr + "/" + it.key());
+    return out;
+}
+
+json writeParams(const ParamValues& values) {
+    json j = json::object();
+    for (const auto& [k, v] : values) j[k] = paramToJson(v);
+    return j;
+}
+
+const char* spaceName(NoiseSpace s) {
+    switch (s) {
+    case NoiseSpace::UV:
+        return "uv";
+    case NoiseSpace::Object:
+        return "object";
+    case NoiseSpace::World:
+        return "world";
+    }
+    return "uv";
+}
+
+json writeTextureRef(const TextureRef& r) {
+    json j = {{"index", r.texture}};
+    if (r.texCoord) j["texCoord"] = r.texCoord;
+    if (r.hasTransform) {
+        j["offset"] = {r.offset.x, r.offset.y};
+        j["scale"] = {r.scale.x, r.scale.y};
+        j["rotation"] = r.rotation;
+    }
+    if (r.strength != 1.0f) j["strength"] = r.strength;
+    return j;
+}
+
+TextureRef readTextureRef(const json& j, const std::string& ptr, size_t textureCount) {
+    requireObject(j, ptr);
+    TextureRef r;
+    const json& index = member(j, "index", ptr);
+    if (!index.is_number_integer() || index.get<long long>() < 0 ||
+        static_cast<size_t>(index.get<long long>()) >= textureCount)
+        bad(ptr + "/index",
+            "texture " + index.dump() + " does not exist (" + std::to_string(textureCount) + " textures)");
+    r.texture = index.get<int>();
+    if (j.contains("texCoord")) r.texCoord = static_cast<int>(number(j["texCoord"], ptr + "/texCoord"));
+    if (j.contains("offset") || j.contains("scale") || j.contains("rotation")) {
+        r.hasTransform = true;
+        auto vec2 = [&](const char* key, glm::vec2 def) {
+            if (!j.contains(key)) return def;
+            const json& a = j[key];
+            if (!a.is_array() || a.size() != 2) bad(ptr + "/" + key, "expected two numbers");
+            return glm::vec2(numberF(a[0], ptr + "/" + key + "/0"), numberF(a[1], ptr + "/" + key + "/1"));
+        };
+        r.offset = vec2("offset", glm::vec2(0.0f));
+        r.scale = vec2("scale", glm::vec2(1.0f));
+        if (j.contains("rotation")) r.rotation = numberF(j["rotation"], ptr + "/rotation");
+    }
+    if (j.contains("strength")) r.strength = numberF(j["strength"], ptr + "/strength");
+    return r;
+}
+
+} // namespace
+
+const char* interpolationName(Interpolation i) {
+    switch (i) {
+    case Interpolation::Step:
+        return "step";
+    case Interpolation::Linear:
+        return "linear";
+    case Interpolation::Smooth:
+        return "smooth";
+    }
+    return "linear";
+}
+
+json paramToJson(const ParamValue& v) {
+    if (auto d = std::get_if<double>(&v)) return *d;
+    if (auto b = std::get_if<bool>(&v)) return *b;
+    if (auto c = std::get_if<glm::vec3>(&v)) return json::array({c->x, c->y, c->z});
+    return std::get<std::string>(v);
+}
+
+ParamValue paramFromJson(const json& j, const std::string& ptr) {
+    if (j.is_boolean()) return j.get<bool>();
+    if (j.is_number()) return j.get<double>();
+    if (j.is_string()) return j.get<std::string>();
+    if (j.is_array() && j.size() == 3 && j[0].is_number() && j[1].is_number() && j[2].is_number())
+        return glm::vec3(j[0].get<float>(), j[1].get<float>(), j[2].get<float>());
+    bad(ptr, "expected a number, boolean, string or colour [r, g, b]");
+}
+
+PrimitiveKeyData readPrimitiveExtension(const json& ext, const std::string& ptr) {
+    requireObject(ext, ptr);
+    PrimitiveKeyData data;
+    if (!ext.contains("keys")) return data;
+    const json& keys = ext["keys"];
+    requireObject(keys, ptr + "/keys");
+    for (auto it = keys.begin(); it != keys.end(); ++it) {
+        const std::string mp = ptr + "/keys/" + it.key();
+        auto map = parseControlMap(it.key());
+        if (!map) bad(mp, "unknown control map (pigment, substrate, edge or abstraction)");
+        if (!it->is_array()) bad(mp, "expected an array of keys");
+        for (size_t i = 0; i < it->size(); ++i) {
+            const json& k = (*it)[i];
+            const std::string kp = mp + "/" + std::to_string(i);
+            requireObject(k, kp);
+            PrimitiveKeyRecord r;
+            r.map = *map;
+            r.indexInMap = i;
+            r.time = number(member(k, "time", kp), kp + "/time");
+            if (k.contains("interpolation"))
+                r.interpolation = parseInterpolation(k["interpolation"], kp + "/interpolation");
+            const bool hasV = k.contains("vertices"), hasVal = k.contains("values");
+            if (hasV != hasVal)
+                bad(kp, "needs both 'vertices' and 'values' accessors, or neither (an all-zero key)");
+            if (hasV) {
+                auto accessor = [&](const char* key) {
+                    const json& a = k[key];
+                    if (!a.is_number_integer() || a.get<long long>() < 0)
+                        bad(kp + "/" + key, "expected an accessor index");
+                    return a.get<int>();
+                };
+                r.verticesAccessor = accessor("vertices");
+                r.valuesAccessor = accessor("values");
+            }
+            data.keys.push_back(r);
+        }
+    }
+    return data;
+}
+
+json writePrimitiveExtension(const std::vector<PrimitiveKeyRecord>& keys) {
+    json byMap = json::object();
+    for (const auto& r : keys) {
+        json k = {{"time", r.time}, {"interpolation", interpolationName(r.interpolation)}};
+        if (r.verticesAccessor >= 0) {
+            k["vertices"] = r.verticesAccessor;
+            k["values"] = r.valuesAccessor;
+        }
+        byMap[std::string(controlMapName(r.map))].push_back(k);
+    }
+    return json{{"keys", byMap}};
+}
+
+void readMaterialExtension(const json& ext, const std::string& ptr, size_t textureCount, Material& m) {
+    requireObject(ext, ptr);
+    if (ext.contains("kind")) {
+        const std::string kind = string(ext["kind"], ptr + "/kind");
+        if (kind == "painterly")
+            m.kind = MaterialKind::Painterly;
+        else if (kind == "proxy")
+            m.kind = MaterialKind::Proxy;
+        else
+            bad(ptr + "/kind", "unknown material kind '" + kind + "' (painterly or proxy)");
+    }
+    if (ext.contains("params")) m.painterly = readParams(ext["params"], ptr + "/params");
+    if (ext.contains("noise")) {
+        const json& noise = ext["noise"];
+        requireObject(noise, ptr + "/noise");
+        for (auto it = noise.begin(); it != noise.end(); ++it) {
+            const std::string np = ptr + "/noise/" + it.key();
+            auto channel = parseControlChannel(it.key());
+            if (!channel) bad(np, "unknown control channel");
+            requireObject(*it, np);
+            NoiseFx& fx = m.noise[static_cast<size_t>(channel->index())];
+            const json& n = *it;
+            if (n.contains("enabled")) fx.enabled = boolean(n["enabled"], np + "/enabled");
+            if (n.contains("space")) {
+                const std::string s = string(n["space"], np + "/space");
+                if (s == "uv")
+                    fx.space = NoiseSpace::UV;
+                else if (s == "object")
+                    fx.space = NoiseSpace::Object;
+                else if (s == "world")
+                    fx.space = NoiseSpace::World;
+                else
+                    bad(np + "/space", "unknown noise space '" + s + "' (uv, object or world)");
+            }
+            if (n.contains("scale")) fx.scale = numberF(n["scale"], np + "/scale");
+            if (n.contains("intensity")) fx.intensity = numberF(n["intensity"], np + "/intensity");
+            if (n.contains("shift")) fx.shift = numberF(n["shift"], np + "/shift");
+        }
+    }
+    if (ext.contains("specularTexture"))
+        m.specularTexture = readTextureRef(ext["specularTexture"], ptr + "/specularTexture", textureCount);
+    if (ext.contains("cookieTexture"))
+        m.cookieTexture = readTextureRef(ext["cookieTexture"], ptr + "/cookieTexture", textureCount);
+}
+
+json writeMaterialExtension(const Material& m) {
+    json j = {{"kind", m.kind == MaterialKind::Proxy ? "proxy" : "painterly"}};
+    if (!m.painterly.empty()) j["params"] = writeParams(m.painterly);
+    json noise = json::object();
+    const NoiseFx def;
+    for (int c = 0; c < kControlChannelCount; ++c) {
+        const NoiseFx& fx = m.noise[static_cast<size_t>(c)];
+        if (fx == def) continue;
+        noise[std::string(controlChannelName(ControlChannel::fromIndex(c)))] = {
+            {"enabled", fx.enabled},
+            {"space", spaceName(fx.space)},
+            {"scale", fx.scale},
+            {"intensity", fx.intensity},
+            {"shift", fx.shift}};
+    }
+    if (!noise.empty()) j["noise"] = noise;
+    if (m.specularTexture.texture >= 0) j["specularTexture"] = writeTextureRef(m.specularTexture);
+    if (m.cookieTexture.texture >= 0) j["cookieTexture"] = writeTextureRef(m.cookieTexture);
+    return j;
+}
+
+void readNodeExtension(const json& ext, const std::string& ptr, Node& n) {
+    requireObject(ext, ptr);
+    if (ext.contains("visible")) n.visible = boolean(ext["visible"], ptr + "/visible");
+}
+
+json writeNodeExtension(const Node& n) {
+    if (n.visible) return nullptr;
+    return json{{"visible", false}};
+}
+
+void readSceneExtension(const json& ext, const std::string& ptr, Scene& s) {
+    requireObject(ext, ptr);
+    if (ext.contains("version")) {
+        double v = number(ext["version"], ptr + "/version");
+        if (v > kEaselExtensionVersion)
+            bad(ptr + "/version", "written by a newer Easel (format version " + ext["version"].dump() +
+                                      ", this build reads up to " + std::to_string(kEaselExtensionVersion) +
+                                      ")");
+    }
+    if (ext.contains("style")) s.stylization.style = string(ext["style"], ptr + "/style");
+    if (ext.contains("params")) s.stylization.params = readParams(ext["params"], ptr + "/params");
+    if (ext.contains("timeline")) {
+        const json& t = ext["timeline"];
+        const std::string tp = ptr + "/timeline";
+        requireObject(t, tp);
+        if (t.contains("fps")) s.timeline.fps = number(t["fps"], tp + "/fps");
+        if (t.contains("firstFrame"))
+            s.timeline.firstFrame = static_cast<int>(number(t["firstFrame"], tp + "/firstFrame"));
+        if (t.contains("lastFrame"))
+            s.timeline.lastFrame = static_cast<int>(number(t["lastFrame"], tp + "/lastFrame"));
+        if (t.contains("time")) s.timeline.time = number(t["time"], tp + "/time");
+        if (!(s.timeline.fps > 0.0)) bad(tp + "/fps", "must be positive");
+    }
+    if (ext.contains("paramTracks")) {
+        const json& tracks = ext["paramTracks"];
+        if (!tracks.is_array()) bad(ptr + "/paramTracks", "expected an array");
+        for (size_t i = 0; i < tracks.size(); ++i) {
+            const std::string tp = ptr + "/paramTracks/" + std::to_string(i);
+            const json& t = tracks[i];
+            requireObject(t, tp);
+            ParamTrack track;
+            track.target = string(member(t, "target", tp), tp + "/target");
+            track.param = string(member(t, "param", tp), tp + "/param");
+            const json& keys = member(t, "keys", tp);
+            if (!keys.is_array()) bad(tp + "/keys", "expected an array");
+            for (size_t k = 0; k < keys.size(); ++k) {
+                const std::string kp = tp + "/keys/" + std::to_string(k);
+                requireObject(keys[k], kp);
+                ParamKey key;
+                key.time = number(member(keys[k], "time", kp), kp + "/time");
+                key.value = paramFromJson(member(keys[k], "value", kp), kp + "/value");
+                if (keys[k].contains("interpolation"))
+                    key.interpolation = parseInterpolation(keys[k]["interpolation"], kp + "/interpolation");
+                track.keys.push_back(std::move(key));
+            }
+            s.paramTracks.push_back(std::move(track));
+        }
+    }
+    if (ext.contains("lightShadows")) {
+        const json& l = ext["lightShadows"];
+        if (!l.is_array()) bad(ptr + "/lightShadows", "expected an array of booleans");
+        for (size_t i = 0; i < l.size() && i < s.lights.size(); ++i)
+            s.lights[i].castShadows = boolean(l[i], ptr + "/lightShadows/" + std::to_string(i));
+    }
+}
+
+json writeSceneExtension(const Scene& s) {
+    json j = {{"version", kEaselExtensionVersion}, {"style", s.stylization.style}};
+    if (!s.stylization.params.empty()) j["params"] = writeParams(s.stylization.params);
+    j["timeline"] = {{"fps", s.timeline.fps},
+                     {"firstFrame", s.timeline.firstFrame},
+                     {"lastFrame", s.timeline.lastFrame},
+                     {"time", s.timeline.time}};
+    if (!s.paramTracks.empty()) {
+        json tracks = json::array();
+        for (const auto& t : s.paramTracks) {
+            json keys = json::array();
+            for (const auto& k : t.keys)
+                keys.push_back({{"time", k.time},
+                                {"value", paramToJson(k.value)},
+                                {"interpolation", interpolationName(k.interpolation)}});
+            tracks.push_back({{"target", t.target}, {"param", t.param}, {"keys", keys}});
+        }
+        j["paramTracks"] = tracks;
+    }
+    bool anyNoShadow = false;
+    for (const auto& l : s.lights) anyNoShadow |= !l.castShadows;
+    if (anyNoShadow) {
+        json shadows = json::array();
+        for (const auto& l : s.lights) shadows.push_back(l.castShadows);
+        j["lightShadows"] = shadows;
+    }
+    return j;
+}
+
+} // namespace easel

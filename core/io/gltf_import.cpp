@@ -1,0 +1,907 @@
+#define TINYGLTF_IMPLEMENTATION
+#include "io/gltf_import.h"
+
+#include "io/easel_extension.h"
+#include "io/gltf_schema.h"
+#include "io/image.h"
+#include "io/primitive_builder.h"
+#include "io/tinygltf_config.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <stdexcept>
+
+namespace easel {
+
+bool keepEncodedImage(tinygltf::Image* image, const int, std::string*, std::string*, int, int,
+                      const unsigned char* bytes, int size, void*) {
+    image->image.assign(bytes, bytes + size);
+    image->as_is = true;
+    image->width = image->height = image->component = -1;
+    return true;
+}
+
+namespace {
+
+using nlohmann::json;
+
+// An import failure at a known place in the file: caught at the top and prefixed with the path.
+struct FileError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+[[noreturn]] void fail(const std::string& message) {
+    throw FileError(message);
+}
+
+std::string firstLine(std::string s) {
+    while (!s.empty() && (s.back() == '\n' || s.back() == '\r' || s.back() == ' ')) s.pop_back();
+    auto nl = s.find('\n');
+    if (nl != std::string::npos) s = s.substr(0, nl);
+    return s;
+}
+
+std::vector<unsigned char> readBytes(const std::string& path) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    if (!fs::exists(path, ec)) fail("file not found");
+    if (fs::is_directory(path, ec)) fail("is a directory, not a glTF file");
+    std::ifstream in(path, std::ios::binary);
+    if (!in) fail("cannot open the file for reading");
+    std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (in.bad()) fail("read error");
+    if (bytes.empty()) fail("file is empty");
+    return bytes;
+}
+
+uint32_t readU32(const unsigned char* p) {
+    uint32_t v;
+    std::memcpy(&v, p, 4);
+    return v;
+}
+
+// The JSON chunk of a GLB container, after checking its header.
+std::string glbJson(const std::vector<unsigned char>& bytes) {
+    if (bytes.size() < 20)
+        fail("truncated GLB (" + std::to_string(bytes.size()) + " bytes, shorter than its header)");
+    uint32_t version = readU32(&bytes[4]), length = readU32(&bytes[8]);
+    if (version != 2) fail("GLB container version " + std::to_string(version) + " is not supported (only 2)");
+    if (length > bytes.size())
+        fail("truncated GLB: header says " + std::to_string(length) + " bytes, the file has " +
+             std::to_string(bytes.size()));
+    uint32_t chunkLength = readU32(&bytes[12]), chunkType = readU32(&bytes[16]);
+    if (chunkType != 0x4E4F534Au) fail("GLB: the first chunk is not JSON");
+    if (static_cast<uint64_t>(chunkLength) + 20 > length)
+        fail("truncated GLB: the JSON chunk runs past the end");
+    return std::string(reinterpret_cast<const char*>(&bytes[20]), chunkLength);
+}
+
+std::string indexed(const char* collection, size_t i) {
+    return std::string("/") + collection + "/" + std::to_string(i);
+}
+
+size_t componentSize(int componentType) {
+    switch (componentType) {
+    case TINYGLTF_COMPONENT_TYPE_BYTE:
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+        return 1;
+    case TINYGLTF_COMPONENT_TYPE_SHORT:
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
+        return 2;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
+    case TINYGLTF_COMPONENT_TYPE_FLOAT:
+        return 4;
+    default:
+        return 0;
+    }
+}
+
+const char* componentName(int componentType) {
+    switch (componentType) {
+    case TINYGLTF_COMPONENT_TYPE_BYTE:
+        return "BYTE";
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+        return "UNSIGNED_BYTE";
+    case TINYGLTF_COMPONENT_TYPE_SHORT:
+        return "SHORT";
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
+        return "UNSIGNED_SHORT";
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
+        return "UNSIGNED_INT";
+    case TINYGLTF_COMPONENT_TYPE_FLOAT:
+        return "FLOAT";
+    default:
+        return "unknown";
+    }
+}
+
+const char* typeName(int type) {
+    switch (type) {
+    case TINYGLTF_TYPE_SCALAR:
+        return "SCALAR";
+    case TINYGLTF_TYPE_VEC2:
+        return "VEC2";
+    case TINYGLTF_TYPE_VEC3:
+        return "VEC3";
+    case TINYGLTF_TYPE_VEC4:
+        return "VEC4";
+    case TINYGLTF_TYPE_MAT2:
+        return "MAT2";
+    case TINYGLTF_TYPE_MAT3:
+        return "MAT3";
+    case TINYGLTF_TYPE_MAT4:
+        return "MAT4";
+    default:
+        return "unknown";
+    }
+}
+
+// Reads accessors with every check the data needs before it is trusted: ranges of views and buffers,
+// component types, strides, sparse substitutions.
+class AccessorReader {
+  public:
+    explicit AccessorReader(const tinygltf::Model& model) : model_(model) {}
+
+    const tinygltf::Accessor& accessor(int index, const std::string& what) const {
+        if (index < 0 || static_cast<size_t>(index) >= model_.accessors.size())
+            fail(what + ": accessor " + std::to_string(index) + " does not exist (" +
+                 std::to_string(model_.accessors.size()) + " accessors)");
+        return model_.accessors[static_cast<size_t>(index)];
+    }
+
+    // `allowed` lists component types; `components` the element width (1 = SCALAR ... 4 = VEC4).
+    std::vector<float> floats(int index, const std::vector<int>& componentCounts,
+                              const std::vector<int>& allowed, const std::string& what,
+                              int& components) const {
+        const auto& a = accessor(index, what);
+        const std::string where = what + " (" + indexed("accessors", static_cast<size_t>(index)) + ")";
+        components = tinygltf::GetNumComponentsInType(static_cast<uint32_t>(a.type));
+        if (std::find(componentCounts.begin(), componentCounts.end(), components) == componentCounts.end())
+            fail(where + ": wrong accessor type " + typeName(a.type));
+        if (std::find(allowed.begin(), allowed.end(), a.componentType) == allowed.end())
+            fail(where + ": wrong component type " + componentName(a.componentType));
+        if (a.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT && !a.normalized)
+            fail(where + ": integer components must be normalized");
+        std::vector<float> out(a.count * static_cast<size_t>(components), 0.0f);
+        auto decode = [&](const unsigned char* src, float* dst) {
+            for (int c = 0; c < components; ++c)
+                dst[c] =
+                    component(src + static_cast<size_t>(c) * componentSize(a.componentType), a.componentType);
+        };
+        forEachElement(a, where, components, out.data(), decode);
+        for (size_t i = 0; i < out.size(); ++i)
+            if (!std::isfinite(out[i]))
+                fail(where + ": element " + std::to_string(i / static_cast<size_t>(components)) +
+                     " is not a finite number (NaN or Inf)");
+        return out;
+    }
+
+    std::vector<uint32_t> indices(int index, const std::string& what) const {
+        const auto& a = accessor(index, what);
+        const std::string where = what + " (" + indexed("accessors", static_cast<size_t>(index)) + ")";
+        if (a.type != TINYGLTF_TYPE_SCALAR)
+            fail(where + ": wrong accessor type " + typeName(a.type) + " (indices must be SCALAR)");
+        if (a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
+            a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
+            a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
+            fail(where + ": wrong component type " + componentName(a.componentType) + " for indices");
+        std::vector<uint32_t> out(a.count, 0);
+        auto decode = [&](const unsigned char* src, uint32_t* dst) {
+            switch (a.componentType) {
+            case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+                *dst = *src;
+                break;
+            case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+                uint16_t v;
+                std::memcpy(&v, src, 2);
+                *dst = v;
+                break;
+            }
+            default:
+                std::memcpy(dst, src, 4);
+            }
+        };
+        forEachElement(a, where, 1, out.data(), decode);
+        return out;
+    }
+
+  private:
+    static float component(const unsigned char* p, int type) {
+        switch (type) {
+        case TINYGLTF_COMPONENT_TYPE_FLOAT: {
+            float f;
+            std::memcpy(&f, p, 4);
+            return f;
+        }
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+            return static_cast<float>(*p) / 255.0f;
+        case TINYGLTF_COMPONENT_TYPE_BYTE:
+            return std::max(static_cast<float>(static_cast<int8_t>(*p)) / 127.0f, -1.0f);
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+            uint16_t v;
+            std::memcpy(&v, p, 2);
+            return static_cast<float>(v) / 65535.0f;
+        }
+        case TINYGLTF_COMPONENT_TYPE_SHORT: {
+            int16_t v;
+            std::memcpy(&v, p, 2);
+            return std::max(static_cast<float>(v) / 32767.0f, -1.0f);
+        }
+        default:
+            return 0.0f;
+        }
+    }
+
+    // The bytes of a buffer view, checked against its buffer.
+    const unsigned char* view(int index, const std::string& where, size_t& length, size_t& stride) const {
+        if (index < 0 || static_cast<size_t>(index) >= model_.bufferViews.size())
+            fail(where + ": buffer view " + std::to_string(index) + " does not exist");
+        const auto& v = model_.bufferViews[static_cast<size_t>(index)];
+        const std::string vw = indexed("bufferViews", static_cast<size_t>(index));
+        if (v.buffer < 0 || static_cast<size_t>(v.buffer) >= model_.buffers.size())
+            fail(vw + ": buffer " + std::to_string(v.buffer) + " does not exist");
+        const auto& b = model_.buffers[static_cast<size_t>(v.buffer)];
+        if (v.byteOffset + v.byteLength > b.data.size())
+            fail(vw + ": bytes " + std::to_string(v.byteOffset) + ".." +
+                 std::to_string(v.byteOffset + v.byteLength) + " lie outside buffer " +
+                 std::to_string(v.buffer) + " (" + std::to_string(b.data.size()) +
+                 " bytes; missing or truncated buffer?)");
+        length = v.byteLength;
+        stride = v.byteStride;
+        return b.data.data() + v.byteOffset;
+    }
+
+    template <typename T, typename Decode>
+    void forEachElement(const tinygltf::Accessor& a, const std::string& where, int components, T* out,
+                        Decode decode) const {
+        const size_t elemSize = componentSize(a.componentType) * static_cast<size_t>(components);
+        if (elemSize == 0) fail(where + ": unknown component type " + std::to_string(a.componentType));
+        if (a.bufferView >= 0) {
+            size_t length = 0, stride = 0;
+            const unsigned char* base = view(a.bufferView, where, length, stride);
+            if (stride == 0) stride = elemSize;
+            if (stride < elemSize)
+                fail(where + ": byteStride " + std::to_string(stride) + " is smaller than an element");
+            if (a.count > 0 && a.byteOffset + stride * (a.count - 1) + elemSize > length)
+                fail(where + ": " + std::to_string(a.count) + " elements do not fit in buffer view " +
+                     std::to_string(a.bufferView) + " (" + std::to_string(length) + " bytes)");
+            if (a.count > 0 && stride == elemSize && std::is_same_v<T, float> &&
+                a.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT) {
+                std::memcpy(out, base + a.byteOffset, a.count * elemSize);
+            } else {
+                for (size_t i = 0; i < a.count; ++i)
+                    decode(base + a.byteOffset + i * stride, out + i * static_cast<size_t>(components));
+            }
+        }
+        if (a.sparse.isSparse) {
+            const size_t n = static_cast<size_t>(a.sparse.count);
+            size_t ilen = 0, istride = 0, vlen = 0, vstride = 0;
+            const unsigned char* ib =
+                view(a.sparse.indices.bufferView, where + " sparse indices", ilen, istride);
+            const unsigned char* vb =
+                view(a.sparse.values.bufferView, where + " sparse values", vlen, vstride);
+            const size_t isz = componentSize(a.sparse.indices.componentType);
+            if (isz == 0 || a.sparse.indices.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT)
+                fail(where + ": sparse indices have a wrong component type");
+            if (static_cast<size_t>(a.sparse.indices.byteOffset) + n * isz > ilen ||
+                static_cast<size_t>(a.sparse.values.byteOffset) + n * elemSize > vlen)
+                fail(where + ": sparse data does not fit in its buffer views");
+            for (size_t k = 0; k < n; ++k) {
+                const unsigned char* ip = ib + a.sparse.indices.byteOffset + k * isz;
+                uint32_t target = 0;
+                if (isz == 1)
+                    target = *ip;
+                else if (isz == 2) {
+                    uint16_t v;
+                    std::memcpy(&v, ip, 2);
+                    target = v;
+                } else
+                    std::memcpy(&target, ip, 4);
+                if (target >= a.count)
+                    fail(where + ": sparse index " + std::to_string(target) + " is out of range (" +
+                         std::to_string(a.count) + " elements)");
+                decode(vb + a.sparse.values.byteOffset + k * elemSize,
+                       out + static_cast<size_t>(target) * static_cast<size_t>(components));
+            }
+        }
+    }
+
+    const tinygltf::Model& model_;
+};
+
+template <typename V> std::vector<V> toVectors(const std::vector<float>& flat, int components) {
+    std::vector<V> out(flat.size() / static_cast<size_t>(components));
+    for (size_t i = 0; i < out.size(); ++i)
+        for (int c = 0; c < components && c < V::length(); ++c)
+            out[i][c] = flat[i * static_cast<size_t>(components) + static_cast<size_t>(c)];
+    return out;
+}
+
+const char* modeName(int mode) {
+    switch (mode) {
+    case 0:
+        return "points";
+    case 1:
+        return "lines";
+    case 2:
+        return "line loop";
+    case 3:
+        return "line strip";
+    default:
+        return "unknown mode";
+    }
+}
+
+class GltfImporter {
+  public:
+    GltfImporter(const tinygltf::Model& model, const json& doc) : model_(model), doc_(doc), reader_(model) {}
+
+    Scene run() {
+        readTextures();
+        readMaterials();
+        readMeshes();
+        readCameras();
+        readLights();
+        readNodes();
+        readRoots();
+        readRootExtension();
+        warnUnsupported();
+        return std::move(scene_);
+    }
+
+  private:
+    const json& arrayOf(const char* key) const {
+        static const json empty = json::array();
+        auto it = doc_.find(key);
+        return it == doc_.end() ? empty : *it;
+    }
+
+    void warnUnsupported() {
+        static const std::set<std::string> known = {"KHR_texture_transform", "KHR_lights_punctual",
+                                                    kEaselExtension};
+        for (const auto& e : arrayOf("extensionsUsed"))
+            if (!known.count(e.get<std::string>()))
+                scene_.warnings.push_back("extension " + e.get<std::string>() +
+                                          " is not supported and was ignored");
+        if (!model_.animations.empty())
+            scene_.warnings.push_back(std::to_string(model_.animations.size()) +
+                                      " animation(s) not imported (rest pose used)");
+        if (!model_.skins.empty())
+            scene_.warnings.push_back(std::to_string(model_.skins.size()) +
+                                      " skin(s) not imported: meshes are in their bind pose");
+        if (model_.scenes.size() > 1)
+            scene_.warnings.push_back("the file has " + std::to_string(model_.scenes.size()) +
+                                      " scenes; scene " + std::to_string(sceneIndex_) + " was loaded");
+    }
+
+    void checkIndex(int index, size_t count, const std::string& ptr, const char* what) const {
+        if (index < 0 || static_cast<size_t>(index) >= count)
+            fail(ptr + ": " + what + " " + std::to_string(index) + " does not exist (" +
+                 std::to_string(count) + ")");
+    }
+
+    TextureRef textureRef(const json& parent, const char* key, const std::string& ptr) const {
+        TextureRef r;
+        auto it = parent.find(key);
+        if (it == parent.end()) return r;
+        const std::string p = ptr + "/" + key;
+        if (!it->contains("index")) fail(p + "/index: missing");
+        r.texture = (*it)["index"].get<int>();
+        checkIndex(r.texture, scene_.textures.size(), p + "/index", "texture");
+        r.texCoord = it->value("texCoord", 0);
+        r.strength = it->value("scale", it->value("strength", 1.0f));
+        auto ext = it->find("extensions");
+        if (ext != it->end() && ext->contains("KHR_texture_transform")) {
+            const json& t = (*ext)["KHR_texture_transform"];
+            r.hasTransform = true;
+            if (t.contains("offset")) r.offset = {t["offset"][0].get<float>(), t["offset"][1].get<float>()};
+            if (t.contains("scale")) r.scale = {t["scale"][0].get<float>(), t["scale"][1].get<float>()};
+            r.rotation = t.value("rotation", 0.0f);
+            if (t.contains("texCoord")) r.texCoord = t["texCoord"].get<int>();
+        }
+        return r;
+    }
+
+    void readTextures() {
+        const json& textures = arrayOf("textures");
+        for (size_t i = 0; i < model_.textures.size(); ++i) {
+            const auto& t = model_.textures[i];
+            Texture tex;
+            tex.name = t.name;
+            tex.sampler = t.sampler;
+            if (t.sampler >= 0) {
+                checkIndex(t.sampler, model_.samplers.size(), indexed("textures", i) + "/sampler", "sampler");
+                const auto& s = model_.samplers[static_cast<size_t>(t.sampler)];
+                tex.magFilter = s.magFilter;
+                tex.minFilter = s.minFilter;
+                tex.wrapS = s.wrapS;
+                tex.wrapT = s.wrapT;
+            }
+            int source = t.source;
+            if (source < 0 && i < textures.size()) source = textures[i].value("source", -1);
+            if (source >= 0) {
+                checkIndex(source, model_.images.size(), indexed("textures", i) + "/source", "image");
+                const auto& img = model_.images[static_cast<size_t>(source)];
+                if (tex.name.empty()) tex.name = img.name;
+                if (img.uri.rfind("data:", 0) != 0) tex.uri = img.uri;
+                tex.mimeType = img.mimeType;
+                tex.encoded = img.image;
+                if (tex.mimeType.empty() && tex.encoded.size() > 3)
+                    tex.mimeType =
+                        tex.encoded[0] == 0x89 && tex.encoded[1] == 'P' ? "image/png" : "image/jpeg";
+                decode(tex, indexed("images", static_cast<size_t>(source)));
+            }
+            scene_.textures.push_back(std::move(tex));
+        }
+    }
+
+    void decode(Texture& tex, const std::string& ptr) {
+        if (tex.encoded.empty()) {
+            scene_.warnings.push_back(ptr + ": image '" + tex.uri +
+                                      "' could not be loaded; the texture is empty");
+            return;
+        }
+        try {
+            Image img = decodeImage(tex.encoded, ptr + (tex.uri.empty() ? "" : " (" + tex.uri + ")"));
+            tex.width = img.width;
+            tex.height = img.height;
+            tex.channels = img.channels;
+            tex.pixels.resize(img.pixels.size());
+            for (size_t k = 0; k < img.pixels.size(); ++k)
+                tex.pixels[k] =
+                    static_cast<unsigned char>(std::lround(std::clamp(img.pixels[k], 0.0f, 1.0f) * 255.0f));
+        } catch (const std::exception& e) {
+            scene_.warnings.push_back(std::string(e.what()) + "; the texture is kept undecoded");
+        }
+    }
+
+    void readMaterials() {
+        const json& materials = arrayOf("materials");
+        for (size_t i = 0; i < materials.size(); ++i) {
+            const json& m = materials[i];
+            const std::string ptr = indexed("materials", i);
+            Material mat;
+            mat.name = m.value("name", "");
+            if (auto pbr = m.find("pbrMetallicRoughness"); pbr != m.end()) {
+                if (pbr->contains("baseColorFactor")) {
+                    const json& f = (*pbr)["baseColorFactor"];
+                    mat.baseColorFactor = {f[0].get<float>(), f[1].get<float>(), f[2].get<float>(),
+                                           f[3].get<float>()};
+                }
+                mat.baseColorTexture = textureRef(*pbr, "baseColorTexture", ptr + "/pbrMetallicRoughness");
+                mat.metallicFactor = pbr->value("metallicFactor", 1.0f);
+                mat.roughnessFactor = pbr->value("roughnessFactor", 1.0f);
+                mat.metallicRoughnessTexture =
+                    textureRef(*pbr, "metallicRoughnessTexture", ptr + "/pbrMetallicRoughness");
+            }
+            mat.normalTexture = textureRef(m, "normalTexture", ptr);
+            mat.occlusionTexture = textureRef(m, "occlusionTexture", ptr);
+            mat.emissiveTexture = textureRef(m, "emissiveTexture", ptr);
+            if (m.contains("emissiveFactor")) {
+                const json& f = m["emissiveFactor"];
+                mat.emissiveFactor = {f[0].get<float>(), f[1].get<float>(), f[2].get<float>()};
+            }
+            const std::string alpha = m.value("alphaMode", "OPAQUE");
+            if (alpha == "OPAQUE")
+                mat.alphaMode = AlphaMode::Opaque;
+            else if (alpha == "MASK")
+                mat.alphaMode = AlphaMode::Mask;
+            else if (alpha == "BLEND")
+                mat.alphaMode = AlphaMode::Blend;
+            else
+                fail(ptr + "/alphaMode: unknown alpha mode '" + alpha + "'");
+            mat.alphaCutoff = m.value("alphaCutoff", 0.5f);
+            mat.doubleSided = m.value("doubleSided", false);
+            if (auto ext = m.find("extensions"); ext != m.end() && ext->contains(kEaselExtension))
+                readMaterialExtension((*ext)[kEaselExtension], ptr + "/extensions/" + kEaselExtension,
+                                      scene_.textures.size(), mat);
+            scene_.materials.push_back(std::move(mat));
+        }
+    }
+
+    std::vector<std::array<uint32_t, 3>> assemble(int mode, const std::vector<uint32_t>& idx,
+                                                  size_t vertexCount, const std::string& what) {
+        for (size_t i = 0; i < idx.size(); ++i)
+            if (idx[i] >= vertexCount)
+                fail(what + ": index " + std::to_string(idx[i]) + " at position " + std::to_string(i) +
+                     " is out of range (" + std::to_string(vertexCount) + " vertices)");
+        std::vector<std::array<uint32_t, 3>> tris;
+        const size_t n = idx.size();
+        if (mode == TINYGLTF_MODE_TRIANGLES) {
+            if (n % 3)
+                scene_.warnings.push_back(what + ": " + std::to_string(n % 3) +
+                                          " trailing indices ignored (not a multiple of 3)");
+            tris.reserve(n / 3);
+            for (size_t i = 0; i + 2 < n; i += 3) tris.push_back({idx[i], idx[i + 1], idx[i + 2]});
+        } else if (mode == TINYGLTF_MODE_TRIANGLE_STRIP) {
+            for (size_t i = 0; i + 2 < n; ++i)
+                tris.push_back(i % 2 == 0 ? std::array<uint32_t, 3>{idx[i], idx[i + 1], idx[i + 2]}
+                                          : std::array<uint32_t, 3>{idx[i + 1], idx[i], idx[i + 2]});
+        } else { // fan
+            for (size_t i = 1; i + 1 < n; ++i) tris.push_back({idx[i], idx[i + 1], idx[0]});
+        }
+        return tris;
+    }
+
+    void readMeshes() {
+        const std::vector<int> floatOnly = {TINYGLTF_COMPONENT_TYPE_FLOAT};
+        const std::vector<int> floatOrNorm = {TINYGLTF_COMPONENT_TYPE_FLOAT,
+                                              TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE,
+                                              TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT};
+        const json& meshes = arrayOf("meshes");
+        for (size_t mi = 0; mi < model_.meshes.size(); ++mi) {
+            const auto& gm = model_.meshes[mi];
+            Mesh mesh;
+            mesh.name = gm.name;
+            BuildStats stats;
+            for (size_t pi = 0; pi < gm.primitives.size(); ++pi) {
+                const auto& gp = gm.primitives[pi];
+                const std::string ptr = indexed("meshes", mi) + "/primitives/" + std::to_string(pi);
+                const std::string what =
+                    "mesh '" + gm.name + "' primitive " + std::to_string(pi) + " (" + ptr + ")";
+                if (gp.mode < TINYGLTF_MODE_TRIANGLES || gp.mode > TINYGLTF_MODE_TRIANGLE_FAN) {
+                    if (gp.mode >= 0 && gp.mode < TINYGLTF_MODE_TRIANGLES) {
+                        scene_.warnings.push_back(what + ": " + modeName(gp.mode) +
+                                                  " skipped (only triangles are drawn)");
+                        continue;
+                    }
+                    fail(ptr + "/mode: unknown primitive mode " + std::to_string(gp.mode));
+                }
+                auto pos = gp.attributes.find("POSITION");
+                if (pos == gp.attributes.end()) {
+                    scene_.warnings.push_back(what + ": no POSITION attribute; skipped");
+                    continue;
+                }
+                if (!gp.targets.empty())
+                    scene_.warnings.push_back(what + ": " + std::to_string(gp.targets.size()) +
+                                              " morph target(s) ignored (rest pose used)");
+                SourceGeometry g;
+                int comps = 0;
+                g.positions = toVectors<glm::vec3>(
+                    reader_.floats(pos->second, {3}, floatOnly, what + " POSITION", comps), 3);
+                const size_t n = g.positions.size();
+                auto optional = [&](const char* name, std::vector<int> counts, const std::vector<int>& types,
+                                    auto& dst) {
+                    auto it = gp.attributes.find(name);
+                    if (it == gp.attributes.end()) return;
+                    int c = 0;
+                    auto flat = reader_.floats(it->second, counts, types, what + " " + name, c);
+                    using V = typename std::decay_t<decltype(dst)>::value_type;
+                    dst = toVectors<V>(flat, c);
+                    if (c == 3 && V::length() == 4)
+                        for (auto& v : dst) v[3] = 1.0f; // RGB colour: opaque
+                    if (dst.size() != n)
+                        fail(what + " " + name + ": " + std::to_string(dst.size()) +
+                             " elements, POSITION has " + std::to_string(n));
+                };
+                optional("NORMAL", {3}, floatOnly, g.normals);
+                optional("TEXCOORD_0", {2}, floatOrNorm, g.texcoords);
+                optional("COLOR_0", {3, 4}, floatOrNorm, g.colors);
+                optional("TANGENT", {4}, floatOnly, g.tangents);
+                for (int c = 0; c < kControlMapCount; ++c)
+                    optional(kPaintedAttributeNames[c], {3}, floatOnly, g.painted[static_cast<size_t>(c)]);
+
+                std::vector<uint32_t> idx;
+                if (gp.indices >= 0) {
+                    idx = reader_.indices(gp.indices, what + " indices");
+                } else {
+                    idx.resize(n);
+                    for (size_t i = 0; i < n; ++i) idx[i] = static_cast<uint32_t>(i);
+                }
+                g.triangles = assemble(gp.mode, idx, n, what + " indices");
+                Primitive prim = buildPrimitive(std::move(g), stats);
+                if (gp.material >= 0)
+                    checkIndex(gp.material, scene_.materials.size(), ptr + "/material", "material");
+                prim.material = gp.material;
+                if (mi < meshes.size()) {
+                    const json& jp = meshes[mi]["primitives"][pi];
+                    if (auto ext = jp.find("extensions"); ext != jp.end() && ext->contains(kEaselExtension))
+                        readPrimitiveKeys((*ext)[kEaselExtension], ptr + "/extensions/" + kEaselExtension,
+                                          prim);
+                }
+                mesh.primitives.push_back(std::move(prim));
+            }
+            if (stats.separatedTriangles)
+                scene_.warnings.push_back("mesh '" + gm.name +
+                                          "': " + std::to_string(stats.separatedTriangles) +
+                                          " non-manifold triangle(s) kept on duplicated vertices");
+            if (stats.degenerateTriangles)
+                scene_.warnings.push_back("mesh '" + gm.name +
+                                          "': " + std::to_string(stats.degenerateTriangles) +
+                                          " degenerate triangle(s) (repeated index) kept");
+            scene_.meshes.push_back(std::move(mesh));
+        }
+    }
+
+    // Keys are stored per source vertex; each OpenMesh copy of a source vertex gets the same value.
+    void readPrimitiveKeys(const json& ext, const std::string& ptr, Primitive& prim) {
+        PrimitiveKeyData data = readPrimitiveExtension(ext, ptr);
+        std::vector<std::vector<uint32_t>> copies(prim.sourceVertexCount);
+        for (size_t v = 0; v < prim.sourceVertex.size(); ++v)
+            copies[prim.sourceVertex[v]].push_back(static_cast<uint32_t>(v));
+        for (auto& k : data.keys) {
+            const std::string kp =
+                ptr + "/keys/" + controlMapName(k.map).data() + "/" + std::to_string(k.indexInMap);
+            PaintKey key;
+            key.time = k.time;
+            key.interpolation = k.interpolation;
+            std::vector<uint32_t> verts;
+            std::vector<glm::vec3> vals;
+            if (k.verticesAccessor >= 0) {
+                verts = reader_.indices(k.verticesAccessor, kp + "/vertices");
+                int c = 0;
+                vals = toVectors<glm::vec3>(
+                    reader_.floats(k.valuesAccessor, {3}, {TINYGLTF_COMPONENT_TYPE_FLOAT}, kp + "/values", c),
+                    3);
+                if (vals.size() != verts.size())
+                    fail(kp + ": " + std::to_string(verts.size()) + " vertices but " +
+                         std::to_string(vals.size()) + " values");
+            }
+            std::vector<std::pair<uint32_t, glm::vec3>> entries;
+            for (size_t i = 0; i < verts.size(); ++i) {
+                if (verts[i] >= prim.sourceVertexCount)
+                    fail(kp + "/vertices: vertex " + std::to_string(verts[i]) + " is out of range (" +
+                         std::to_string(prim.sourceVertexCount) + " vertices)");
+                for (uint32_t v : copies[verts[i]]) entries.emplace_back(v, vals[i]);
+            }
+            std::sort(entries.begin(), entries.end(),
+                      [](const auto& a, const auto& b) { return a.first < b.first; });
+            for (size_t i = 1; i < entries.size(); ++i)
+                if (entries[i].first == entries[i - 1].first) fail(kp + "/vertices: vertex listed twice");
+            for (auto& [v, val] : entries) {
+                key.vertices.push_back(v);
+                key.values.push_back(val);
+            }
+            prim.keys.maps[static_cast<size_t>(k.map)].push_back(std::move(key));
+        }
+        for (auto& m : prim.keys.maps)
+            std::stable_sort(m.begin(), m.end(),
+                             [](const PaintKey& a, const PaintKey& b) { return a.time < b.time; });
+    }
+
+    void readCameras() {
+        const json& cameras = arrayOf("cameras");
+        for (size_t i = 0; i < cameras.size(); ++i) {
+            const json& c = cameras[i];
+            const std::string ptr = indexed("cameras", i);
+            Camera cam;
+            cam.name = c.value("name", "");
+            const std::string type = c.value("type", "");
+            if (type == "perspective") {
+                if (!c.contains("perspective")) fail(ptr + "/perspective: missing");
+                const json& p = c["perspective"];
+                cam.yfov = p.value("yfov", cam.yfov);
+                cam.aspectRatio = p.value("aspectRatio", 0.0f);
+                cam.znear = p.value("znear", cam.znear);
+                cam.zfar = p.value("zfar", 0.0f);
+            } else if (type == "orthographic") {
+                if (!c.contains("orthographic")) fail(ptr + "/orthographic: missing");
+                const json& o = c["orthographic"];
+                cam.orthographic = true;
+                cam.xmag = o.value("xmag", 1.0f);
+                cam.ymag = o.value("ymag", 1.0f);
+                cam.znear = o.value("znear", cam.znear);
+                cam.zfar = o.value("zfar", 0.0f);
+            } else {
+                fail(ptr + "/type: unknown camera type '" + type + "'");
+            }
+            scene_.cameras.push_back(cam);
+        }
+    }
+
+    void readLights() {
+        auto ext = doc_.find("extensions");
+        if (ext == doc_.end() || !ext->is_object() || !ext->contains("KHR_lights_punctual")) return;
+        const json& k = (*ext)["KHR_lights_punctual"];
+        const std::string ptr = "/extensions/KHR_lights_punctual/lights";
+        if (!k.is_object() || !k.contains("lights") || !k["lights"].is_array())
+            fail(ptr + ": expected an array");
+        const json& lights = k["lights"];
+        for (size_t i = 0; i < lights.size(); ++i) {
+            const json& l = lights[i];
+            const std::string lp = ptr + "/" + std::to_string(i);
+            try {
+                Light light;
+                light.name = l.value("name", "");
+                const std::string type = l.value("type", "");
+                if (type == "directional")
+                    light.type = LightType::Directional;
+                else if (type == "point")
+                    light.type = LightType::Point;
+                else if (type == "spot")
+                    light.type = LightType::Spot;
+                else
+                    fail(lp + "/type: unknown light type '" + type + "'");
+                if (l.contains("color"))
+                    light.color = {l["color"].at(0).get<float>(), l["color"].at(1).get<float>(),
+                                   l["color"].at(2).get<float>()};
+                light.intensity = l.value("intensity", 1.0f);
+                light.range = l.value("range", 0.0f);
+                if (l.contains("spot")) {
+                    light.innerConeAngle = l["spot"].value("innerConeAngle", 0.0f);
+                    light.outerConeAngle = l["spot"].value("outerConeAngle", 0.7853982f);
+                }
+                scene_.lights.push_back(light);
+            } catch (const json::exception& e) {
+                fail(lp + ": " + e.what());
+            }
+        }
+    }
+
+    void readNodes() {
+        const json& nodes = arrayOf("nodes");
+        const size_t count = nodes.size();
+        std::vector<int> parent(count, -1);
+        for (size_t i = 0; i < count; ++i) {
+            const json& jn = nodes[i];
+            const std::string ptr = indexed("nodes", i);
+            Node node;
+            node.name = jn.value("name", "");
+            if (jn.contains("matrix")) {
+                node.transform.useMatrix = true;
+                for (int c = 0; c < 16; ++c)
+                    node.transform.matrix[c / 4][c % 4] = jn["matrix"][static_cast<size_t>(c)].get<float>();
+            }
+            if (jn.contains("translation")) {
+                const json& t = jn["translation"];
+                node.transform.translation = {t[0].get<float>(), t[1].get<float>(), t[2].get<float>()};
+            }
+            if (jn.contains("rotation")) {
+                const json& r = jn["rotation"];
+                node.transform.rotation =
+                    glm::quat(r[3].get<float>(), r[0].get<float>(), r[1].get<float>(), r[2].get<float>());
+            }
+            if (jn.contains("scale")) {
+                const json& s = jn["scale"];
+                node.transform.scale = {s[0].get<float>(), s[1].get<float>(), s[2].get<float>()};
+            }
+            const Transform& tr = node.transform;
+            bool finite = true;
+            for (int c = 0; c < 4; ++c)
+                for (int k = 0; k < 4; ++k) finite = finite && std::isfinite(tr.matrix[c][k]);
+            for (int k = 0; k < 3; ++k)
+                finite = finite && std::isfinite(tr.translation[k]) && std::isfinite(tr.scale[k]);
+            for (int k = 0; k < 4; ++k) finite = finite && std::isfinite(tr.rotation[k]);
+            if (!finite) fail(ptr + ": transform is not finite (NaN or Inf)");
+            node.mesh = jn.value("mesh", -1);
+            if (node.mesh >= 0) checkIndex(node.mesh, scene_.meshes.size(), ptr + "/mesh", "mesh");
+            node.camera = jn.value("camera", -1);
+            if (node.camera >= 0) checkIndex(node.camera, scene_.cameras.size(), ptr + "/camera", "camera");
+            if (jn.contains("skin"))
+                scene_.warnings.push_back(ptr + " ('" + node.name +
+                                          "'): skinned mesh shown in its bind pose");
+            if (auto ext = jn.find("extensions"); ext != jn.end()) {
+                if (auto kl = ext->find("KHR_lights_punctual"); kl != ext->end()) {
+                    if (!kl->is_object() || !kl->contains("light") || !(*kl)["light"].is_number_integer())
+                        fail(ptr + "/extensions/KHR_lights_punctual/light: expected a light index");
+                    node.light = (*kl)["light"].get<int>();
+                    checkIndex(node.light, scene_.lights.size(),
+                               ptr + "/extensions/KHR_lights_punctual/light", "light");
+                }
+                if (auto ke = ext->find(kEaselExtension); ke != ext->end())
+                    readNodeExtension(*ke, ptr + "/extensions/" + kEaselExtension, node);
+            }
+            for (const auto& c : jn.value("children", json::array())) {
+                int child = c.get<int>();
+                checkIndex(child, count, ptr + "/children", "node");
+                if (static_cast<size_t>(child) == i)
+                    fail(ptr + "/children: node is its own child (recursive nodes)");
+                if (parent[static_cast<size_t>(child)] >= 0)
+                    fail(ptr + "/children: node " + std::to_string(child) + " already has parent " +
+                         std::to_string(parent[static_cast<size_t>(child)]) + " (nodes must form a tree)");
+                parent[static_cast<size_t>(child)] = static_cast<int>(i);
+                node.children.push_back(child);
+            }
+            scene_.nodes.push_back(std::move(node));
+        }
+        // With at most one parent each, a loop is a chain of parents that comes back to where it started.
+        for (size_t i = 0; i < count; ++i) {
+            size_t steps = 0;
+            for (int p = parent[i]; p >= 0; p = parent[static_cast<size_t>(p)])
+                if (static_cast<size_t>(p) == i || ++steps > count)
+                    fail(indexed("nodes", i) + ": node loop (the node is its own ancestor; recursive nodes)");
+        }
+        parent_ = std::move(parent);
+    }
+
+    void readRoots() {
+        const json& scenes = arrayOf("scenes");
+        if (doc_.contains("scene")) {
+            sceneIndex_ = doc_["scene"].get<int>();
+            checkIndex(sceneIndex_, scenes.size(), "/scene", "scene");
+        } else if (!scenes.empty()) {
+            sceneIndex_ = 0;
+        } else {
+            if (scene_.nodes.empty()) fail("/scenes: the file has no scene and no nodes (no root node)");
+            for (size_t i = 0; i < scene_.nodes.size(); ++i)
+                if (parent_[i] < 0) scene_.roots.push_back(static_cast<int>(i));
+            scene_.warnings.push_back("the file has no scene; every parentless node is shown");
+            return;
+        }
+        const json& s = scenes[static_cast<size_t>(sceneIndex_)];
+        const std::string ptr = indexed("scenes", static_cast<size_t>(sceneIndex_));
+        scene_.name = s.value("name", "");
+        for (const auto& r : s.value("nodes", json::array())) {
+            int root = r.get<int>();
+            checkIndex(root, scene_.nodes.size(), ptr + "/nodes", "node");
+            if (parent_[static_cast<size_t>(root)] >= 0)
+                fail(ptr + "/nodes: root node " + std::to_string(root) + " is also a child of node " +
+                     std::to_string(parent_[static_cast<size_t>(root)]));
+            scene_.roots.push_back(root);
+        }
+        if (scene_.roots.empty()) fail(ptr + "/nodes: the scene has no root node");
+    }
+
+    void readRootExtension() {
+        auto ext = doc_.find("extensions");
+        if (ext == doc_.end() || !ext->contains(kEaselExtension)) return;
+        readSceneExtension((*ext)[kEaselExtension], std::string("/extensions/") + kEaselExtension, scene_);
+    }
+
+    const tinygltf::Model& model_;
+    const json& doc_;
+    AccessorReader reader_;
+    Scene scene_;
+    int sceneIndex_ = 0;
+    std::vector<int> parent_;
+};
+
+// A loader must refuse a file whose required extensions it does not implement (Draco, for example).
+void checkExtensionsRequired(const json& doc) {
+    static const std::set<std::string> supported = {"KHR_texture_transform", "KHR_lights_punctual",
+                                                    kEaselExtension};
+    auto it = doc.find("extensionsRequired");
+    if (it == doc.end()) return;
+    for (const auto& e : *it)
+        if (!supported.count(e.get<std::string>()))
+            fail("/extensionsRequired: requires the unsupported extension " + e.get<std::string>());
+}
+
+Scene importFromBytes(const std::string& path, const std::vector<unsigned char>& bytes) {
+    const bool binary = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
+    json doc;
+    try {
+        if (binary)
+            doc = json::parse(glbJson(bytes));
+        else
+            doc = json::parse(bytes.begin(), bytes.end());
+    } catch (const json::parse_error& e) {
+        fail(std::string("not a glTF file (invalid JSON: ") + e.what() + ")");
+    }
+    if (auto e = checkGltfTypes(doc)) fail(*e);
+    checkExtensionsRequired(doc);
+
+    tinygltf::TinyGLTF loader;
+    loader.SetImageLoader(&keepEncodedImage, nullptr);
+    loader.SetStoreOriginalJSONForExtrasAndExtensions(false);
+    tinygltf::Model model;
+    std::string err, warn;
+    const std::string base = std::filesystem::path(path).parent_path().string();
+    bool ok =
+        binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, bytes.data(),
+                                             static_cast<unsigned>(bytes.size()), base)
+               : loader.LoadASCIIFromString(&model, &err, &warn, reinterpret_cast<const char*>(bytes.data()),
+                                            static_cast<unsigned>(bytes.size()), base);
+    if (!ok) fail("cannot read the glTF data: " + firstLine(err.empty() ? warn : err));
+    Scene scene = GltfImporter(model, doc).run();
+    return scene;
+}
+
+} // namespace
+
+Scene importGltf(const std::string& path) {
+    try {
+        return importFromBytes(path, readBytes(path));
+    } catch (const std::bad_alloc&) {
+        throw std::runtime_error(path + ": out of memory while reading (file too large or corrupt)");
+    } catch (const json::exception& e) {
+        throw std::runtime_error(path + ": malformed glTF (" + std::string(e.what()) + ")");
+    } catch (const std::exception& e) {
+        throw std::runtime_error(path + ": " + e.what());
+    }
+}
+
+} // namespace easel

@@ -1,0 +1,107 @@
+#include "io/scene_io.h"
+
+#include "io/gltf_export.h"
+#include "io/gltf_import.h"
+#include "io/mesh_import.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+namespace easel {
+namespace {
+
+std::string lowerExtension(const std::string& path) {
+    std::string ext = std::filesystem::path(path).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    return ext;
+}
+
+// A glTF file with an unusual name is still recognised by its content.
+bool looksLikeGltf(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    char head[64] = {};
+    in.read(head, sizeof head);
+    std::string s(head, static_cast<size_t>(in.gcount()));
+    if (s.rfind("glTF", 0) == 0) return true;
+    size_t first = s.find_first_not_of(" \t\r\n");
+    return first != std::string::npos && s[first] == '{' && s.find("\"asset\"") != std::string::npos;
+}
+
+} // namespace
+
+Scene loadScene(const std::string& path) {
+    std::error_code ec;
+    if (path.empty()) throw std::runtime_error("no file name given");
+    if (!std::filesystem::exists(path, ec)) throw std::runtime_error(path + ": file not found");
+    const std::string ext = lowerExtension(path);
+    try {
+        if (ext == ".gltf" || ext == ".glb") return importGltf(path);
+        if (isMeshFormat(path)) return importMeshFile(path);
+        if (looksLikeGltf(path)) return importGltf(path);
+    } catch (const std::bad_alloc&) {
+        throw std::runtime_error(path + ": out of memory while reading");
+    }
+    throw std::runtime_error(path + ": unsupported file format '" + ext +
+                             "' (Easel reads .gltf, .glb, .obj, .ply, .off and .stl)");
+}
+
+void saveScene(const Scene& scene, const std::string& path) {
+    if (path.empty()) throw std::runtime_error("no file name given");
+    exportGltf(scene, path);
+}
+
+nlohmann::json sceneInfo(const Scene& scene) {
+    using nlohmann::json;
+    size_t keyframes = 0;
+    json meshes = json::array();
+    for (const Mesh& m : scene.meshes) {
+        size_t vertices = 0, triangles = 0, meshKeys = 0;
+        std::vector<std::string> painted;
+        json keyCounts = json::object();
+        for (const Primitive& p : m.primitives) {
+            vertices += p.vertexCount();
+            triangles += p.triangleCount();
+            meshKeys += p.keys.keyCount();
+            for (int c = 0; c < kControlMapCount; ++c) {
+                const ControlMap map = static_cast<ControlMap>(c);
+                const std::string name(controlMapName(map));
+                if (p.painted.painted(map) &&
+                    std::find(painted.begin(), painted.end(), name) == painted.end())
+                    painted.push_back(name);
+                if (!p.keys.maps[static_cast<size_t>(c)].empty())
+                    keyCounts[name] =
+                        keyCounts.value(name, size_t{0}) + p.keys.maps[static_cast<size_t>(c)].size();
+            }
+        }
+        keyframes += meshKeys;
+        meshes.push_back({{"name", m.name},
+                          {"primitives", m.primitives.size()},
+                          {"vertices", vertices},
+                          {"triangles", triangles},
+                          {"paintedChannels", painted},
+                          {"keyframes", meshKeys},
+                          {"keyframesPerChannel", keyCounts}});
+    }
+    size_t trackKeys = 0;
+    for (const auto& t : scene.paramTracks) trackKeys += t.keys.size();
+    return json{{"name", scene.name},
+                {"nodes", scene.nodes.size()},
+                {"meshes", scene.meshes.size()},
+                {"vertices", scene.vertexCount()},
+                {"triangles", scene.triangleCount()},
+                {"materials", scene.materials.size()},
+                {"textures", scene.textures.size()},
+                {"lights", scene.lights.size()},
+                {"cameras", scene.cameras.size()},
+                {"style", scene.stylization.style},
+                {"paintKeyframes", keyframes},
+                {"paramTracks", scene.paramTracks.size()},
+                {"paramKeyframes", trackKeys},
+                {"meshList", meshes},
+                {"warnings", scene.warnings}};
+}
+
+} // namespace easel
