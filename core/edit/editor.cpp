@@ -1,0 +1,470 @@
+#include "edit/editor.h"
+
+#include "edit/commands.h"
+#include "scene/keyframes.h"
+#include "style/material_decl.h"
+#include "style/preset.h"
+#include "style/style.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace easel {
+
+Editor::Editor(Scene& scene, size_t historyCapBytes) : scene_(scene), history_(historyCapBytes) {}
+
+void Editor::sceneReplaced() {
+    if (stroking_) {
+        recorder_ = StrokeRecorder();
+        stroking_ = false;
+    }
+    index_.invalidate();
+    history_.clear();
+    selection_.clear();
+    changes_.markStructure();
+}
+
+void Editor::setSelection(std::vector<int> nodes) {
+    std::erase_if(nodes, [&](int n) { return n < 0 || static_cast<size_t>(n) >= scene_.nodes.size(); });
+    std::sort(nodes.begin(), nodes.end());
+    nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+    selection_ = std::move(nodes);
+}
+
+EditError Editor::selectByName(const std::string& name, bool add) {
+    int found = -1;
+    for (size_t i = 0; i < scene_.nodes.size() && found < 0; ++i)
+        if (scene_.nodes[i].name == name) found = static_cast<int>(i);
+    for (size_t i = 0; i < scene_.nodes.size() && found < 0; ++i) {
+        int m = scene_.nodes[i].mesh;
+        if (m >= 0 && static_cast<size_t>(m) < scene_.meshes.size() &&
+            scene_.meshes[static_cast<size_t>(m)].name == name)
+            found = static_cast<int>(i);
+    }
+    if (found < 0) return "no node or mesh named '" + name + "'";
+    std::vector<int> sel = add ? selection_ : std::vector<int>{};
+    sel.push_back(found);
+    setSelection(std::move(sel));
+    return std::nullopt;
+}
+
+std::vector<PaintTarget> Editor::targetsFor(int hitNode) const {
+    std::vector<PaintTarget> out;
+    auto addNode = [&](int n) {
+        if (n < 0 || static_cast<size_t>(n) >= scene_.nodes.size()) return;
+        int m = scene_.nodes[static_cast<size_t>(n)].mesh;
+        if (m < 0 || static_cast<size_t>(m) >= scene_.meshes.size()) return;
+        for (size_t p = 0; p < scene_.meshes[static_cast<size_t>(m)].primitives.size(); ++p)
+            out.push_back({n, m, static_cast<int>(p)});
+    };
+    if (!selection_.empty())
+        for (int n : selection_) addNode(n);
+    else
+        addNode(hitNode);
+    return out;
+}
+
+std::vector<PaintTarget> Editor::selectedPrimitives() const {
+    return selection_.empty() ? std::vector<PaintTarget>{} : targetsFor(-1);
+}
+
+EditError Editor::setBrush(const BrushSettings& b) {
+    BrushSettings s = b;
+    if (auto e = sanitizeBrush(s)) return e;
+    brush = s;
+    return std::nullopt;
+}
+
+std::optional<SceneHit> Editor::pick(const Ray& ray) {
+    HitOptions opt;
+    opt.onlyNodes = selection_;
+    return hitTest(scene_, index_, ray, opt);
+}
+
+void Editor::beginStroke() {
+    if (stroking_) endStroke();
+    stroking_ = true;
+    recorder_ = StrokeRecorder();
+    lastPx_.reset();
+    carry_ = 0.0f;
+}
+
+float Editor::worldRadius(const ViewCamera& camera, const glm::vec3& at) const {
+    if (brush.unit == RadiusUnit::World) return brush.radius;
+    float depth = -(camera.view * glm::vec4(at, 1.0f)).z;
+    return camera.pixelsToWorld(brush.radius, depth);
+}
+
+void Editor::markDab(const DabResult& r) {
+    for (const auto& range : r.changed) changes_.markPainted(range);
+}
+
+DabResult Editor::dabAt(const glm::vec3& centre, float radius, const DabView& view, int hitNode) {
+    bool own = !stroking_;
+    if (own) beginStroke();
+    DabResult r = applyDab(scene_, index_, brush, targetsFor(hitNode), centre, radius, view, &recorder_);
+    markDab(r);
+    if (own) endStroke();
+    return r;
+}
+
+DabResult Editor::strokeTo(const ViewCamera& camera, glm::vec2 uv) {
+    DabResult total;
+    if (!std::isfinite(uv.x) || !std::isfinite(uv.y)) return total;
+    bool own = !stroking_;
+    if (own) beginStroke();
+    const glm::vec2 size(static_cast<float>(std::max(camera.width, 1)),
+                         static_cast<float>(std::max(camera.height, 1)));
+    const glm::vec2 px = uv * size;
+    const DabView view{camera.position(), camera.forward(), camera.orthographic};
+    auto dabAtPixel = [&](glm::vec2 p) {
+        auto hit = pick(camera.rayThrough(p / size));
+        if (!hit) return;
+        DabResult r = applyDab(scene_, index_, brush, targetsFor(hit->node), hit->point,
+                               worldRadius(camera, hit->point), view, &recorder_);
+        markDab(r);
+        total.inReach += r.inReach;
+        total.written += r.written;
+        for (const auto& c : r.changed) total.changed.push_back(c);
+    };
+    if (!lastPx_) {
+        dabAtPixel(px);
+    } else {
+        // Spacing in pixels: a fraction of the radius (world radii are measured at the previous cursor).
+        float radiusPx = brush.radius;
+        if (brush.unit == RadiusUnit::World) {
+            auto hit = pick(camera.rayThrough(*lastPx_ / size));
+            float perPx =
+                hit ? camera.pixelsToWorld(1.0f, -(camera.view * glm::vec4(hit->point, 1.0f)).z) : 0.0f;
+            radiusPx = perPx > 0.0f ? brush.radius / perPx : 1.0f;
+        }
+        const float spacing = std::max(kDabSpacing * radiusPx, 1.0f);
+        const glm::vec2 seg = px - *lastPx_;
+        const float len = glm::length(seg);
+        float t = spacing - carry_;
+        int guard = 0;
+        while (t <= len && guard++ < 100000) {
+            dabAtPixel(*lastPx_ + seg * (t / len));
+            t += spacing;
+        }
+        carry_ = len - (t - spacing);
+    }
+    lastPx_ = px;
+    if (own) endStroke();
+    return total;
+}
+
+bool Editor::endStroke() {
+    if (!stroking_) return false;
+    stroking_ = false;
+    lastPx_.reset();
+    auto deltas = recorder_.finish(scene_);
+    if (deltas.empty()) return false;
+    history_.record(std::make_unique<PaintCommand>("Paint " + std::string(controlChannelName(brush.channel)),
+                                                   std::move(deltas)));
+    return true;
+}
+
+void Editor::cancelStroke() {
+    if (!stroking_) return;
+    stroking_ = false;
+    lastPx_.reset();
+    PaintCommand undoIt("cancel", recorder_.finish(scene_));
+    undoIt.revert(scene_, changes_);
+}
+
+EditError Editor::flood(ControlChannel channel, float value) {
+    if (!std::isfinite(value)) return std::string("flood value is not a finite number");
+    auto prims = selectedPrimitives();
+    if (prims.empty()) return std::string("flood needs a selection");
+    auto deltas = floodChannel(scene_, prims, channel, value);
+    if (deltas.empty()) return std::nullopt;
+    auto cmd = std::make_unique<PaintCommand>("Flood " + std::string(controlChannelName(channel)),
+                                              std::move(deltas));
+    for (const auto& d : cmd->deltas())
+        changes_.markPaintedAll(d.mesh, d.primitive, d.map,
+                                scene_.meshes[static_cast<size_t>(d.mesh)]
+                                    .primitives[static_cast<size_t>(d.primitive)]
+                                    .vertexCount());
+    history_.record(std::move(cmd));
+    return std::nullopt;
+}
+
+EditError Editor::reset(ControlChannel channel) {
+    auto prims = selectedPrimitives();
+    if (prims.empty()) return std::string("reset needs a selection");
+    auto deltas = resetChannel(scene_, prims, channel);
+    if (deltas.empty()) return std::nullopt;
+    auto cmd = std::make_unique<PaintCommand>("Reset " + std::string(controlChannelName(channel)),
+                                              std::move(deltas));
+    for (const auto& d : cmd->deltas()) changes_.markPainted(d.range());
+    history_.record(std::move(cmd));
+    return std::nullopt;
+}
+
+EditError Editor::setStylization(const Stylization& s, const std::string& label) {
+    if (!findStyle(s.style)) return "unknown style '" + s.style + "'";
+    if (s.style == scene_.stylization.style && s.params == scene_.stylization.params) return std::nullopt;
+    history_.execute(std::make_unique<StylizationCommand>(label, scene_.stylization, s), scene_, changes_);
+    return std::nullopt;
+}
+
+EditError Editor::setStyle(const std::string& style) {
+    Stylization s = scene_.stylization;
+    s.style = style;
+    return setStylization(s, "Style " + style);
+}
+
+namespace {
+EditError validated(const ParamDecl& decl, ParamValue& value, std::string* warning) {
+    bool clamped = false;
+    if (auto e = validateParam(decl, value, clamped)) return e;
+    if (clamped && warning) *warning = "parameter '" + decl.name + "' was clamped to its range";
+    return std::nullopt;
+}
+
+void putValue(ParamValues& values, const ParamDecl& decl, const ParamValue& value) {
+    if (value == decl.defaultValue)
+        values.erase(decl.name);
+    else
+        values[decl.name] = value;
+}
+} // namespace
+
+EditError Editor::setParam(const std::string& name, ParamValue value, std::string* warning) {
+    const StyleDecl* style = findStyle(scene_.stylization.style);
+    if (!style) return "unknown style '" + scene_.stylization.style + "'";
+    const ParamDecl* decl = findParam(*style, name);
+    if (!decl) return "style '" + style->name + "' has no parameter '" + name + "'";
+    if (auto e = validated(*decl, value, warning)) return e;
+    Stylization s = scene_.stylization;
+    putValue(s.params, *decl, value);
+    return setStylization(s, "Set " + name);
+}
+
+EditError Editor::applyStylePreset(const StylePreset& preset, std::vector<std::string>* warnings) {
+    Stylization s = scene_.stylization;
+    try {
+        auto w = easel::applyStylePreset(preset, s);
+        if (warnings) warnings->insert(warnings->end(), w.begin(), w.end());
+    } catch (const std::exception& e) {
+        return std::string(e.what());
+    }
+    return setStylization(s, "Preset " + preset.name);
+}
+
+EditError Editor::setMaterial(int index, const Material& m, const std::string& label) {
+    if (index < 0 || static_cast<size_t>(index) >= scene_.materials.size())
+        return "no material " + std::to_string(index);
+    const Material& before = scene_.materials[static_cast<size_t>(index)];
+    if (before == m) return std::nullopt;
+    history_.execute(std::make_unique<MaterialCommand>(label, index, before, m), scene_, changes_);
+    return std::nullopt;
+}
+
+EditError Editor::setMaterialParam(int index, const std::string& name, ParamValue value,
+                                   std::string* warning) {
+    if (index < 0 || static_cast<size_t>(index) >= scene_.materials.size())
+        return "no material " + std::to_string(index);
+    Material m = scene_.materials[static_cast<size_t>(index)];
+    const ParamDecl* decl = materialParams(m.kind).find(name);
+    if (!decl) return "material " + std::to_string(index) + " has no attribute '" + name + "'";
+    if (auto e = validated(*decl, value, warning)) return e;
+    putValue(m.painterly, *decl, value);
+    return setMaterial(index, m, "Set " + name);
+}
+
+namespace {
+bool finiteTransform(const Transform& t) {
+    auto f = [](float x) { return std::isfinite(x); };
+    for (int i = 0; i < 3; ++i)
+        if (!f(t.translation[i]) || !f(t.scale[i])) return false;
+    for (int i = 0; i < 4; ++i)
+        if (!f(t.rotation[i])) return false;
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r)
+            if (!f(t.matrix[c][r])) return false;
+    return true;
+}
+} // namespace
+
+EditError Editor::setTransform(int node, const Transform& t) {
+    if (node < 0 || static_cast<size_t>(node) >= scene_.nodes.size())
+        return "no node " + std::to_string(node);
+    if (!finiteTransform(t)) return std::string("transform has a non-finite component");
+    const Node& n = scene_.nodes[static_cast<size_t>(node)];
+    history_.execute(std::make_unique<NodeCommand>("Transform " + n.name, node,
+                                                   NodeCommand::State{n.transform, n.visible},
+                                                   NodeCommand::State{t, n.visible}),
+                     scene_, changes_);
+    return std::nullopt;
+}
+
+EditError Editor::setVisible(int node, bool visible) {
+    if (node < 0 || static_cast<size_t>(node) >= scene_.nodes.size())
+        return "no node " + std::to_string(node);
+    const Node& n = scene_.nodes[static_cast<size_t>(node)];
+    if (n.visible == visible) return std::nullopt;
+    history_.execute(std::make_unique<NodeCommand>(visible ? "Show " + n.name : "Hide " + n.name, node,
+                                                   NodeCommand::State{n.transform, n.visible},
+                                                   NodeCommand::State{n.transform, visible}),
+                     scene_, changes_);
+    return std::nullopt;
+}
+
+int Editor::addProxy(const std::string& name, Primitive geometry, const Transform& transform,
+                     Material material) {
+    material.kind = MaterialKind::Proxy;
+    if (material.name.empty()) material.name = name;
+    Node node;
+    node.name = name;
+    node.transform = transform;
+    Mesh mesh;
+    mesh.name = name;
+    mesh.primitives.push_back(std::move(geometry));
+    history_.execute(std::make_unique<AddNodeCommand>("Add proxy " + name, std::move(node), std::move(mesh),
+                                                      std::move(material)),
+                     scene_, changes_);
+    return static_cast<int>(scene_.nodes.size()) - 1;
+}
+
+EditError Editor::setPaintKeys(std::optional<ControlMap> map, Interpolation interp) {
+    auto prims = selectedPrimitives();
+    if (prims.empty()) return std::string("keying paint needs a selection");
+    const double t = scene_.timeline.time;
+    auto cmd = std::make_unique<CompositeCommand>("Set paint key");
+    std::vector<std::pair<int, int>> done;
+    for (const auto& p : prims) {
+        if (std::find(done.begin(), done.end(), std::make_pair(p.mesh, p.primitive)) != done.end()) continue;
+        done.push_back({p.mesh, p.primitive});
+        const Primitive& prim =
+            scene_.meshes[static_cast<size_t>(p.mesh)].primitives[static_cast<size_t>(p.primitive)];
+        std::vector<ControlMap> maps;
+        if (map) {
+            maps.push_back(*map);
+        } else {
+            for (int m = 0; m < kControlMapCount; ++m)
+                if (prim.painted.painted(static_cast<ControlMap>(m)) ||
+                    !prim.keys.maps[static_cast<size_t>(m)].empty())
+                    maps.push_back(static_cast<ControlMap>(m));
+            if (maps.empty()) maps.push_back(brush.channel.map);
+        }
+        for (ControlMap m : maps) {
+            const auto& keys = prim.keys.maps[static_cast<size_t>(m)];
+            std::optional<PaintKey> before;
+            if (auto i = findPaintKey(keys, t)) before = keys[*i];
+            cmd->add(std::make_unique<PaintKeyCommand>(p.mesh, p.primitive, m, t, std::move(before),
+                                                       makePaintKey(prim, m, t, interp)));
+        }
+    }
+    history_.execute(std::move(cmd), scene_, changes_);
+    return std::nullopt;
+}
+
+EditError Editor::deletePaintKeys(std::optional<ControlMap> map) {
+    auto prims = selectedPrimitives();
+    if (prims.empty()) return std::string("deleting paint keys needs a selection");
+    const double t = scene_.timeline.time;
+    auto cmd = std::make_unique<CompositeCommand>("Delete paint key");
+    for (const auto& p : prims) {
+        const Primitive& prim =
+            scene_.meshes[static_cast<size_t>(p.mesh)].primitives[static_cast<size_t>(p.primitive)];
+        for (int m = 0; m < kControlMapCount; ++m) {
+            if (map && static_cast<int>(*map) != m) continue;
+            const auto& keys = prim.keys.maps[static_cast<size_t>(m)];
+            if (auto i = findPaintKey(keys, t))
+                cmd->add(std::make_unique<PaintKeyCommand>(p.mesh, p.primitive, static_cast<ControlMap>(m), t,
+                                                           keys[*i], std::nullopt));
+        }
+    }
+    if (cmd->empty()) return "no paint key at time " + std::to_string(t);
+    history_.execute(std::move(cmd), scene_, changes_);
+    return std::nullopt;
+}
+
+EditError Editor::setParamKey(const std::string& target, const std::string& name,
+                              std::optional<ParamValue> value, Interpolation interp) {
+    ParamValues* values = paramTarget(scene_, target);
+    if (!values) return "unknown key target '" + target + "' (expected \"style\" or \"material:<index>\")";
+    const ParamDecl* decl = nullptr;
+    if (target == "style") {
+        const StyleDecl* style = findStyle(scene_.stylization.style);
+        if (style) decl = findParam(*style, name);
+    } else {
+        int i = std::stoi(target.substr(9));
+        decl = materialParams(scene_.materials[static_cast<size_t>(i)].kind).find(name);
+    }
+    if (!decl) return "'" + target + "' has no parameter '" + name + "'";
+    ParamValue v = decl->defaultValue;
+    if (value) {
+        v = *value;
+    } else if (auto it = values->find(name); it != values->end()) {
+        v = it->second;
+    }
+    if (auto e = validated(*decl, v, nullptr)) return e;
+    std::vector<ParamTrack> tracks = scene_.paramTracks;
+    std::optional<ParamTrack> before;
+    if (ParamTrack* t = findParamTrack(tracks, target, name)) before = *t;
+    easel::setParamKey(tracks, target, name, ParamKey{scene_.timeline.time, v, interp});
+    history_.execute(std::make_unique<ParamTrackCommand>("Key " + name, target, name, before,
+                                                         *findParamTrack(tracks, target, name)),
+                     scene_, changes_);
+    return std::nullopt;
+}
+
+EditError Editor::deleteParamKey(const std::string& target, const std::string& name) {
+    std::vector<ParamTrack> tracks = scene_.paramTracks;
+    ParamTrack* t = findParamTrack(tracks, target, name);
+    if (!t) return "'" + name + "' on '" + target + "' has no keys";
+    ParamTrack before = *t;
+    if (!easel::deleteParamKey(tracks, target, name, scene_.timeline.time))
+        return "'" + name + "' has no key at time " + std::to_string(scene_.timeline.time);
+    std::optional<ParamTrack> after;
+    if (ParamTrack* a = findParamTrack(tracks, target, name)) after = *a;
+    history_.execute(std::make_unique<ParamTrackCommand>("Delete key " + name, target, name, before, after),
+                     scene_, changes_);
+    return std::nullopt;
+}
+
+void Editor::setTime(double seconds) {
+    if (!std::isfinite(seconds)) return;
+    scene_.timeline.time = seconds;
+    changes_.markTime();
+    evaluateKeys();
+}
+
+void Editor::setFrame(double frame) {
+    double fps = scene_.timeline.fps > 0.0 ? scene_.timeline.fps : 24.0;
+    setTime(frame / fps);
+}
+
+void Editor::evaluateKeys() {
+    const double t = scene_.timeline.time;
+    for (size_t m = 0; m < scene_.meshes.size(); ++m)
+        for (size_t p = 0; p < scene_.meshes[m].primitives.size(); ++p) {
+            Primitive& prim = scene_.meshes[m].primitives[p];
+            if (prim.keys.empty()) continue;
+            auto ranges = evaluatePaintKeys(prim, t);
+            for (int c = 0; c < kControlMapCount; ++c)
+                if (ranges[static_cast<size_t>(c)].changed)
+                    changes_.markPainted({static_cast<int>(m), static_cast<int>(p),
+                                          static_cast<ControlMap>(c), ranges[static_cast<size_t>(c)].first,
+                                          ranges[static_cast<size_t>(c)].last});
+        }
+    auto r = evaluateParamTracks(scene_, t);
+    if (r.stylization) changes_.markStylization();
+    for (int mi : r.materials) changes_.markMaterial(mi);
+}
+
+bool Editor::undo() {
+    if (stroking_) endStroke();
+    return history_.undo(scene_, changes_);
+}
+
+bool Editor::redo() {
+    if (stroking_) endStroke();
+    return history_.redo(scene_, changes_);
+}
+
+} // namespace easel
