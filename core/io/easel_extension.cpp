@@ -112,7 +112,7 @@ TextureRef readTextureRef(const json& j, const std::string& ptr, size_t textureC
 
 } // namespace
 
-const char* interpolationName(Interpolation i) {
+const char* interpolationKeyword(Interpolation i) {
     switch (i) {
     case Interpolation::Step:
         return "step";
@@ -183,7 +183,7 @@ PrimitiveKeyData readPrimitiveExtension(const json& ext, const std::string& ptr)
 json writePrimitiveExtension(const std::vector<PrimitiveKeyRecord>& keys) {
     json byMap = json::object();
     for (const auto& r : keys) {
-        json k = {{"time", r.time}, {"interpolation", interpolationName(r.interpolation)}};
+        json k = {{"time", r.time}, {"interpolation", interpolationKeyword(r.interpolation)}};
         if (r.verticesAccessor >= 0) {
             k["vertices"] = r.verticesAccessor;
             k["values"] = r.valuesAccessor;
@@ -339,7 +339,7 @@ json writeSceneExtension(const Scene& s) {
             for (const auto& k : t.keys)
                 keys.push_back({{"time", k.time},
                                 {"value", paramToJson(k.value)},
-                                {"interpolation", interpolationName(k.interpolation)}});
+                                {"interpolation", interpolationKeyword(k.interpolation)}});
             tracks.push_back({{"target", t.target}, {"param", t.param}, {"keys", keys}});
         }
         j["paramTracks"] = tracks;

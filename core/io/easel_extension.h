@@ -45,6 +45,6 @@ nlohmann::json writeSceneExtension(const Scene& s);
 nlohmann::json paramToJson(const ParamValue& v);
 ParamValue paramFromJson(const nlohmann::json& j, const std::string& ptr);
 
-const char* interpolationName(Interpolation i);
+const char* interpolationKeyword(Interpolation i);
 
 } // namespace easel
