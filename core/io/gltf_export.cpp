@@ -255,6 +255,13 @@ class GltfWriter {
             });
             attributes["TEXCOORD_0"] = addAccessor(buf.data(), nv, kFloat, "VEC2", 2, kArrayBuffer);
         }
+        if (p.texcoords1.size() == m.n_vertices()) {
+            gather(2, [&](OpenMesh::VertexHandle v, float* o) {
+                const glm::vec2& t = p.texcoords1[static_cast<size_t>(v.idx())];
+                o[0] = t.x, o[1] = t.y;
+            });
+            attributes["TEXCOORD_1"] = addAccessor(buf.data(), nv, kFloat, "VEC2", 2, kArrayBuffer);
+        }
         if (p.hasColors) {
             gather(4, [&](OpenMesh::VertexHandle v, float* o) {
                 const auto& c = m.color(v);

@@ -579,6 +579,7 @@ class GltfImporter {
                 };
                 optional("NORMAL", {3}, floatOnly, g.normals);
                 optional("TEXCOORD_0", {2}, floatOrNorm, g.texcoords);
+                optional("TEXCOORD_1", {2}, floatOrNorm, g.texcoords1);
                 optional("COLOR_0", {3, 4}, floatOrNorm, g.colors);
                 optional("TANGENT", {4}, floatOnly, g.tangents);
                 for (int c = 0; c < kControlMapCount; ++c)

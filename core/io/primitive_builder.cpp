@@ -60,6 +60,7 @@ Primitive buildPrimitive(SourceGeometry g, BuildStats& stats) {
     p.hasColors = g.colors.size() == n && n > 0;
     if (!p.hasNormals) g.normals = angleWeightedNormals(g.positions, g.triangles);
     const bool hasTangents = g.tangents.size() == n && n > 0;
+    const bool hasTexcoords1 = g.texcoords1.size() == n && n > 0;
 
     TriMesh& m = p.mesh;
     m.reserve(n, g.triangles.size() * 3 / 2, g.triangles.size());
@@ -73,6 +74,7 @@ Primitive buildPrimitive(SourceGeometry g, BuildStats& stats) {
         const glm::vec4 c = p.hasColors ? g.colors[s] : glm::vec4(1.0f);
         m.set_color(vh, TriMesh::Color(c.r, c.g, c.b, c.a));
         if (hasTangents) p.tangents.push_back(g.tangents[s]);
+        if (hasTexcoords1) p.texcoords1.push_back(g.texcoords1[s]);
         p.sourceVertex.push_back(s);
         return vh;
     };

@@ -39,6 +39,7 @@ struct Primitive {
     bool hasTexcoords = false;
     bool hasColors = false;
     std::vector<glm::vec4> tangents; // per OpenMesh vertex; empty when the file has none
+    std::vector<glm::vec2> texcoords1; // TEXCOORD_1 per OpenMesh vertex (kept for round trips); empty if none
 
     std::vector<uint32_t> sourceVertex;                 // OpenMesh vertex -> source vertex
     uint32_t sourceVertexCount = 0;                     // vertices in the source primitive

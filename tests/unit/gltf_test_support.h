@@ -124,7 +124,8 @@ inline void expectSamePrimitive(const Primitive& a, const Primitive& b, const st
         if (a.hasColors) bad += !bitEqual(a.mesh.color(v), b.mesh.color(v));
     }
     EXPECT_EQ(bad, 0u) << "vertex attributes differ";
-    EXPECT_EQ(a.tangents.size(), b.tangents.size());
+    EXPECT_EQ(a.tangents, b.tangents);
+    EXPECT_EQ(a.texcoords1, b.texcoords1);
     EXPECT_TRUE(a.painted == b.painted);
     EXPECT_TRUE(a.keys == b.keys);
 }
