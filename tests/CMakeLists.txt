@@ -30,6 +30,14 @@ if(TARGET easel_render)
   easel_add_test_dir(gpu gpu easel_gpu_testing)
 endif()
 
+# Editor smoke tests and command-line tests: they run the easel executable (a display is needed).
+easel_add_test_dir(ui ui easel_model)
+foreach(t test_editor_smoke)
+  if(TARGET ${t})
+    add_dependencies(${t} easel)
+  endif()
+endforeach()
+
 if(EASEL_BENCHMARKS)
   find_package(benchmark REQUIRED)
   file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_*.cpp)

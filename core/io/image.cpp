@@ -67,6 +67,8 @@ void writeImage(const std::string& path, const Image& image) {
         if (!out) throw std::runtime_error(path + ": cannot create an image writer (" + OIIO::geterror() + ")");
         OIIO::ImageSpec spec(image.width, image.height, image.channels, exr ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::UINT8);
         if (exr) spec.attribute("compression", "zip");
+        // Our alpha is coverage, not premultiplication: write colour as it is.
+        spec.attribute("oiio:UnassociatedAlpha", 1);
         if (!out->open(tempNamed, spec)) throw std::runtime_error(path + ": cannot open for writing (" + out->geterror() + ")");
         std::vector<float> data = image.pixels;
         for (float& p : data) {

@@ -54,7 +54,7 @@ Image paperFromHeight(const Image& height) {
     out.height = h;
     out.channels = 3;
     out.pixels.resize(static_cast<size_t>(w) * static_cast<size_t>(h) * 3);
-    const float slopeGain = 4.0f; // a height step of 1/8 over two texels reads as a full slope
+    const float slopeGain = 2.0f; // a height step of 1/4 over two texels reads as a full slope
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) {
             size_t i = (static_cast<size_t>(y) * static_cast<size_t>(w) + static_cast<size_t>(x)) * 3;
@@ -92,7 +92,7 @@ Image makeProceduralPaper(int size, uint32_t seed) {
                 valueNoise(u * static_cast<float>(fp), v * static_cast<float>(fp * 8), fp, seed + 17u);
             float blotch = valueNoise(u * 8.0f, v * 8.0f, 8, seed + 31u);
             height.pixels[static_cast<size_t>(y) * static_cast<size_t>(size) + static_cast<size_t>(x)] =
-                std::clamp(0.55f * grain + 0.3f * fibre + 0.15f * blotch, 0.0f, 1.0f);
+                std::clamp(0.7f * grain + 0.15f * fibre + 0.15f * blotch, 0.0f, 1.0f);
         }
     return paperFromHeight(height);
 }

@@ -20,5 +20,6 @@ void main() {
     // Normalised so that flat paper keeps its colour: only the relief is shaded, not the whole image.
     float flatShade = 1.0 - pow(1.0 - L.z, 2.0) * u_substrateShading;
     s = abs(flatShade) > 1e-3 ? clamp(s / flatShade, 0.0, 2.0) : 1.0;
-    o_output = finiteOr0(vec4(clamp(c.rgb * s, 0.0, 1.0), c.a));
+    // The finished image is opaque: the paper is part of the painting.
+    o_output = finiteOr0(vec4(clamp(c.rgb * s, 0.0, 1.0), 1.0));
 }

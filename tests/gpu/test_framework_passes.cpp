@@ -182,8 +182,10 @@ TEST_F(FrameworkPasses, SubstrateLightingMatchesCpuReference) {
 }
 
 TEST_F(FrameworkPasses, FxaaSmoothsEdgesKeepsFlatAreasAndAlpha) {
-    scene.stylization.params["substrateShading"] = 0.0;
     scene.stylization.params["antiAliasing"] = false;
+    renderFrame(96, 64);
+    // Without substrate lighting, "output" is FXAA's own result (alpha included).
+    ASSERT_TRUE(renderer->graph().setEnabled("substrateLighting", false));
     renderFrame(96, 64);
     Image raw = renderer->readTarget("output");
     scene.stylization.params["antiAliasing"] = true;

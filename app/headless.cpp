@@ -1,0 +1,148 @@
+#include "headless.h"
+
+#include "gpu/context.h"
+#include "io/image.h"
+#include "io/scene_io.h"
+#include "render/renderer.h"
+#include "scene_source.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <map>
+
+namespace easel::app {
+namespace {
+
+std::string shaderRoot() {
+    return std::string(EASEL_SOURCE_DIR) + "/shaders";
+}
+
+ViewCamera cameraFor(const Scene& scene, int w, int h) {
+    if (auto c = firstSceneCamera(scene, w, h)) return *c;
+    OrbitCamera orbit = framedCamera(scene);
+    float radius = 1.0f;
+    if (auto b = scene.bounds()) radius = glm::length(b->max - b->min) * 0.5f;
+    return orbit.view(w, h, radius);
+}
+
+bool displayTarget(const render::PassGraph& graph, const std::string& name) {
+    for (const auto& t : graph.targets())
+        if (t.name == name) return t.format == TargetFormat::RGBA8;
+    return false;
+}
+
+double median(std::vector<double> v) {
+    if (v.empty()) return 0.0;
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+}
+
+} // namespace
+
+int runRender(const Options& o) {
+    Scene scene = openScene(o.scene);
+    applyOverrides(scene, o);
+    auto context = gpu::createHeadlessContext();
+    gpu::ShaderLibrary shaders(shaderRoot());
+    render::Renderer renderer(shaders);
+    ViewCamera cam = cameraFor(scene, o.width, o.height);
+    // Two frames: the second has a valid previous-frame depth and velocity.
+    renderer.render(scene, cam, {o.width, o.height}, o.scale);
+    renderer.render(scene, cam, {o.width, o.height}, o.scale);
+    for (const auto& d : shaders.diagnostics())
+        std::fprintf(stderr, "easel: shader %s failed:\n%s", d.variant.c_str(), d.log.c_str());
+    if (!shaders.diagnostics().empty()) throw std::runtime_error("shaders failed to compile (see above)");
+    if (!renderer.graph().target(o.target)) {
+        std::string names;
+        for (const auto& t : renderer.graph().targets()) names += (names.empty() ? "" : ", ") + t.name;
+        throw std::runtime_error("--target: no target '" + o.target + "' (available: " + names + ")");
+    }
+    std::string ext = o.output.size() >= 4 ? o.output.substr(o.output.size() - 4) : "";
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    bool exr = ext == ".exr";
+    if (!exr && ext != ".png") throw std::runtime_error("--output: use a .png or .exr file name");
+    if (!exr && !displayTarget(renderer.graph(), o.target))
+        std::fprintf(
+            stderr,
+            "easel: warning: '%s' is a float target; PNG clamps it to 0..1 (use .exr to keep values)\n",
+            o.target.c_str());
+    Image img = renderer.readTarget(o.target);
+    writeImage(o.output, img);
+    return 0;
+}
+
+int runBench(const Options& o) {
+    Scene scene = openScene(o.scene);
+    applyOverrides(scene, o);
+    auto context = gpu::createHeadlessContext();
+    gpu::ShaderLibrary shaders(shaderRoot());
+    render::Renderer renderer(shaders);
+    ViewCamera cam = cameraFor(scene, o.width, o.height);
+    const int warmup = 3;
+    std::map<std::string, std::vector<double>> gpuMs, cpuMs;
+    std::vector<double> frameMs;
+    for (int f = 0; f < warmup + o.frames; ++f) {
+        auto t0 = std::chrono::steady_clock::now();
+        renderer.render(scene, cam, {o.width, o.height}, o.scale);
+        glFinish();
+        auto t1 = std::chrono::steady_clock::now();
+        if (f < warmup) continue;
+        frameMs.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+        for (const auto& t : renderer.graph().timings()) {
+            gpuMs[t.name].push_back(t.gpuMs);
+            cpuMs[t.name].push_back(t.cpuMs);
+        }
+    }
+    nlohmann::json j;
+    j["renderer"] = context->rendererName();
+    j["scene"] = o.scene.empty() ? "demo" : o.scene;
+    j["triangles"] = scene.triangleCount();
+    j["size"] = {o.width, o.height};
+    j["renderScale"] = renderer.renderScale();
+    j["style"] = renderer.styleName();
+    j["frames"] = o.frames;
+    nlohmann::json passes = nlohmann::json::array();
+    double gpuTotal = 0.0;
+    for (const auto& t : renderer.graph().timings()) {
+        double g = median(gpuMs[t.name]);
+        gpuTotal += t.enabled ? g : 0.0;
+        passes.push_back(
+            {{"name", t.name}, {"enabled", t.enabled}, {"gpuMs", g}, {"cpuMs", median(cpuMs[t.name])}});
+    }
+    j["passes"] = passes;
+    j["gpuMsTotal"] = gpuTotal;
+    j["frameMs"] = median(frameMs);
+    nlohmann::json targets = nlohmann::json::array();
+    for (const auto& t : renderer.graph().targets())
+        targets.push_back({{"name", t.name},
+                           {"size", {t.extent.width, t.extent.height}},
+                           {"copies", t.copies},
+                           {"bytes", t.bytes}});
+    j["targets"] = targets;
+    j["targetsAllocated"] = renderer.graph().targets().size();
+    j["targetBytes"] = renderer.graph().targetBytes();
+    j["shaderVariants"] = shaders.variantNames();
+    j["shaderVariantsCompiled"] = shaders.variantCount();
+    std::cout << j.dump(2) << "\n";
+    return 0;
+}
+
+int runInfo(const Options& o) {
+    Scene scene = loadScene(o.scene);
+    std::cout << sceneInfo(scene).dump(2) << "\n";
+    return 0;
+}
+
+int runConvert(const Options& o) {
+    Scene scene = loadScene(o.scene);
+    saveScene(scene, o.output);
+    for (const auto& w : scene.warnings) std::fprintf(stderr, "easel: warning: %s\n", w.c_str());
+    return 0;
+}
+
+} // namespace easel::app

@@ -1,0 +1,41 @@
+#include "scene_source.h"
+
+#include "io/scene_io.h"
+#include "scene/primitives.h"
+#include "style/style.h"
+
+#include <cstdio>
+#include <stdexcept>
+
+namespace easel::app {
+
+Scene openScene(const std::string& path) {
+    if (path.empty()) return makeDemoScene();
+    return loadScene(path);
+}
+
+void applyOverrides(Scene& scene, const Options& options) {
+    if (!options.style.empty()) {
+        if (!findStyle(options.style)) {
+            std::string names;
+            for (const auto& s : styleDecls()) names += (names.empty() ? "" : ", ") + s.name;
+            throw std::runtime_error("--style: unknown style '" + options.style + "' (known: " + names + ")");
+        }
+        scene.stylization.style = options.style;
+    }
+    const StyleDecl& style = *findStyle(scene.stylization.style);
+    for (const auto& [name, text] : options.params) {
+        const ParamDecl* decl = findParam(style, name);
+        if (!decl)
+            throw std::runtime_error("--param: style '" + style.name + "' has no parameter '" + name + "'");
+        ParamValue v;
+        bool clamped = false;
+        if (auto err = parseParamText(*decl, text, v, clamped)) throw std::runtime_error("--param: " + *err);
+        if (clamped)
+            std::fprintf(stderr, "easel: warning: --param %s=%s was clamped to its range\n", name.c_str(),
+                         text.c_str());
+        scene.stylization.params[name] = v;
+    }
+}
+
+} // namespace easel::app

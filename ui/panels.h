@@ -1,0 +1,95 @@
+#pragma once
+// ImGui panels of the editor. No OpenGL here: images arrive as ImTextureID, render statistics as plain rows.
+// Panels edit nothing themselves: they return what the user asked for, and the app carries it out through
+// the same Editor commands that scripts and tests use.
+#include "scene/scene.h"
+#include "style/param.h"
+#include "style/style.h"
+
+#include <imgui.h>
+
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace easel::ui {
+
+// ---- debug view and passes ----
+struct PassRow {
+    std::string name, label;
+    bool enabled = true;
+    double gpuMs = 0.0, cpuMs = 0.0;
+    std::vector<float> history;
+};
+struct TargetRow {
+    std::string name, format, description;
+    int width = 0, height = 0, copies = 1;
+    size_t bytes = 0;
+};
+struct DebugState {
+    std::string target = "output";
+    bool channels[4] = {true, true, true, false};
+    bool negative = false, srgb = false, lab = false;
+    float exposure = 1.0f;
+};
+struct RenderReport {
+    std::vector<PassRow> passes;
+    std::vector<TargetRow> targets;
+    std::vector<std::string> variants;
+    std::vector<std::pair<std::string, std::string>> diagnostics; // variant, log
+    size_t shaderCompiles = 0;
+    size_t framesRendered = 0;
+    size_t primitivesUploaded = 0, controlRangeUploads = 0, bytesUploaded = 0;
+    size_t paintedBytes = 0, paintedMaps = 0, meshMaps = 0;
+};
+struct DebugActions {
+    std::vector<std::pair<std::string, bool>> passToggles;
+    bool reloadShaders = false;
+    bool viewChanged = false;
+};
+DebugActions drawDebugPanel(const RenderReport& report, DebugState& state);
+// Shader errors, shown over the viewport so that they are seen, not only in a terminal.
+void drawShaderErrors(const RenderReport& report);
+
+// ---- declared parameters ----
+struct ParamEdit {
+    std::string name;
+    ParamValue value;
+    bool commit = false; // the edit ended (slider released, Enter): make it one undo step
+};
+// One widget per declaration, grouped by ParamDecl::group; `labelFor` lets a style rename nothing here but
+// lets callers add suffixes (units).
+std::vector<ParamEdit> drawParamSet(const ParamSet& set, const ParamValues& values, const char* id);
+
+// ---- scene ----
+struct OutlinerActions {
+    std::optional<int> select;
+    bool additive = false;
+    std::optional<int> toggleVisible;
+    std::optional<std::pair<int, std::string>> rename;
+    std::optional<int> frame;
+};
+OutlinerActions drawOutliner(const Scene& scene, const std::vector<int>& selection);
+
+struct TransformEdit {
+    int node = -1;
+    Transform transform;
+    bool commit = false;
+};
+std::optional<TransformEdit> drawTransform(const Scene& scene, int node);
+
+// ---- status ----
+struct StatusInfo {
+    int viewportW = 0, viewportH = 0, internalW = 0, internalH = 0;
+    float renderScale = 1.0f;
+    double frameMs = 0.0, gpuMs = 0.0;
+    size_t targetBytes = 0, targetCount = 0;
+    std::string style, message;
+    bool modified = false;
+};
+void drawStatusBar(const StatusInfo& info, float height);
+
+std::string formatBytes(size_t bytes);
+
+} // namespace easel::ui

@@ -1,0 +1,96 @@
+#include "panels.h"
+
+#include <cmath>
+#include <cstring>
+#include <map>
+
+namespace easel::ui {
+namespace {
+
+std::string labelWithUnit(const ParamDecl& d) {
+    return d.unit.empty() ? d.label : d.label + " (" + d.unit + ")";
+}
+
+void finishItem(std::vector<ParamEdit>& edits, const ParamDecl& d, const ParamValue& v, bool changed) {
+    bool commit = ImGui::IsItemDeactivatedAfterEdit();
+    if (changed || commit) edits.push_back({d.name, v, commit});
+    if (ImGui::IsItemHovered()) {
+        if (d.type == ParamType::Float || d.type == ParamType::Int)
+            ImGui::SetTooltip("%s\nrange %g..%g (slider %g..%g)%s\nCtrl+click to type a value",
+                              d.name.c_str(), d.hardMin, d.hardMax, d.softMin, d.softMax,
+                              d.scalesWithRenderScale ? "\nscales with the render scale" : "");
+        else
+            ImGui::SetTooltip("%s", d.name.c_str());
+    }
+}
+
+} // namespace
+
+std::vector<ParamEdit> drawParamSet(const ParamSet& set, const ParamValues& values, const char* id) {
+    std::vector<ParamEdit> edits;
+    ImGui::PushID(id);
+    std::string group = "\x01";
+    bool open = true;
+    for (const ParamDecl& d : set.decls()) {
+        if (d.group != group) {
+            group = d.group;
+            open = group.empty() || ImGui::TreeNodeEx(group.c_str(), ImGuiTreeNodeFlags_DefaultOpen |
+                                                                         ImGuiTreeNodeFlags_NoTreePushOnOpen);
+        }
+        if (!open) continue;
+        std::string label = labelWithUnit(d) + "##" + d.name;
+        switch (d.type) {
+        case ParamType::Float: {
+            auto v = static_cast<float>(paramNumber(values, d));
+            bool log = d.softMin > 0.0 && d.softMax / std::max(d.softMin, 1e-30) > 100.0;
+            bool changed = ImGui::SliderFloat(label.c_str(), &v, static_cast<float>(d.softMin),
+                                              static_cast<float>(d.softMax), "%.4g",
+                                              log ? ImGuiSliderFlags_Logarithmic : 0);
+            finishItem(edits, d, static_cast<double>(v), changed);
+            break;
+        }
+        case ParamType::Int: {
+            int v = static_cast<int>(std::lround(paramNumber(values, d)));
+            bool changed =
+                ImGui::SliderInt(label.c_str(), &v, static_cast<int>(d.softMin), static_cast<int>(d.softMax));
+            finishItem(edits, d, static_cast<double>(v), changed);
+            break;
+        }
+        case ParamType::Bool: {
+            bool v = paramBool(values, d);
+            bool changed = ImGui::Checkbox(label.c_str(), &v);
+            // A checkbox edit is complete at once.
+            if (changed) edits.push_back({d.name, v, true});
+            break;
+        }
+        case ParamType::Color: {
+            glm::vec3 c = paramColor(values, d);
+            bool changed = ImGui::ColorEdit3(label.c_str(), &c.x);
+            finishItem(edits, d, c, changed);
+            break;
+        }
+        case ParamType::Enum: {
+            std::string cur = paramEnum(values, d);
+            if (ImGui::BeginCombo(label.c_str(), cur.c_str())) {
+                for (const auto& o : d.options)
+                    if (ImGui::Selectable(o.c_str(), o == cur)) edits.push_back({d.name, o, true});
+                ImGui::EndCombo();
+            }
+            break;
+        }
+        case ParamType::String: {
+            std::string cur = paramString(values, d);
+            char buf[512];
+            std::strncpy(buf, cur.c_str(), sizeof buf - 1);
+            buf[sizeof buf - 1] = '\0';
+            if (ImGui::InputText(label.c_str(), buf, sizeof buf, ImGuiInputTextFlags_EnterReturnsTrue))
+                edits.push_back({d.name, std::string(buf), true});
+            break;
+        }
+        }
+    }
+    ImGui::PopID();
+    return edits;
+}
+
+} // namespace easel::ui
