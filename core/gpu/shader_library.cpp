@@ -111,7 +111,7 @@ std::string ShaderLibrary::expand(const std::string& file, const std::vector<std
 }
 
 fs::file_time_type ShaderLibrary::newestStamp(const std::vector<std::string>& files) const {
-    fs::file_time_type newest{};
+    auto newest = fs::file_time_type::min(); // the clock's epoch is not 1970: times can be negative
     for (const auto& f : files) {
         std::error_code ec;
         auto t = fs::last_write_time(root_ / f, ec);

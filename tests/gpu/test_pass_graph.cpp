@@ -1,0 +1,134 @@
+// Pass graph: order, ping-pong of read-write targets, only needed targets allocated, disabled passes.
+#include "gpu_fixture.h"
+#include "render/pass_graph.h"
+
+#include <algorithm>
+
+using namespace easel;
+using namespace easel::render;
+
+namespace {
+
+TargetDecl target(const std::string& name, TargetFormat f = TargetFormat::RGBA16F) {
+    return {name, f, TargetSize::Scaled, ""};
+}
+
+// A pass that clears its first output to a value and records that it ran.
+GraphPass fill(const std::string& name, std::vector<std::string> in, std::vector<std::string> out,
+               float value, std::vector<std::string>& log) {
+    GraphPass p;
+    p.decl.name = name;
+    p.decl.label = name;
+    p.decl.inputs = std::move(in);
+    p.decl.outputs = std::move(out);
+    p.execute = [name, value, &log](PassContext&) {
+        log.push_back(name);
+        const float v[4] = {value, value, value, value};
+        glClearBufferfv(GL_COLOR, 0, v);
+    };
+    return p;
+}
+
+} // namespace
+
+class PassGraphTest : public easel::testing::GpuTest {};
+
+TEST_F(PassGraphTest, AllocatesOnlyTargetsThatPassesUse) {
+    std::vector<std::string> log;
+    PassGraph g;
+    std::vector<TargetDecl> decls = {target("a"), target("b"), target("unused1"), target("unused2")};
+    std::vector<GraphPass> passes;
+    passes.push_back(fill("first", {}, {"a"}, 1.0f, log));
+    passes.push_back(fill("second", {"a"}, {"b"}, 2.0f, log));
+    g.build(std::move(passes), decls, {8, 4}, {8, 4});
+    ASSERT_EQ(g.targets().size(), 2u);
+    EXPECT_EQ(g.target("unused1"), nullptr);
+    EXPECT_EQ(g.targetBytes(), 2u * 8 * 4 * 8);
+    g.execute();
+    EXPECT_EQ(log, (std::vector<std::string>{"first", "second"}));
+    EXPECT_FLOAT_EQ(g.target("b")->readRGBA()[0], 2.0f);
+}
+
+TEST_F(PassGraphTest, ReadBeforeWriteAndUndeclaredTargetsAreErrors) {
+    std::vector<std::string> log;
+    PassGraph g;
+    std::vector<GraphPass> passes;
+    passes.push_back(fill("reader", {"a"}, {"b"}, 1.0f, log));
+    EXPECT_THROW(g.build(std::move(passes), {target("a"), target("b")}, {4, 4}, {4, 4}), std::runtime_error);
+    std::vector<GraphPass> p2;
+    p2.push_back(fill("writer", {}, {"nope"}, 1.0f, log));
+    EXPECT_THROW(g.build(std::move(p2), {target("a")}, {4, 4}, {4, 4}), std::runtime_error);
+}
+
+TEST_F(PassGraphTest, ReadWriteTargetIsPingPonged) {
+    // "accumulate" reads and writes "x": it must read the previous contents from one texture and write the
+    // other, never the one it samples.
+    std::vector<std::string> log;
+    PassGraph g;
+    std::vector<GraphPass> passes;
+    passes.push_back(fill("init", {}, {"x"}, 1.0f, log));
+    GraphPass acc;
+    acc.decl.name = acc.decl.label = "accumulate";
+    acc.decl.inputs = {"x"};
+    acc.decl.outputs = {"x"};
+    GLuint sampled = 0, written = 0;
+    acc.execute = [&](PassContext& ctx) {
+        sampled = ctx.inputs.at("x")->id();
+        GLint id = 0;
+        glGetFramebufferAttachmentParameteriv(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0,
+                                              GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME, &id);
+        written = static_cast<GLuint>(id);
+        const float v[4] = {5, 5, 5, 5};
+        glClearBufferfv(GL_COLOR, 0, v);
+    };
+    passes.push_back(std::move(acc));
+    g.build(std::move(passes), {target("x")}, {4, 4}, {4, 4});
+    ASSERT_EQ(g.targets().size(), 1u);
+    EXPECT_EQ(g.targets()[0].copies, 2);
+    g.execute();
+    EXPECT_NE(sampled, 0u);
+    EXPECT_NE(sampled, written);
+    EXPECT_EQ(g.target("x")->id(), written); // the latest contents are what the debug view shows
+    EXPECT_FLOAT_EQ(g.target("x")->readRGBA()[0], 5.0f);
+}
+
+TEST_F(PassGraphTest, DisabledPassIsSkippedOrPassesItsInputThrough) {
+    std::vector<std::string> log;
+    PassGraph g;
+    bool copied = false;
+    g.setCopyFunction([&](const gpu::Texture2D&, Extent) {
+        copied = true;
+        const float v[4] = {7, 7, 7, 7};
+        glClearBufferfv(GL_COLOR, 0, v);
+    });
+    std::vector<GraphPass> passes;
+    passes.push_back(fill("source", {}, {"a"}, 1.0f, log));
+    passes.push_back(fill("inPlace", {"a"}, {"a"}, 3.0f, log));
+    passes.push_back(fill("resample", {"a"}, {"b"}, 4.0f, log));
+    g.build(std::move(passes), {target("a"), target("b")}, {4, 4}, {4, 4});
+    ASSERT_TRUE(g.setEnabled("inPlace", false));
+    ASSERT_TRUE(g.setEnabled("resample", false));
+    EXPECT_FALSE(g.setEnabled("nosuchpass", false));
+    g.execute();
+    EXPECT_EQ(log, (std::vector<std::string>{"source"}));
+    EXPECT_FLOAT_EQ(g.target("a")->readRGBA()[0], 1.0f); // in-place pass skipped: contents unchanged
+    EXPECT_TRUE(copied);                                 // b still gets a's contents
+    EXPECT_FLOAT_EQ(g.target("b")->readRGBA()[0], 7.0f);
+    EXPECT_FALSE(g.timings()[1].enabled);
+}
+
+TEST_F(PassGraphTest, EveryPassIsTimed) {
+    std::vector<std::string> log;
+    PassGraph g;
+    std::vector<GraphPass> passes;
+    passes.push_back(fill("p1", {}, {"a"}, 1.0f, log));
+    passes.push_back(fill("p2", {"a"}, {"b"}, 1.0f, log));
+    g.build(std::move(passes), {target("a"), target("b")}, {64, 64}, {64, 64});
+    for (int i = 0; i < 4; ++i) g.execute();
+    ASSERT_EQ(g.timings().size(), 2u);
+    for (const auto& t : g.timings()) {
+        EXPECT_GE(t.gpuMs, 0.0);
+        EXPECT_GE(t.cpuMs, 0.0);
+        EXPECT_FALSE(t.gpuHistory.empty()) << t.name; // GPU timer results arrive a frame or two later
+    }
+}

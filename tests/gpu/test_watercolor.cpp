@@ -1,0 +1,481 @@
+// Watercolor style passes: semantic tests (what each control and parameter does to the image), CPU
+// references for pigment density and edge darkening from the same frame's read-back inputs, render-scale
+// invariance, and extremes (controls of +-10, parameters at and beyond their limits) with no NaN/Inf.
+#include "gpu_fixture.h"
+#include "render_helpers.h"
+#include "scene/primitives.h"
+#include "style/style.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <functional>
+
+using namespace easel;
+using namespace easel::testing;
+
+namespace {
+
+const char* const kWatercolorPasses[] = {"pigmentDensity",     "separableH",         "separableV",
+                                         "bleeding",           "edgeDarkening",      "gapsOverlaps",
+                                         "pigmentApplication", "substrateDistortion"};
+
+// Paints every vertex of a node's primitives with `value` in one control map.
+void paint(Scene& scene, int node, ControlMap map, glm::vec3 value) {
+    Mesh& mesh = scene.meshes[static_cast<size_t>(scene.nodes[static_cast<size_t>(node)].mesh)];
+    for (Primitive& prim : mesh.primitives) {
+        auto& values = prim.painted.ensure(map, prim.vertexCount());
+        std::fill(values.begin(), values.end(), value);
+    }
+}
+
+// Three identical spheres side by side on bare paper (left, middle, right); returns their node indices.
+std::array<int, 3> threeSpheres(Scene& scene, glm::vec3 colour) {
+    std::array<int, 3> n{};
+    const float xs[3] = {-2.3f, 0.0f, 2.3f};
+    const char* names[3] = {"Left", "Middle", "Right"};
+    for (int i = 0; i < 3; ++i)
+        n[static_cast<size_t>(i)] =
+            addObject(scene, names[i], makeSphere(1.0f, 48, 24), colour, glm::vec3(xs[i], 0.0f, 0.0f));
+    scene.stylization.style = "watercolor";
+    return n;
+}
+
+float lumaOf(glm::vec3 c) {
+    return glm::dot(c, glm::vec3(0.241f, 0.691f, 0.068f));
+}
+
+double psnr(const Image& a, const Image& b) {
+    double se = 0.0;
+    size_t n = 0;
+    for (int y = 0; y < a.height; ++y)
+        for (int x = 0; x < a.width; ++x)
+            for (int c = 0; c < 3; ++c) {
+                double d = a.at(x, y, c) - b.at(x, y, c);
+                se += d * d;
+                ++n;
+            }
+    double mse = se / static_cast<double>(n);
+    return mse <= 0.0 ? 99.0 : 10.0 * std::log10(1.0 / mse);
+}
+
+class Watercolor : public GpuTest {
+  protected:
+    void SetUp() override {
+        GpuTest::SetUp();
+        shaders = std::make_unique<gpu::ShaderLibrary>(shaderRoot());
+        renderer = std::make_unique<render::Renderer>(*shaders);
+    }
+    void renderFrame(const Scene& scene, int w, int h, float scale = 1.0f) {
+        ViewCamera cam = framedView(scene, w, h);
+        renderer->render(scene, cam, {w, h}, scale);
+        ASSERT_TRUE(shaders->diagnostics().empty()) << shaders->diagnostics().front().log;
+    }
+    // Enables the watercolor passes up to and including `last` (by order), disables the rest.
+    void enableUpTo(const std::string& last) {
+        bool on = true;
+        for (const char* p : kWatercolorPasses) {
+            ASSERT_TRUE(renderer->graph().setEnabled(p, on)) << p;
+            if (last == p) on = false;
+        }
+    }
+    void enableAll() { enableUpTo(""); }
+    std::unique_ptr<gpu::ShaderLibrary> shaders;
+    std::unique_ptr<render::Renderer> renderer;
+};
+
+// Mean of f over the covered pixels (colour alpha > 0.5) of the third `third` (0 = left) of the image.
+double meanOverThird(const Image& coverage, int third, const std::function<double(int, int)>& f,
+                     int* count = nullptr) {
+    double sum = 0.0;
+    int n = 0;
+    int x0 = coverage.width * third / 3, x1 = coverage.width * (third + 1) / 3;
+    for (int y = 0; y < coverage.height; ++y)
+        for (int x = x0; x < x1; ++x)
+            if (coverage.at(x, y, 3) > 0.5f) {
+                sum += f(x, y);
+                ++n;
+            }
+    if (count) *count = n;
+    return n ? sum / n : 0.0;
+}
+
+} // namespace
+
+TEST_F(Watercolor, AllEightPassesRunInOrderAndEveryTargetIsFinite) {
+    Scene scene = makeDemoScene();
+    scene.stylization.style = "watercolor";
+    renderFrame(scene, 96, 64);
+    std::vector<std::string> names;
+    for (const auto& t : renderer->graph().timings()) names.push_back(t.name);
+    auto it = std::find(names.begin(), names.end(), "edgeDetection");
+    ASSERT_NE(it, names.end());
+    for (const char* p : kWatercolorPasses) {
+        ++it;
+        ASSERT_NE(it, names.end());
+        EXPECT_EQ(*it, p);
+    }
+    EXPECT_EQ(*++it, "antiAliasing");
+    for (const auto& t : renderer->graph().targets())
+        EXPECT_TRUE(allFinite(renderer->readTarget(t.name))) << t.name;
+    // The style changes the image against the framework alone.
+    Image wc = renderer->readTarget("stylization");
+    scene.stylization.style = "framework";
+    renderFrame(scene, 96, 64);
+    EXPECT_LT(psnr(wc, renderer->readTarget("stylization")), 40.0);
+}
+
+TEST_F(Watercolor, PigmentDensityDarkensPositiveAndDilutesNegativeTowardPaper) {
+    Scene scene;
+    auto n = threeSpheres(scene, glm::vec3(0.3f, 0.5f, 0.7f));
+    const glm::vec3 paper(0.96f, 0.93f, 0.85f);
+    scene.stylization.params["substrateColor"] = paper;
+    paint(scene, n[0], ControlMap::Pigment, glm::vec3(0.0f, 0.0f, 1.0f));
+    paint(scene, n[2], ControlMap::Pigment, glm::vec3(0.0f, 0.0f, -1.0f));
+    renderFrame(scene, 150, 50);
+    Image cov = renderer->readTarget("colour"), styl = renderer->readTarget("stylization");
+    auto lum = [&](int x, int y) { return static_cast<double>(lumaOf(glm::vec3(pixel(styl, x, y)))); };
+    auto paperDist = [&](int x, int y) {
+        return static_cast<double>(glm::length(glm::vec3(pixel(styl, x, y)) - paper));
+    };
+    int count[3];
+    double l[3], d[3];
+    for (int i = 0; i < 3; ++i) {
+        l[i] = meanOverThird(cov, i, lum, &count[i]);
+        d[i] = meanOverThird(cov, i, paperDist);
+        ASSERT_GT(count[i], 100) << i;
+    }
+    std::printf("density +1/0/-1: luma %.3f %.3f %.3f, distance to paper %.3f %.3f %.3f\n", l[0], l[1], l[2],
+                d[0], d[1], d[2]);
+    EXPECT_LT(l[0], l[1] - 0.05);
+    EXPECT_GT(l[2], l[1] + 0.1);
+    EXPECT_LT(d[2], 0.25 * d[1]); // -1: diluted to (almost) the bare paper
+}
+
+TEST_F(Watercolor, PigmentDensityMatchesCpuReference) {
+    Scene scene = makeDemoScene();
+    scene.stylization.style = "watercolor";
+    const glm::vec3 paper(0.9f, 0.88f, 0.8f);
+    scene.stylization.params["substrateColor"] = paper;
+    // A spread of densities: -1.5 .. +2 across the vertices of every object.
+    for (size_t i = 0; i < scene.nodes.size(); ++i) {
+        if (scene.nodes[i].mesh < 0) continue;
+        for (Primitive& prim : scene.meshes[static_cast<size_t>(scene.nodes[i].mesh)].primitives) {
+            auto& v = prim.painted.ensure(ControlMap::Pigment, prim.vertexCount());
+            for (size_t k = 0; k < v.size(); ++k)
+                v[k] = glm::vec3(0.0f, 0.0f, -1.5f + 3.5f * static_cast<float>((k * 7919) % 101) / 100.0f);
+        }
+    }
+    enableUpTo("");
+    for (const char* p : kWatercolorPasses) renderer->graph().setEnabled(p, false);
+    renderFrame(scene, 80, 48);
+    Image input = renderer->readTarget("stylization");
+    renderer->graph().setEnabled("pigmentDensity", true);
+    renderFrame(scene, 80, 48);
+    Image out = renderer->readTarget("stylization"), ctrl = renderer->readTarget("pigmentCtrl");
+    double maxErr = 0.0;
+    int varied = 0;
+    for (int y = 0; y < out.height; ++y)
+        for (int x = 0; x < out.width; ++x) {
+            float rho = std::clamp(ctrl.at(x, y, 2), -10.0f, 10.0f) + 1.0f;
+            varied += std::abs(rho - 1.0f) > 0.2f;
+            for (int c = 0; c < 3; ++c) {
+                float v = std::clamp(input.at(x, y, c), 0.0f, 1.0f);
+                float dense = std::pow(std::max(v, 1e-6f), std::max(rho, 0.0f));
+                float expect = paper[c] + (dense - paper[c]) * std::clamp(rho, 0.0f, 1.0f);
+                maxErr = std::max(maxErr, static_cast<double>(std::abs(expect - out.at(x, y, c))));
+            }
+            EXPECT_EQ(out.at(x, y, 3), input.at(x, y, 3));
+        }
+    EXPECT_GT(varied, out.width * out.height / 10);
+    EXPECT_LT(maxErr, 2e-3); // RGBA16F round trip
+}
+
+TEST_F(Watercolor, EdgeDarkeningMatchesCpuReference) {
+    Scene scene = makeDemoScene();
+    scene.stylization.style = "watercolor";
+    scene.stylization.params["edgeDarkeningIntensity"] = 2.0;
+    // Edge intensity control from -1 to +1 over the vertices.
+    for (size_t i = 0; i < scene.nodes.size(); ++i) {
+        if (scene.nodes[i].mesh < 0) continue;
+        for (Primitive& prim : scene.meshes[static_cast<size_t>(scene.nodes[i].mesh)].primitives) {
+            auto& v = prim.painted.ensure(ControlMap::Edge, prim.vertexCount());
+            for (size_t k = 0; k < v.size(); ++k)
+                v[k] = glm::vec3(-1.0f + 2.0f * static_cast<float>((k * 31) % 17) / 16.0f, 0.0f, 0.0f);
+        }
+    }
+    enableUpTo("bleeding");
+    renderFrame(scene, 80, 48);
+    Image input = renderer->readTarget("stylization");
+    enableUpTo("edgeDarkening");
+    renderFrame(scene, 80, 48);
+    Image out = renderer->readTarget("stylization"), blur = renderer->readTarget("edgeBlur");
+    Image ctrl = renderer->readTarget("edgeCtrl"), bleed = renderer->readTarget("bleeding");
+    const glm::vec3 paper(1.0f);
+    double maxErr = 0.0;
+    int darkened = 0;
+    for (int y = 0; y < out.height; ++y)
+        for (int x = 0; x < out.width; ++x) {
+            glm::vec3 c = glm::clamp(glm::vec3(pixel(input, x, y)), 0.0f, 1.0f);
+            float k = std::clamp(ctrl.at(x, y, 0), -10.0f, 10.0f);
+            if (k > 0.0f) k *= 5.0f;
+            float e = std::max(blur.at(x, y, 1), 0.0f) * 2.0f * (1.0f + k);
+            e *= std::clamp(5.0f * glm::length(c - paper), 0.0f, 1.0f);
+            e *= std::clamp(1.0f - 3.0f * std::clamp(bleed.at(x, y, 3), 0.0f, 1.0f), 0.0f, 1.0f);
+            float ex = std::clamp(1.0f + e, 0.0f, 64.0f);
+            for (int ch = 0; ch < 3; ++ch) {
+                float expect = std::pow(std::max(c[ch], 1e-6f), ex);
+                // Relative to the exponent's sensitivity: half-float inputs (edge blur ~1e-3 relative).
+                double err = std::abs(expect - out.at(x, y, ch)) / (1.0 + std::abs(e));
+                maxErr = std::max(maxErr, err);
+                darkened += ch == 0 && expect < c[ch] - 0.02f;
+            }
+        }
+    EXPECT_GT(darkened, 20);
+    EXPECT_LT(maxErr, 4e-3);
+}
+
+TEST_F(Watercolor, EdgeDarkeningRisesWithIntensityAndIsNoneAtZero) {
+    Scene scene;
+    addObject(scene, "Sphere", makeSphere(1.0f, 48, 24), glm::vec3(0.4f, 0.6f, 0.8f), glm::vec3(0.0f));
+    scene.stylization.style = "watercolor";
+    enableUpTo("edgeDarkening");
+    renderFrame(scene, 64, 64);
+    Image blur = renderer->readTarget("edgeBlur");
+    double silhouette[3] = {0, 0, 0};
+    const double intensities[3] = {0.0, 1.0, 3.0};
+    Image atZero;
+    for (int i = 0; i < 3; ++i) {
+        scene.stylization.params["edgeDarkeningIntensity"] = intensities[i];
+        renderFrame(scene, 64, 64);
+        Image styl = renderer->readTarget("stylization"), cov = renderer->readTarget("colour");
+        if (i == 0) atZero = styl;
+        int n = 0;
+        for (int y = 0; y < styl.height; ++y)
+            for (int x = 0; x < styl.width; ++x)
+                if (cov.at(x, y, 3) > 0.5f && blur.at(x, y, 1) > 0.3f) {
+                    silhouette[i] += lumaOf(glm::vec3(pixel(styl, x, y)));
+                    ++n;
+                }
+        ASSERT_GT(n, 20);
+        silhouette[i] /= n;
+    }
+    std::printf("silhouette luma at intensity 0/1/3: %.3f %.3f %.3f\n", silhouette[0], silhouette[1],
+                silhouette[2]);
+    EXPECT_LT(silhouette[1], silhouette[0] - 0.02);
+    EXPECT_LT(silhouette[2], silhouette[1] - 0.02);
+    // Intensity 0 is the pass's input unchanged.
+    renderer->graph().setEnabled("edgeDarkening", false);
+    scene.stylization.params["edgeDarkeningIntensity"] = 0.0;
+    renderFrame(scene, 64, 64);
+    Image without = renderer->readTarget("stylization");
+    double maxDiff = 0.0;
+    for (size_t i = 0; i < without.pixels.size(); ++i)
+        maxDiff = std::max(maxDiff, static_cast<double>(std::abs(without.pixels[i] - atZero.pixels[i])));
+    EXPECT_LT(maxDiff, 1e-3);
+}
+
+TEST_F(Watercolor, BleedingOnlyWherePaintedAndReachesTheRadius) {
+    Scene scene;
+    const int left = addObject(scene, "Painted", makeBox(glm::vec3(1.6f)), glm::vec3(0.8f, 0.2f, 0.2f),
+                               glm::vec3(-1.8f, 0.0f, 0.0f));
+    addObject(scene, "Unpainted", makeBox(glm::vec3(1.6f)), glm::vec3(0.8f, 0.2f, 0.2f),
+              glm::vec3(1.8f, 0.0f, 0.0f));
+    scene.stylization.style = "watercolor";
+    scene.stylization.params["substrateDistortion"] = 0.0;
+    paint(scene, left, ControlMap::Abstraction, glm::vec3(0.0f, 0.0f, 1.0f));
+    const int radius = 6;
+    scene.stylization.params["bleedingRadius"] = static_cast<double>(radius);
+    enableUpTo("bleeding");
+    renderFrame(scene, 128, 64);
+    Image cov = renderer->readTarget("colour"), styl = renderer->readTarget("stylization");
+    Image mask = renderer->readTarget("bleeding");
+    // Distance from each uncovered pixel to the nearest covered one (brute force: small image).
+    auto distToCover = [&](int x, int y, int x0, int x1) {
+        float best = 1e9f;
+        for (int v = 0; v < cov.height; ++v)
+            for (int u = x0; u < x1; ++u)
+                if (cov.at(u, v, 3) > 0.5f)
+                    best = std::min(best, std::hypot(static_cast<float>(u - x), static_cast<float>(v - y)));
+        return best;
+    };
+    const int half = cov.width / 2;
+    float reach = 0.0f;
+    int unpaintedBled = 0;
+    for (int y = 0; y < cov.height; ++y)
+        for (int x = 0; x < cov.width; ++x) {
+            if (cov.at(x, y, 3) > 0.5f) {
+                if (x >= half) unpaintedBled += mask.at(x, y, 3) > 0.0f;
+                continue;
+            }
+            bool bled = glm::length(glm::vec3(pixel(styl, x, y)) - glm::vec3(1.0f)) > 0.02f;
+            if (x >= half) {
+                unpaintedBled += bled || mask.at(x, y, 3) > 0.0f;
+            } else if (bled) {
+                reach = std::max(reach, distToCover(x, y, 0, half));
+            }
+        }
+    std::printf("bleeding radius %d: colour reaches %.1f px beyond the silhouette\n", radius, reach);
+    EXPECT_EQ(unpaintedBled, 0);
+    EXPECT_GE(reach, 0.6f * radius);
+    EXPECT_LE(reach, radius + 1.5f);
+    // Twice the radius, about twice the reach.
+    scene.stylization.params["bleedingRadius"] = 2.0 * radius;
+    renderFrame(scene, 128, 64);
+    styl = renderer->readTarget("stylization");
+    float reach2 = 0.0f;
+    for (int y = 0; y < cov.height; ++y)
+        for (int x = 0; x < half; ++x)
+            if (cov.at(x, y, 3) <= 0.5f &&
+                glm::length(glm::vec3(pixel(styl, x, y)) - glm::vec3(1.0f)) > 0.02f)
+                reach2 = std::max(reach2, distToCover(x, y, 0, half));
+    std::printf("bleeding radius %d: colour reaches %.1f px\n", 2 * radius, reach2);
+    EXPECT_GE(reach2, 1.5f * reach);
+    EXPECT_LE(reach2, 2.0f * radius + 1.5f);
+}
+
+TEST_F(Watercolor, BleedingDoesNotCarryAFarObjectOverANearOne) {
+    // A painted (bleeding) red wall far behind an unpainted blue sphere.
+    Scene scene;
+    const int wall = addObject(scene, "Wall", makeBox(glm::vec3(5.0f, 3.0f, 0.2f)),
+                               glm::vec3(0.9f, 0.1f, 0.1f), glm::vec3(0.0f, 0.0f, -3.0f));
+    addObject(scene, "Sphere", makeSphere(0.8f, 48, 24), glm::vec3(0.1f, 0.2f, 0.9f), glm::vec3(0.0f));
+    scene.stylization.style = "watercolor";
+    scene.stylization.params["substrateDistortion"] = 0.0;
+    scene.stylization.params["bleedingRadius"] = 8.0;
+    enableUpTo("bleeding");
+    renderFrame(scene, 96, 64);
+    Image before = renderer->readTarget("stylization"), depth = renderer->readTarget("linearDepth");
+    paint(scene, wall, ControlMap::Abstraction, glm::vec3(0.0f, 0.0f, 1.0f));
+    renderer->invalidateScene();
+    renderFrame(scene, 96, 64);
+    Image after = renderer->readTarget("stylization");
+    // Sphere pixels: blue and nearer than the wall.
+    float wallDepth = 0.0f;
+    for (int y = 0; y < depth.height; ++y)
+        for (int x = 0; x < depth.width; ++x)
+            if (depth.at(x, y, 0) < 1.0f) wallDepth = std::max(wallDepth, depth.at(x, y, 0));
+    int sphere = 0, changedSphere = 0, changedWall = 0;
+    for (int y = 0; y < depth.height; ++y)
+        for (int x = 0; x < depth.width; ++x) {
+            glm::vec3 b(pixel(before, x, y)), a(pixel(after, x, y));
+            bool isSphere = b.b > b.r + 0.2f && depth.at(x, y, 0) < wallDepth - 0.05f;
+            float d = glm::length(a - b);
+            if (isSphere) {
+                ++sphere;
+                changedSphere += d > 0.01f;
+            } else if (depth.at(x, y, 0) < 1.0f) {
+                changedWall += d > 0.01f;
+            }
+        }
+    ASSERT_GT(sphere, 100);
+    EXPECT_EQ(changedSphere, 0);
+    EXPECT_GT(changedWall, 10); // the wall did bleed (its shading blurs)
+}
+
+TEST_F(Watercolor, DryBrushShowsPaperWhereApplicationIsNegativeOnRoughPaper) {
+    Scene scene;
+    auto n = threeSpheres(scene, glm::vec3(0.2f, 0.35f, 0.6f));
+    scene.stylization.params["substrateRoughness"] = 2.0;
+    paint(scene, n[0], ControlMap::Pigment, glm::vec3(0.0f, -0.6f, 0.0f));
+    renderFrame(scene, 150, 50);
+    Image cov = renderer->readTarget("colour"), styl = renderer->readTarget("stylization");
+    auto isPaper = [&](int x, int y) {
+        return glm::length(glm::vec3(pixel(styl, x, y)) - glm::vec3(1.0f)) < 0.05f ? 1.0 : 0.0;
+    };
+    double painted = meanOverThird(cov, 0, isPaper), unpainted = meanOverThird(cov, 1, isPaper);
+    std::printf("dry brush: paper shows on %.0f%% of the painted sphere, %.0f%% of the unpainted\n",
+                100 * painted, 100 * unpainted);
+    EXPECT_GT(painted, 0.15);
+    EXPECT_LT(unpainted, 0.01);
+    // A threshold of 20 (T = 0) turns dry brush off.
+    scene.stylization.params["drybrushThreshold"] = 20.0;
+    renderFrame(scene, 150, 50);
+    styl = renderer->readTarget("stylization");
+    EXPECT_LT(meanOverThird(cov, 0, isPaper), 0.01);
+}
+
+TEST_F(Watercolor, DistortionMovesPixelsWhereSubstrateRIsPositiveNotAtMinusPointTwo) {
+    Scene scene;
+    auto n = threeSpheres(scene, glm::vec3(0.8f, 0.4f, 0.2f));
+    scene.stylization.params["substrateRoughness"] = 2.0;
+    paint(scene, n[0], ControlMap::Substrate, glm::vec3(0.6f, 0.0f, 0.0f));
+    paint(scene, n[2], ControlMap::Substrate, glm::vec3(-0.2f, 0.0f, 0.0f));
+    renderFrame(scene, 150, 50);
+    Image cov = renderer->readTarget("colour"), moved = renderer->readTarget("stylization");
+    renderer->graph().setEnabled("substrateDistortion", false);
+    renderFrame(scene, 150, 50);
+    Image still = renderer->readTarget("stylization");
+    auto diff = [&](int x, int y) {
+        return static_cast<double>(
+            glm::length(glm::vec3(pixel(moved, x, y)) - glm::vec3(pixel(still, x, y))));
+    };
+    double d[3];
+    for (int i = 0; i < 3; ++i) d[i] = meanOverThird(cov, i, diff);
+    std::printf("distortion mean change: +0.6 %.4f, 0 %.4f, -0.2 %.4f\n", d[0], d[1], d[2]);
+    EXPECT_GT(d[0], 0.01);
+    EXPECT_GT(d[0], 2.0 * d[1]);
+    EXPECT_EQ(d[2], 0.0);
+}
+
+TEST_F(Watercolor, RenderScaleHalfAndDoubleStayCloseToScaleOne) {
+    Scene scene = makeDemoScene();
+    scene.stylization.style = "watercolor";
+    // Some of every effect, so that the pixel-measured parameters matter.
+    for (size_t i = 0; i < scene.nodes.size(); ++i)
+        if (scene.nodes[i].name == "Sphere") {
+            paint(scene, static_cast<int>(i), ControlMap::Abstraction, glm::vec3(0.0f, 0.0f, 1.0f));
+            paint(scene, static_cast<int>(i), ControlMap::Edge, glm::vec3(1.0f, 0.5f, 0.0f));
+        }
+    scene.stylization.params["substrateShading"] = 0.0; // paper relief is per-pixel noise, not the look
+    renderFrame(scene, 240, 160, 1.0f);
+    Image ref = renderer->readTarget("output");
+    const double minPsnr[2] = {24.0, 26.0};
+    int i = 0;
+    for (float s : {0.5f, 2.0f}) {
+        renderFrame(scene, 240, 160, s);
+        Image img = renderer->readTarget("output");
+        ASSERT_EQ(img.width, ref.width);
+        double p = psnr(img, ref);
+        std::printf("render scale %.1f vs 1: PSNR %.2f dB\n", s, p);
+        EXPECT_GT(p, minPsnr[i++]) << "scale " << s;
+    }
+}
+
+TEST_F(Watercolor, ExtremeControlsAndParametersStayFinite) {
+    Scene scene = makeDemoScene();
+    scene.stylization.style = "watercolor";
+    int k = 0;
+    for (size_t i = 0; i < scene.nodes.size(); ++i) {
+        if (scene.nodes[i].mesh < 0) continue;
+        float v = (k++ % 2) ? 10.0f : -10.0f;
+        for (int m = 0; m < kControlMapCount; ++m)
+            paint(scene, static_cast<int>(i), static_cast<ControlMap>(m), glm::vec3(v, -v, v));
+    }
+    auto check = [&](const std::string& what, float scale) {
+        renderFrame(scene, 48, 32, scale);
+        for (const auto& t : renderer->graph().targets())
+            EXPECT_TRUE(allFinite(renderer->readTarget(t.name))) << t.name << " with " << what;
+    };
+    check("defaults", 1.0f);
+    const StyleDecl* wc = findStyle("watercolor");
+    ASSERT_NE(wc, nullptr);
+    for (const auto& d : wc->params.decls()) {
+        const double span = d.hardMax - d.hardMin;
+        for (double v :
+             {d.hardMin, d.hardMax, d.hardMin - span - 1.0, d.hardMax + 10.0 * span + 1.0, 1e30, -1e30}) {
+            ParamValues saved = scene.stylization.params;
+            scene.stylization.params[d.name] = v;
+            check(d.name + "=" + std::to_string(v), 1.0f);
+            scene.stylization.params = saved;
+        }
+    }
+    // Every parameter at its maximum at once, at the largest render scale; then all at their minimum.
+    for (bool atMax : {true, false}) {
+        for (const auto& d : wc->params.decls())
+            scene.stylization.params[d.name] = atMax ? d.hardMax : d.hardMin;
+        check(atMax ? "all at max" : "all at min", atMax ? 2.0f : 0.25f);
+    }
+    // Controls of +-10 on uniform colour fields: pigment density of +10 drives colours to 0.
+    scene.stylization.params["substrateColor"] = glm::vec3(0.0f);
+    check("black paper", 1.0f);
+}
