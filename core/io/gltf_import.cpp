@@ -536,6 +536,7 @@ class GltfImporter {
             const auto& gm = model_.meshes[mi];
             Mesh mesh;
             mesh.name = gm.name;
+            mesh.primitives.reserve(gm.primitives.size()); // no reallocation: it would copy the meshes
             BuildStats stats;
             for (size_t pi = 0; pi < gm.primitives.size(); ++pi) {
                 const auto& gp = gm.primitives[pi];
@@ -593,7 +594,8 @@ class GltfImporter {
                     for (size_t i = 0; i < n; ++i) idx[i] = static_cast<uint32_t>(i);
                 }
                 g.triangles = assemble(gp.mode, idx, n, what + " indices");
-                Primitive prim = buildPrimitive(std::move(g), stats);
+                Primitive& prim = mesh.primitives.emplace_back();
+                buildPrimitive(std::move(g), stats, prim);
                 if (gp.material >= 0)
                     checkIndex(gp.material, scene_.materials.size(), ptr + "/material", "material");
                 prim.material = gp.material;
@@ -603,7 +605,6 @@ class GltfImporter {
                         readPrimitiveKeys((*ext)[kEaselExtension], ptr + "/extensions/" + kEaselExtension,
                                           prim);
                 }
-                mesh.primitives.push_back(std::move(prim));
             }
             if (stats.separatedTriangles)
                 scene_.warnings.push_back("mesh '" + gm.name +

@@ -202,7 +202,7 @@ Scene importMeshFile(const std::string& path) {
     BuildStats stats;
     Mesh mesh;
     mesh.name = scene.name;
-    mesh.primitives.push_back(buildPrimitive(std::move(g), stats));
+    buildPrimitive(std::move(g), stats, mesh.primitives.emplace_back());
     if (stats.separatedTriangles)
         scene.warnings.push_back(std::to_string(stats.separatedTriangles) +
                                  " non-manifold triangle(s) kept on duplicated vertices");

@@ -52,8 +52,7 @@ std::vector<glm::vec3> angleWeightedNormals(const std::vector<glm::vec3>& positi
     return sum;
 }
 
-Primitive buildPrimitive(SourceGeometry g, BuildStats& stats) {
-    Primitive p;
+void buildPrimitive(SourceGeometry g, BuildStats& stats, Primitive& p) {
     const size_t n = g.positions.size();
     p.hasNormals = g.normals.size() == n && n > 0;
     p.hasTexcoords = g.texcoords.size() == n && n > 0;
@@ -63,7 +62,8 @@ Primitive buildPrimitive(SourceGeometry g, BuildStats& stats) {
     const bool hasTexcoords1 = g.texcoords1.size() == n && n > 0;
 
     TriMesh& m = p.mesh;
-    m.reserve(n, g.triangles.size() * 3 / 2, g.triangles.size());
+    // Edges = (3 faces + boundary edges) / 2; boundary edges are at most about one per vertex.
+    m.reserve(n, g.triangles.size() * 3 / 2 + n / 2 + 16, g.triangles.size());
     p.sourceVertex.reserve(n);
     auto addVertex = [&](uint32_t s) {
         const glm::vec3& q = g.positions[s];
@@ -113,7 +113,6 @@ Primitive buildPrimitive(SourceGeometry g, BuildStats& stats) {
     }
     p.sourceVertexCount = static_cast<uint32_t>(n);
     p.sourceTriangles = std::move(g.triangles);
-    return p;
 }
 
 bool hasSourceMapping(const Primitive& p) {

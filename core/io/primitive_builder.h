@@ -34,7 +34,9 @@ std::vector<glm::vec3> angleWeightedNormals(const std::vector<glm::vec3>& positi
                                             const std::vector<std::array<uint32_t, 3>>& triangles);
 
 // OpenMesh vertex i < positions.size() is source vertex i; copies follow. Computes normals when absent.
-Primitive buildPrimitive(SourceGeometry geometry, BuildStats& stats);
+// Fills `p` (an empty primitive) in place: OpenMesh meshes have no move constructor, so a returned or
+// moved Primitive would copy its whole mesh.
+void buildPrimitive(SourceGeometry geometry, BuildStats& stats, Primitive& p);
 
 // Source vertex -> its first OpenMesh vertex; returns false when the primitive's mapping no longer fits its
 // mesh (topology edited since import), in which case export writes the OpenMesh vertices directly.
