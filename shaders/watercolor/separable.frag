@@ -36,40 +36,58 @@ layout(location = 1) out vec4 o_edgeBlur;
 
 const int kMaxRadius = 80; // 161 taps
 
+ivec2 gMax; // last texel of the inputs (all at the output size), set once in main()
+ivec2 clampTexel(ivec2 q) { return clamp(q, ivec2(0), gMax); }
+
 float sane(float v, float lo, float hi) {
     return (isnan(v) || isinf(v)) ? 0.0 : clamp(v, lo, hi);
 }
 
 vec3 colourAt(ivec2 q) {
 #if defined(HORIZONTAL)
-    return finiteOr0(fetchClamped(u_stylization, q)).rgb;
+    return finiteOr0(texelFetch(u_stylization, clampTexel(q), 0)).rgb;
 #else
-    return finiteOr0(fetchClamped(u_bleeding, q)).rgb;
+    return finiteOr0(texelFetch(u_bleeding, clampTexel(q), 0)).rgb;
 #endif
 }
 
 // The bleed control, 0..1 (negative or unpainted: no bleeding; 1 already reaches the full radius).
 float bleedAt(ivec2 q) {
 #if defined(HORIZONTAL)
-    return sane(fetchClamped(u_abstractionCtrl, q).b, 0.0, 1.0);
+    return sane(texelFetch(u_abstractionCtrl, clampTexel(q), 0).b, 0.0, 1.0);
 #else
-    return sane(fetchClamped(u_bleeding, q).a, 0.0, 1.0);
+    return sane(texelFetch(u_bleeding, clampTexel(q), 0).a, 0.0, 1.0);
 #endif
 }
 
 // (Sobel edge, width-blur input, tent input)
 vec3 edgeAt(ivec2 q) {
 #if defined(HORIZONTAL)
-    float e = sane(fetchClamped(u_edges, q).r, 0.0, 1e4);
+    float e = sane(texelFetch(u_edges, clampTexel(q), 0).r, 0.0, 1e4);
     return vec3(e);
 #else
-    vec4 e = fetchClamped(u_edgeBlur, q);
+    vec4 e = texelFetch(u_edgeBlur, clampTexel(q), 0);
     return vec3(sane(e.r, 0.0, 1e4), sane(e.g, 0.0, 1e4), sane(e.b, 0.0, 1e4));
 #endif
 }
 
 float depthAt(ivec2 q) {
-    return sane(fetchClamped(u_linearDepth, q).r, -1e4, 1e4);
+    return sane(texelFetch(u_linearDepth, clampTexel(q), 0).r, -1e4, 1e4);
+}
+
+// One tap of the bleeding blur at offset a (weight w) into sum.
+void bleedTap(ivec2 p, int a, float w, vec4 dst, bool dstBleeds, float dstDepth, float reach, float tau,
+              inout vec4 sum) {
+    ivec2 q = p + kDir * a;
+    float srcCtrl = bleedAt(q);
+    // Neither side bleeds, or out of reach: the destination's own colour (no depth or colour fetch).
+    if ((!dstBleeds && srcCtrl <= 0.0) || max(srcCtrl, dst.a) < abs(float(a)) / reach) {
+        sum += w * dst;
+        return;
+    }
+    bool behind = depthAt(q) - tau > dstDepth;
+    bool bleed = (dstBleeds && behind) || (srcCtrl > 0.0 && !behind);
+    sum += w * (bleed ? vec4(colourAt(q), srcCtrl) : dst);
 }
 
 vec4 bleedBlur(ivec2 p) {
@@ -81,60 +99,61 @@ vec4 bleedBlur(ivec2 p) {
     vec4 dst = vec4(colourAt(p), bleedAt(p));
     float dstDepth = depthAt(p);
     bool dstBleeds = dst.a > 0.0;
-    vec4 sum = vec4(0.0);
-    float wsum = 0.0;
-    for (int a = -taps; a <= taps; ++a) {
-        ivec2 q = p + kDir * a;
-        float w = exp(-float(a * a) / (2.0 * sigma * sigma));
-        float srcCtrl = bleedAt(q);
-        bool bleed = false;
-        if (max(srcCtrl, dst.a) >= abs(float(a)) / reach) {
-            bool behind = depthAt(q) - tau > dstDepth;
-            bleed = (dstBleeds && behind) || (srcCtrl > 0.0 && !behind);
-        }
-        sum += w * (bleed ? vec4(colourAt(q), srcCtrl) : dst);
-        wsum += w;
+    // Gaussian weights by recurrence (w(a+1) / w(a) = exp(-(2a + 1) / 2 sigma^2)), symmetric taps.
+    float w = 1.0, ratio = exp(-0.5 / (sigma * sigma)), ratio2 = ratio * ratio;
+    vec4 sum = dst; // a = 0: the destination itself
+    float wsum = 1.0;
+    for (int a = 1; a <= taps; ++a) {
+        w *= ratio;
+        ratio *= ratio2;
+        bleedTap(p, a, w, dst, dstBleeds, dstDepth, reach, tau, sum);
+        bleedTap(p, -a, w, dst, dstBleeds, dstDepth, reach, tau, sum);
+        wsum += 2.0 * w;
     }
     return sum / max(wsum, 1e-20);
 }
 
-float widthBlur(ivec2 p) {
+// The edge-darkening width Gaussian (per-pixel radius) and the gaps/overlaps tent in one sweep, one fetch
+// per tap: returns (width blur, tent blur).
+vec2 edgeBlurs(ivec2 p, float kgo) {
     float K = sane(u_edgeDarkeningWidth, 0.0, float(kMaxRadius));
     float ctrl = sane(texelFetch(u_edgeCtrl, p, 0).g, -10.0, 10.0);
     float r = clamp(K * (1.0 + 3.0 * ctrl), 1.0, float(kMaxRadius));
     float sigma = 0.5 * r;
-    int taps = int(ceil(r));
-    float sum = 0.0, wsum = 0.0;
-    for (int a = -taps; a <= taps; ++a) {
-        float w = exp(-float(a * a) / (2.0 * sigma * sigma));
-        sum += w * edgeAt(p + kDir * a).y;
-        wsum += w;
+    int widthTaps = int(ceil(r)), tentTaps = int(ceil(kgo)) - 1; // the tent is 0 at |a| = kgo
+    int taps = max(widthTaps, tentTaps);
+    vec3 centre = edgeAt(p);
+    float gw = 1.0, ratio = exp(-0.5 / (sigma * sigma)), ratio2 = ratio * ratio;
+    float wSum = centre.y, wNorm = 1.0, tSum = centre.z, tNorm = 1.0;
+    for (int a = 1; a <= taps; ++a) {
+        vec3 e0 = edgeAt(p + kDir * a), e1 = edgeAt(p - kDir * a);
+        if (a <= widthTaps) {
+            gw *= ratio;
+            ratio *= ratio2;
+            wSum += gw * (e0.y + e1.y);
+            wNorm += 2.0 * gw;
+        }
+        float tw = 1.0 - float(a) / kgo;
+        if (tw > 0.0) {
+            tSum += tw * (e0.z + e1.z);
+            tNorm += 2.0 * tw;
+        }
     }
-    return sum / max(wsum, 1e-20);
-}
-
-float tentBlur(ivec2 p, float kgo) {
-    int taps = int(ceil(kgo));
-    float sum = 0.0, wsum = 0.0;
-    for (int a = -taps; a <= taps; ++a) {
-        float w = 1.0 - abs(float(a)) / kgo;
-        if (w <= 0.0) continue;
-        sum += w * edgeAt(p + kDir * a).z;
-        wsum += w;
-    }
-    return sum / max(wsum, 1e-20);
+    return vec2(wSum / wNorm, tSum / tNorm);
 }
 
 void main() {
     ivec2 p = pixelCoord();
+    gMax = textureSize(u_linearDepth, 0) - 1;
     vec4 bleeding = bleedBlur(p);
     float kgo = sane(u_gapsOverlapsWidth, 1e-3, float(kMaxRadius));
-    float go = tentBlur(p, kgo);
+    vec2 blurs = edgeBlurs(p, kgo);
+    float go = blurs.y;
 #if !defined(HORIZONTAL)
     // Shape the tent: b^(1/b) (0 stays 0: the limit of b^(1/b) at 0+), then b^(2/Kgo).
     go = go > 1e-4 ? pow(go, 1.0 / go) : 0.0;
     go = pow(go, min(2.0 / kgo, 64.0));
 #endif
     o_bleeding = finiteOr0(bleeding);
-    o_edgeBlur = finiteOr0(vec4(edgeAt(p).x, widthBlur(p), go, bleeding.a));
+    o_edgeBlur = finiteOr0(vec4(edgeAt(p).x, blurs.x, go, bleeding.a));
 }

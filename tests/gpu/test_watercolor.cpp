@@ -459,6 +459,56 @@ TEST_F(Watercolor, DistortionMovesPixelsWhereSubstrateRIsPositiveNotAtMinusPoint
     EXPECT_EQ(d[2], 0.0);
 }
 
+TEST_F(Watercolor, GapsShowPaperAndOverlapsDarkenAlongEdges) {
+    front = true;
+    Scene scene;
+    int a = addObject(scene, "Back", makeSphere(1.0f, 48, 24), glm::vec3(0.9f, 0.8f, 0.2f),
+                      glm::vec3(-0.6f, 0, 0));
+    int b = addObject(scene, "Front", makeSphere(1.0f, 48, 24), glm::vec3(0.2f, 0.4f, 0.9f),
+                      glm::vec3(0.6f, 0, 1));
+    scene.stylization.style = "watercolor";
+    enableUpTo("gapsOverlaps");
+    auto measure = [&](float ctrl, int& paperPixels, double& lumaChange, int& changed) {
+        for (int n : {a, b}) paint(scene, n, ControlMap::Edge, glm::vec3(0.0f, 0.0f, ctrl));
+        renderer->invalidateScene();
+        renderer->graph().setEnabled("gapsOverlaps", false);
+        renderFrame(scene, 96, 64);
+        Image before = renderer->readTarget("stylization");
+        renderer->graph().setEnabled("gapsOverlaps", true);
+        renderFrame(scene, 96, 64);
+        Image after = renderer->readTarget("stylization"), cov = renderer->readTarget("colour");
+        dump(after, ctrl < 0 ? "gaps" : "overlaps");
+        paperPixels = 0;
+        changed = 0;
+        lumaChange = 0.0;
+        for (int y = 0; y < cov.height; ++y)
+            for (int x = 0; x < cov.width; ++x) {
+                if (cov.at(x, y, 3) <= 0.5f) continue;
+                glm::vec3 c0(pixel(before, x, y)), c1(pixel(after, x, y));
+                paperPixels +=
+                    glm::length(c1 - glm::vec3(1.0f)) < 1e-3f && glm::length(c0 - glm::vec3(1.0f)) > 0.05f;
+                lumaChange += lumaOf(c1) - lumaOf(c0);
+                changed += glm::length(c1 - c0) > 0.01f;
+            }
+    };
+    int paperGaps = 0, paperOverlaps = 0, paperNone = 0;
+    double lumaGaps = 0, lumaOverlaps = 0, lumaNone = 0;
+    int changedGaps = 0, changedOverlaps = 0, changedNone = 0;
+    measure(-1.0f, paperGaps, lumaGaps, changedGaps);
+    measure(1.0f, paperOverlaps, lumaOverlaps, changedOverlaps);
+    measure(0.0f, paperNone, lumaNone, changedNone);
+    std::printf("gaps: %d paper pixels (luma sum %+.2f); overlaps: %d changed (luma sum %+.2f); none: %d\n",
+                paperGaps, lumaGaps, changedOverlaps, lumaOverlaps, changedNone);
+    EXPECT_GT(paperGaps, 10);
+    EXPECT_GT(lumaGaps, 1.0);
+    EXPECT_EQ(paperOverlaps, 0);
+    // Overlaps mix the two colours in RYB along the edges (darker than their mean), never paper.
+    EXPECT_GT(changedOverlaps, 10);
+    EXPECT_EQ(changedNone, 0);
+    EXPECT_EQ(paperNone, 0);
+    EXPECT_EQ(lumaNone, 0.0);
+}
+
 TEST_F(Watercolor, RenderScaleHalfAndDoubleStayCloseToScaleOne) {
     Scene scene = makeDemoScene();
     scene.stylization.style = "watercolor";
