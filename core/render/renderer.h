@@ -6,6 +6,7 @@
 #include "io/image.h"
 #include "render/mesh_cache.h"
 #include "render/pass_graph.h"
+#include "render/scene_pass.h"
 #include "scene/camera_view.h"
 #include "scene/scene.h"
 #include "style/style.h"
@@ -69,15 +70,13 @@ class Renderer {
   private:
     void ensureGraph(const StyleDecl& style, Extent scaled, Extent output);
     void runFullscreen(const PassDecl& pass, PassContext& ctx);
-    void runScene(PassContext& ctx);
     void setParameters(const gpu::Program& program) const;
     void updatePaper();
-    const gpu::Texture2D* sceneTexture(int index);
 
     gpu::ShaderLibrary& shaders_;
     PassGraph graph_;
     MeshCache meshes_;
-    std::map<int, gpu::Texture2D> textures_;
+    ScenePass scenePass_;
     gpu::Texture2D paper_;
     std::string paperSource_ = "<none>";
     gpu::Texture2D present_;
@@ -91,7 +90,6 @@ class Renderer {
     Extent viewport_;
     float renderScale_ = 1.0f;
     glm::vec2 depthRange_{0.0f, 1.0f};
-    std::map<size_t, glm::mat4> previousMvp_;
     glm::mat4 previousViewProj_{1.0f};
     std::string styleName_;
     size_t frames_ = 0, graphBuilds_ = 0;
