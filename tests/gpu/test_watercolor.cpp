@@ -327,6 +327,7 @@ TEST_F(Watercolor, BleedingOnlyWherePaintedAndReachesTheRadius) {
     renderFrame(scene, 128, 64);
     Image cov = renderer->readTarget("colour"), styl = renderer->readTarget("stylization");
     Image mask = renderer->readTarget("bleeding");
+    dump(styl, "bleeding");
     // Distance from each uncovered pixel to the nearest covered one (brute force: small image).
     auto distToCover = [&](int x, int y, int x0, int x1) {
         float best = 1e9f;
