@@ -99,6 +99,13 @@ vec4 bleedBlur(ivec2 p) {
     vec4 dst = vec4(colourAt(p), bleedAt(p));
     float dstDepth = depthAt(p);
     bool dstBleeds = dst.a > 0.0;
+    // Where neither this pixel nor any tap in reach bleeds, every tap is the destination itself: find out
+    // with control fetches only, and run the full loop (depth and colour fetches) only where needed. The
+    // second loop's count is 0 there, which a SIMD rasteriser skips as a whole block.
+    bool any = dstBleeds;
+    for (int a = 1; a <= taps && !any; ++a)
+        any = bleedAt(p + kDir * a) >= float(a) / reach || bleedAt(p - kDir * a) >= float(a) / reach;
+    if (!any) return dst;
     // Gaussian weights by recurrence (w(a+1) / w(a) = exp(-(2a + 1) / 2 sigma^2)), symmetric taps.
     float w = 1.0, ratio = exp(-0.5 / (sigma * sigma)), ratio2 = ratio * ratio;
     vec4 sum = dst; // a = 0: the destination itself
