@@ -9,10 +9,14 @@
 #include "io/image.h"
 #include "io/scene_io.h"
 #include "panels.h"
+#include "preset_browser.h"
 #include "recovery.h"
 #include "render/renderer.h"
+#include "scene/primitives.h"
 #include "scene_source.h"
 #include "style/material_decl.h"
+#include "style/preset.h"
+#include "timeline_panel.h"
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
@@ -25,6 +29,7 @@
 #include <deque>
 #include <filesystem>
 #include <fstream>
+#include <map>
 
 namespace easel::app {
 namespace {
@@ -104,6 +109,13 @@ class EditorApp {
     ui::FileBrowser browser_;
     enum class BrowserIntent { None, Open, SaveAs } browserIntent_ = BrowserIntent::None;
     BrushPanel brushPanel_;
+    TimelinePanel timeline_;
+    PresetBrowser presets_{shippedPresetFolder(PresetType::Style)};
+    std::map<std::string, gpu::Texture2D> thumbnails_;
+    std::string lastParam_;
+    Clock::time_point lastTick_ = Clock::now();
+    ImTextureID thumbnailTexture(const std::string& path);
+    void renderThumbnail(const StylePreset& preset, const std::string& path);
     Recovery recovery_;
     RecentFiles recent_;
     std::function<void()> pendingDiscard_;
@@ -409,6 +421,7 @@ void EditorApp::drawRightPanel(float top, float height) {
                             setMessage(*err);
                         else if (!warning.empty())
                             setMessage(warning);
+                        lastParam_ = e.name;
                         dragName_.clear();
                         dragStart_.reset();
                     } else {
@@ -423,6 +436,13 @@ void EditorApp::drawRightPanel(float top, float height) {
             }
             sectionTitle("Framework");
             edit(frameworkDecl().params, "framework");
+            ImGui::EndTabItem();
+        }
+        if (ImGui::BeginTabItem("Presets")) {
+            PresetBrowserHooks hooks{
+                [this](const std::string& p) { return thumbnailTexture(p); },
+                [this](const StylePreset& pr, const std::string& p) { renderThumbnail(pr, p); }};
+            presets_.draw(editor_, hooks);
             ImGui::EndTabItem();
         }
         if (ImGui::BeginTabItem("Paint")) {
@@ -569,17 +589,60 @@ void EditorApp::drawModals() {
     }
 }
 
+ImTextureID EditorApp::thumbnailTexture(const std::string& path) {
+    auto it = thumbnails_.find(path);
+    if (it == thumbnails_.end()) {
+        gpu::Texture2D tex;
+        try {
+            Image img = readImage(path);
+            std::vector<float> rgba(static_cast<size_t>(img.width) * static_cast<size_t>(img.height) * 4,
+                                    1.0f);
+            for (size_t i = 0, n = static_cast<size_t>(img.width) * static_cast<size_t>(img.height); i < n;
+                 ++i)
+                for (size_t c = 0; c < 4 && c < static_cast<size_t>(img.channels); ++c)
+                    rgba[i * 4 + c] = img.pixels[i * static_cast<size_t>(img.channels) + c];
+            tex = gpu::Texture2D(img.width, img.height, gpu::Format::RGBA8, true);
+            glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+            tex.upload(rgba.data(), GL_RGBA, GL_FLOAT);
+        } catch (const std::exception&) {
+        }
+        it = thumbnails_.emplace(path, std::move(tex)).first;
+    }
+    return it->second ? reinterpret_cast<ImTextureID>(static_cast<intptr_t>(it->second.id())) : ImTextureID{};
+}
+
+void EditorApp::renderThumbnail(const StylePreset& preset, const std::string& path) {
+    // Thumbnails show the bundled demo scene, so that presets compare on the same subject.
+    Scene demo = makeDemoScene();
+    applyStylePreset(preset, demo.stylization);
+    try {
+        render::Renderer r(shaders_);
+        OrbitCamera cam = framedCamera(demo);
+        r.render(demo, cam.view(100, 100, sceneRadius(demo)), {100, 100});
+        writeImage(path, r.readTarget("output"));
+        thumbnails_.erase(path);
+    } catch (const std::exception& e) {
+        setMessage(e.what());
+    }
+}
+
 void EditorApp::frame() {
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
     ImGui::NewFrame();
     drawMenu();
     const ImGuiViewport* vp = ImGui::GetMainViewport();
-    const float statusH = 26.0f;
+    const float statusH = 26.0f, timelineH = 64.0f;
     float top = vp->WorkPos.y, height = std::max(vp->WorkSize.y - statusH, 1.0f);
     drawLeftPanel(top, height);
     drawRightPanel(top, height);
-    drawViewport(300, top, std::max(vp->WorkSize.x - 660, 1.0f), height);
+    float viewW = std::max(vp->WorkSize.x - 660, 1.0f);
+    drawViewport(300, top, viewW, std::max(height - timelineH, 1.0f));
+    ImGui::SetNextWindowPos(ImVec2(300, top + height - timelineH));
+    ImGui::SetNextWindowSize(ImVec2(viewW, timelineH));
+    ImGui::Begin("Timeline", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove);
+    timeline_.draw(editor_, lastParam_);
+    ImGui::End();
     handleShortcuts();
     drawModals();
     ui::StatusInfo s;
@@ -613,9 +676,13 @@ int EditorApp::run() {
     int exitCode = 0;
     while (!window_.shouldClose() && !quit_) {
         // Render only when something changed: block for events unless work is pending.
+        auto now = Clock::now();
+        double dt = std::chrono::duration<double>(now - lastTick_).count();
+        lastTick_ = now;
+        timeline_.advance(editor_, dt);
         bool busy = sceneDirty_ || presentDirty_ || editor_.changes().any() || painting_ ||
-                    options_.frames > 0 || (!options_.script.empty() && framesRun_ < 2) ||
-                    ImGui::IsAnyMouseDown();
+                    timeline_.playing() || options_.frames > 0 ||
+                    (!options_.script.empty() && framesRun_ < 2) || ImGui::IsAnyMouseDown();
         if (busy)
             glfwPollEvents();
         else

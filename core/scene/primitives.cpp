@@ -95,8 +95,8 @@ Primitive makeBox(glm::vec3 size) {
             uv.emplace_back(a * 0.5f + 0.5f, b * 0.5f + 0.5f);
         }
         // Winding so that the face looks along n (counter-clockwise seen from outside).
-        tris.push_back({base, base + 2, base + 1});
-        tris.push_back({base, base + 3, base + 2});
+        tris.push_back({base, base + 1, base + 2});
+        tris.push_back({base, base + 2, base + 3});
     }
     return makePrimitive(pos, nrm, uv, tris);
 }

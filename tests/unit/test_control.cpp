@@ -30,3 +30,30 @@ TEST(PaintedChannels, UnpaintedCostsNothing) {
     p.clear(ControlMap::Edge);
     EXPECT_EQ(p.bytes(), 0u);
 }
+
+#include "scene/primitives.h"
+
+// Every generated primitive is closed or flat with outward winding: a face's geometric normal agrees with
+// its vertex normals (back-face culling must not hide the outside).
+TEST(Primitives, WindingFacesOutward) {
+    std::vector<std::pair<const char*, Primitive>> prims;
+    prims.emplace_back("sphere", makeSphere(1.0f, 16, 8));
+    prims.emplace_back("box", makeBox(glm::vec3(1.0f, 2.0f, 3.0f)));
+    prims.emplace_back("plane", makePlane(2.0f, 2.0f, 3));
+    prims.emplace_back("torus", makeTorus(1.0f, 0.3f, 16, 8));
+    prims.emplace_back("cylinder", makeCylinder(0.5f, 2.0f, 16));
+    for (const auto& [name, p] : prims) {
+        int wrong = 0;
+        for (const auto& t : p.triangles) {
+            auto pt = [&](uint32_t i) {
+                auto q = p.mesh.point(TriMesh::VertexHandle(static_cast<int>(i)));
+                return glm::vec3(q[0], q[1], q[2]);
+            };
+            glm::vec3 n = glm::cross(pt(t[1]) - pt(t[0]), pt(t[2]) - pt(t[0]));
+            auto vn = p.mesh.normal(TriMesh::VertexHandle(static_cast<int>(t[0])));
+            if (glm::dot(n, glm::vec3(vn[0], vn[1], vn[2])) <= 0.0f) ++wrong;
+        }
+        EXPECT_EQ(wrong, 0) << name;
+        EXPECT_EQ(p.triangles.size(), p.sourceTriangles.size()) << name;
+    }
+}

@@ -1,0 +1,38 @@
+#pragma once
+// The style preset browser: thumbnails in a grid, filter by name and style, apply (one undo step), save the
+// current look as a new preset (overwrite asks first), rename, delete, re-render a thumbnail.
+#include "edit/editor.h"
+#include "style/preset.h"
+
+#include <imgui.h>
+
+#include <functional>
+#include <string>
+
+namespace easel {
+
+struct PresetBrowserHooks {
+    // The thumbnail image as an ImGui texture (0 when none is loaded); the app caches and uploads it.
+    std::function<ImTextureID(const std::string& pngPath)> thumbnail;
+    // Renders a thumbnail of `preset` to `pngPath` (the app renders with its renderer).
+    std::function<void(const StylePreset& preset, const std::string& pngPath)> renderThumbnail;
+};
+
+class PresetBrowser {
+  public:
+    explicit PresetBrowser(std::string folder) : library_(std::move(folder), PresetType::Style) {
+        library_.refresh();
+    }
+    void draw(Editor& editor, const PresetBrowserHooks& hooks);
+    PresetLibrary& library() { return library_; }
+
+  private:
+    PresetLibrary library_;
+    char filter_[64] = "";
+    int styleFilter_ = 0; // 0 = all styles
+    char newName_[64] = "";
+    char renameTo_[64] = "";
+    std::string selected_, message_, pendingOverwrite_;
+};
+
+} // namespace easel

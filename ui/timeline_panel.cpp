@@ -1,0 +1,114 @@
+#include "timeline_panel.h"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+namespace easel {
+namespace {
+
+// Frames that carry a paint key on any primitive of the selection.
+std::set<int> paintKeyFrames(const Editor& editor, const Scene& scene) {
+    std::set<int> frames;
+    const double fps = std::max(scene.timeline.fps, 1e-3);
+    for (const auto& t : editor.selectedPrimitives()) {
+        if (t.mesh < 0 || static_cast<size_t>(t.mesh) >= scene.meshes.size()) continue;
+        const auto& prims = scene.meshes[static_cast<size_t>(t.mesh)].primitives;
+        if (t.primitive < 0 || static_cast<size_t>(t.primitive) >= prims.size()) continue;
+        for (const auto& map : prims[static_cast<size_t>(t.primitive)].keys.maps)
+            for (const auto& k : map) frames.insert(static_cast<int>(std::lround(k.time * fps)));
+    }
+    return frames;
+}
+
+} // namespace
+
+bool TimelinePanel::advance(Editor& editor, double seconds) {
+    if (!playing_) return false;
+    Timeline& tl = editor.scene().timeline;
+    accumulated_ += seconds;
+    const double frameTime = 1.0 / std::max(tl.fps, 1e-3);
+    if (accumulated_ < frameTime) return true;
+    int steps = static_cast<int>(accumulated_ / frameTime);
+    accumulated_ -= steps * frameTime;
+    double frame = std::round(tl.time * tl.fps) + steps;
+    if (frame > tl.lastFrame) frame = tl.firstFrame; // loop
+    editor.setFrame(frame);
+    return true;
+}
+
+void TimelinePanel::draw(Editor& editor, const std::string& paramName) {
+    Scene& scene = editor.scene();
+    Timeline& tl = scene.timeline;
+    int frame = static_cast<int>(std::lround(tl.time * tl.fps));
+    if (ImGui::Button(playing_ ? "Pause" : "Play")) playing_ = !playing_, accumulated_ = 0.0;
+    ImGui::SameLine();
+    if (ImGui::Button("|<")) editor.setFrame(tl.firstFrame);
+    ImGui::SameLine();
+    if (ImGui::Button("<")) editor.setFrame(std::max(frame - 1, tl.firstFrame));
+    ImGui::SameLine();
+    if (ImGui::Button(">")) editor.setFrame(std::min(frame + 1, tl.lastFrame));
+    ImGui::SameLine();
+    if (ImGui::Button(">|")) editor.setFrame(tl.lastFrame);
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(-1);
+    if (ImGui::SliderInt("##frame", &frame, tl.firstFrame, std::max(tl.lastFrame, tl.firstFrame + 1),
+                         "frame %d"))
+        editor.setFrame(frame);
+    // Key marks under the slider.
+    std::set<int> keyed = paintKeyFrames(editor, scene);
+    if (!keyed.empty()) {
+        ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
+        ImDrawList* dl = ImGui::GetWindowDrawList();
+        float span = static_cast<float>(std::max(tl.lastFrame - tl.firstFrame, 1));
+        for (int f : keyed) {
+            float x = lo.x + (hi.x - lo.x) * static_cast<float>(f - tl.firstFrame) / span;
+            dl->AddTriangleFilled(ImVec2(x - 4, hi.y), ImVec2(x + 4, hi.y), ImVec2(x, hi.y - 6),
+                                  IM_COL32(255, 200, 60, 255));
+        }
+    }
+    int range[2] = {tl.firstFrame, tl.lastFrame};
+    ImGui::SetNextItemWidth(160);
+    if (ImGui::InputInt2("Range", range))
+        tl.firstFrame = range[0], tl.lastFrame = std::max(range[1], range[0]);
+    ImGui::SameLine();
+    float fps = static_cast<float>(tl.fps);
+    ImGui::SetNextItemWidth(80);
+    if (ImGui::InputFloat("fps", &fps, 0, 0, "%.3g") && fps > 0.0f && std::isfinite(fps)) tl.fps = fps;
+    ImGui::SameLine();
+    const char* interps[] = {"step", "linear", "smooth"};
+    ImGui::SetNextItemWidth(90);
+    ImGui::Combo("##interp", &interpolation_, interps, 3);
+    auto interp = static_cast<Interpolation>(interpolation_);
+    ImGui::SameLine();
+    if (ImGui::Button("Key paint")) {
+        auto err = editor.setPaintKeys(std::nullopt, interp);
+        message_ = err ? *err : "";
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Delete paint key")) {
+        auto err = editor.deletePaintKeys(std::nullopt);
+        message_ = err ? *err : "";
+    }
+    if (!paramName.empty()) {
+        ImGui::SameLine();
+        std::string label = "Key " + paramName;
+        if (ImGui::Button(label.c_str())) {
+            auto err = editor.setParamKey("style", paramName, std::nullopt, interp);
+            message_ = err ? *err : "";
+        }
+        ImGui::SameLine();
+        if (ImGui::Button("Delete param key")) {
+            auto err = editor.deleteParamKey("style", paramName);
+            message_ = err ? *err : "";
+        }
+    }
+    if (!message_.empty()) {
+        ImGui::SameLine();
+        ImGui::TextColored(ImVec4(1, 0.6f, 0.4f, 1), "%s", message_.c_str());
+    }
+}
+
+} // namespace easel

@@ -1,0 +1,24 @@
+#pragma once
+// The timeline: frame range, frames per second, play/pause, scrub, step, and keys for the selection's painted
+// values and for style parameters. Time changes go through Editor::setFrame (keys are evaluated there).
+#include "edit/editor.h"
+
+namespace easel {
+
+class TimelinePanel {
+  public:
+    // Draws the panel; `paramName` is the style parameter offered for keying (the last one edited).
+    void draw(Editor& editor, const std::string& paramName);
+    // Advances playback by wall-clock seconds; returns true while playing (the app keeps rendering).
+    bool advance(Editor& editor, double seconds);
+    bool playing() const { return playing_; }
+    const std::string& message() const { return message_; }
+
+  private:
+    bool playing_ = false;
+    double accumulated_ = 0.0;
+    int interpolation_ = 1; // step, linear, smooth
+    std::string message_;
+};
+
+} // namespace easel
