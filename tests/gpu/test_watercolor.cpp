@@ -226,6 +226,136 @@ TEST_F(Watercolor, PigmentDensityMatchesCpuReference) {
     EXPECT_LT(maxErr, 2e-3); // RGBA16F round trip
 }
 
+// CPU version of the separable passes (H then V) on read-back inputs; `dir` 0 = horizontal.
+struct SeparableRef {
+    int w, h;
+    float radius, tau, width, kgo;
+    void run(int dir, const std::vector<glm::vec4>& colourMask, const std::vector<glm::vec4>& edgeIn,
+             const Image& depth, const Image& edgeCtrl, std::vector<glm::vec4>& bleedOut,
+             std::vector<glm::vec4>& edgeOut) const {
+        bleedOut.assign(static_cast<size_t>(w * h), glm::vec4(0.0f));
+        edgeOut.assign(static_cast<size_t>(w * h), glm::vec4(0.0f));
+        auto d = [&](int x, int y) { return depth.at(std::clamp(x, 0, w - 1), std::clamp(y, 0, h - 1), 0); };
+        const int taps = static_cast<int>(std::floor(radius + 0.5f));
+        const float reach = std::max(radius, 0.5f), sigma = 2.0f * reach;
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) {
+                auto at = [&](const std::vector<glm::vec4>& img, int a) {
+                    int qx = dir == 0 ? x + a : x, qy = dir == 0 ? y : y + a;
+                    qx = std::clamp(qx, 0, w - 1);
+                    qy = std::clamp(qy, 0, h - 1);
+                    return img[static_cast<size_t>(qy * w + qx)];
+                };
+                auto depthAt = [&](int a) { return dir == 0 ? d(x + a, y) : d(x, y + a); };
+                glm::vec4 dst = at(colourMask, 0);
+                dst.a = std::clamp(dst.a, 0.0f, 1.0f);
+                glm::vec4 sum(0.0f);
+                float wsum = 0.0f;
+                for (int a = -taps; a <= taps; ++a) {
+                    float wt = std::exp(-static_cast<float>(a * a) / (2.0f * sigma * sigma));
+                    glm::vec4 src = at(colourMask, a);
+                    src.a = std::clamp(src.a, 0.0f, 1.0f);
+                    bool bleed = false;
+                    if (std::max(src.a, dst.a) >= std::abs(static_cast<float>(a)) / reach) {
+                        bool behind = depthAt(a) - tau > depthAt(0);
+                        bleed = (dst.a > 0.0f && behind) || (src.a > 0.0f && !behind);
+                    }
+                    sum += wt * (bleed ? src : dst);
+                    wsum += wt;
+                }
+                glm::vec4 bl = sum / wsum;
+                // Width Gaussian (per-pixel radius) and tent.
+                float ctrl = std::clamp(edgeCtrl.at(x, y, 1), -10.0f, 10.0f);
+                float r = std::clamp(width * (1.0f + 3.0f * ctrl), 1.0f, 80.0f), sg = 0.5f * r;
+                float gs = 0.0f, gw = 0.0f, ts = 0.0f, tw = 0.0f;
+                for (int a = -static_cast<int>(std::ceil(r)); a <= static_cast<int>(std::ceil(r)); ++a) {
+                    float wt = std::exp(-static_cast<float>(a * a) / (2.0f * sg * sg));
+                    gs += wt * at(edgeIn, a).y;
+                    gw += wt;
+                }
+                for (int a = -static_cast<int>(std::ceil(kgo)); a <= static_cast<int>(std::ceil(kgo)); ++a) {
+                    float wt = 1.0f - std::abs(static_cast<float>(a)) / kgo;
+                    if (wt <= 0.0f) continue;
+                    ts += wt * at(edgeIn, a).z;
+                    tw += wt;
+                }
+                float go = ts / tw;
+                if (dir == 1) {
+                    go = go > 1e-4f ? std::pow(go, 1.0f / go) : 0.0f;
+                    go = std::pow(go, 2.0f / kgo);
+                }
+                size_t i = static_cast<size_t>(y * w + x);
+                bleedOut[i] = bl;
+                edgeOut[i] = glm::vec4(at(edgeIn, 0).x, gs / gw, go, bl.a);
+            }
+    }
+};
+
+std::vector<glm::vec4> planes(const Image& img) {
+    std::vector<glm::vec4> v(static_cast<size_t>(img.width * img.height));
+    for (int y = 0; y < img.height; ++y)
+        for (int x = 0; x < img.width; ++x) v[static_cast<size_t>(y * img.width + x)] = pixel(img, x, y);
+    return v;
+}
+
+TEST_F(Watercolor, SeparablePassesMatchCpuReference) {
+    Scene scene = makeDemoScene();
+    scene.stylization.style = "watercolor";
+    scene.stylization.params["bleedingRadius"] = 5.0;
+    scene.stylization.params["edgeDarkeningWidth"] = 2.0;
+    scene.stylization.params["gapsOverlapsWidth"] = 2.5;
+    // Bleeding on the sphere and the box, edge width varied everywhere.
+    for (size_t i = 0; i < scene.nodes.size(); ++i) {
+        if (scene.nodes[i].mesh < 0) continue;
+        bool bleeds = scene.nodes[i].name == "Sphere" || scene.nodes[i].name == "Box";
+        for (Primitive& prim : scene.meshes[static_cast<size_t>(scene.nodes[i].mesh)].primitives) {
+            auto& a = prim.painted.ensure(ControlMap::Abstraction, prim.vertexCount());
+            auto& e = prim.painted.ensure(ControlMap::Edge, prim.vertexCount());
+            for (size_t k = 0; k < a.size(); ++k) {
+                a[k] = glm::vec3(0.0f, 0.0f, bleeds ? 0.3f + 0.7f * static_cast<float>(k % 5) / 4.0f : 0.0f);
+                e[k] = glm::vec3(0.0f, -0.3f + 0.6f * static_cast<float>(k % 7) / 6.0f, 0.0f);
+            }
+        }
+    }
+    const int W = 64, H = 40;
+    enableUpTo("pigmentDensity");
+    renderFrame(scene, W, H);
+    Image styl = renderer->readTarget("stylization"), abst = renderer->readTarget("abstractionCtrl");
+    Image depth = renderer->readTarget("linearDepth"), edges = renderer->readTarget("edges");
+    Image ectrl = renderer->readTarget("edgeCtrl");
+    enableUpTo("separableV");
+    renderFrame(scene, W, H);
+    Image bleeding = renderer->readTarget("bleeding"), edgeBlur = renderer->readTarget("edgeBlur");
+
+    std::vector<glm::vec4> colourMask = planes(styl), edgeIn = planes(edges);
+    for (int i = 0; i < W * H; ++i) {
+        colourMask[static_cast<size_t>(i)].a = abst.pixels[static_cast<size_t>(i) * 4 + 2];
+        edgeIn[static_cast<size_t>(i)] = glm::vec4(edgeIn[static_cast<size_t>(i)].x);
+    }
+    SeparableRef ref{W, H, 5.0f, 0.0002f, 2.0f, 2.5f};
+    std::vector<glm::vec4> bleedH, edgeH, bleedV, edgeV;
+    ref.run(0, colourMask, edgeIn, depth, ectrl, bleedH, edgeH);
+    // The V pass reads the H results; its width and tent blur the H pass's G and B (R passes through).
+    ref.run(1, bleedH, edgeH, depth, ectrl, bleedV, edgeV);
+    double maxBleed = 0.0, maxEdge = 0.0;
+    int bled = 0;
+    for (int y = 0; y < H; ++y)
+        for (int x = 0; x < W; ++x) {
+            size_t i = static_cast<size_t>(y * W + x);
+            glm::vec4 g = pixel(bleeding, x, y), e = pixel(edgeBlur, x, y);
+            maxBleed = std::max(maxBleed, static_cast<double>(glm::length(g - bleedV[i])));
+            glm::vec4 de = glm::abs(e - edgeV[i]) / glm::max(glm::vec4(1.0f), glm::abs(edgeV[i]));
+            maxEdge = std::max(maxEdge, static_cast<double>(std::max({de.x, de.y, de.z, de.w})));
+            bled += bleedV[i].a > 0.05f;
+        }
+    std::printf(
+        "separable vs CPU: bleeding max error %.5f, edgeBlur max relative error %.5f, %d bled pixels\n",
+        maxBleed, maxEdge, bled);
+    EXPECT_GT(bled, 50);
+    EXPECT_LT(maxBleed, 6e-3); // the H result is stored as half floats between the passes
+    EXPECT_LT(maxEdge, 6e-3);
+}
+
 TEST_F(Watercolor, EdgeDarkeningMatchesCpuReference) {
     Scene scene = makeDemoScene();
     scene.stylization.style = "watercolor";
