@@ -800,7 +800,7 @@ int EditorApp::runScript() {
     ScriptResult r = runner.runFile(options_.script);
     for (const auto& w : r.warnings) std::fprintf(stderr, "easel: warning: %s\n", w.c_str());
     if (!r.ok) {
-        std::fprintf(stderr, "easel: %s: %s\n", options_.script.c_str(), r.error.c_str());
+        std::fprintf(stderr, "easel: %s\n", r.error.c_str());
         return 1;
     }
     return 0;

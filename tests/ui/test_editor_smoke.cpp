@@ -1,16 +1,20 @@
 // Editor smoke tests: the real window under a (virtual) display runs frames of every panel, and the
 // screenshot shows the scene. Run by ctest under xvfb-run (third_party/bootstrap.sh test).
 #include "io/image.h"
+#include "io/scene_io.h"
 
 #include <gtest/gtest.h>
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 namespace {
 
-std::string easel() { return std::string(EASEL_BINARY_DIR) + "/app/easel"; }
+std::string easel() {
+    return std::string(EASEL_BINARY_DIR) + "/app/easel";
+}
 
 int run(const std::string& args) {
     std::string cmd = easel() + " " + args + " > /tmp/easel_smoke.log 2>&1";
@@ -70,4 +74,73 @@ TEST(CommandLine, RenderWritesPngAndSignedExr) {
         for (int x = 0; x < d.width; ++x) lo = std::min(lo, d.at(x, y, 0)), hi = std::max(hi, d.at(x, y, 0));
     EXPECT_FLOAT_EQ(hi, 1.0f);
     EXPECT_LT(lo, 0.9f);
+}
+
+namespace {
+double meanLuma(const easel::Image& img) {
+    double s = 0.0;
+    for (int y = 0; y < img.height; ++y)
+        for (int x = 0; x < img.width; ++x)
+            s += 0.2126 * img.at(x, y, 0) + 0.7152 * img.at(x, y, 1) + 0.0722 * img.at(x, y, 2);
+    return s / (static_cast<double>(img.width) * img.height);
+}
+} // namespace
+
+// End to end, in the real window: open the demo, paint pigment density on the sphere with a stroke, save.
+// The saved file carries the painted values, and the watercolor render of the sphere is darker than before.
+TEST(EditorScript, PaintDensityOnTheSphereSaveAndCompare) {
+    ASSERT_NE(std::getenv("DISPLAY"), nullptr) << "the editor smoke tests need a display (xvfb-run)";
+    namespace fs = std::filesystem;
+    fs::path dir = fs::temp_directory_path() / "easel_e2e";
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    std::string before = (dir / "before.png").string(), after = (dir / "after.png").string();
+    std::string saved = (dir / "painted.glb").string(), script = (dir / "paint.jsonl").string();
+    {
+        std::ofstream s(script);
+        s << "{\"op\":\"style\",\"name\":\"watercolor\"}\n"
+          << "{\"op\":\"select\",\"name\":\"Sphere\"}\n"
+          << "{\"op\":\"screenshot\",\"path\":\"" << before << "\"}\n"
+          << "{\"op\":\"brush\",\"channel\":\"pigment.density\",\"mode\":\"add\",\"radius_px\":80,"
+             "\"strength\":1,"
+             "\"falloff\":\"constant\"}\n";
+        // Sweep the left half of the view: only the selected sphere takes paint.
+        for (int row = 0; row < 8; ++row) {
+            s << "{\"op\":\"stroke\",\"points\":[";
+            for (int i = 0; i <= 10; ++i)
+                s << (i ? "," : "") << "[" << 0.1 + 0.05 * i << "," << 0.25 + 0.06 * row << "]";
+            s << "]}\n";
+        }
+        s << "{\"op\":\"save\",\"path\":\"" << saved << "\"}\n"
+          << "{\"op\":\"screenshot\",\"path\":\"" << after << "\"}\n"
+          << "{\"op\":\"quit\"}\n";
+    }
+    ASSERT_EQ(run("--script " + script), 0) << "see /tmp/easel_smoke.log";
+    easel::Scene scene = easel::loadScene(saved);
+    int sphere = -1;
+    for (size_t i = 0; i < scene.nodes.size(); ++i)
+        if (scene.nodes[i].name == "Sphere") sphere = scene.nodes[i].mesh;
+    ASSERT_GE(sphere, 0);
+    const auto& prim = scene.meshes[static_cast<size_t>(sphere)].primitives.at(0);
+    ASSERT_TRUE(prim.painted.painted(easel::ControlMap::Pigment));
+    int positive = 0;
+    for (const auto& v : prim.painted.values(easel::ControlMap::Pigment)) positive += v.z > 0.1f;
+    EXPECT_GT(positive, 50);
+    // Nothing else was painted.
+    for (size_t m = 0; m < scene.meshes.size(); ++m) {
+        if (static_cast<int>(m) == sphere) continue;
+        for (const auto& p : scene.meshes[m].primitives) EXPECT_FALSE(p.painted.anyPainted()) << m;
+    }
+    double l0 = meanLuma(easel::readImage(before)), l1 = meanLuma(easel::readImage(after));
+    EXPECT_LT(l1, l0 - 0.002) << "before " << l0 << " after " << l1;
+}
+
+TEST(EditorScript, FailingLineIsNamed) {
+    std::string script = (std::filesystem::temp_directory_path() / "easel_bad.jsonl").string();
+    std::ofstream(script)
+        << "{\"op\":\"style\",\"name\":\"watercolor\"}\n{\"op\":\"flood\",\"channel\":\"nope\"}\n";
+    EXPECT_NE(run("--script " + script), 0);
+    std::ifstream log("/tmp/easel_smoke.log");
+    std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
+    EXPECT_NE(text.find("easel_bad.jsonl:2:"), std::string::npos) << text; // file:line of the failing command
 }
