@@ -6,7 +6,8 @@ namespace easel::render {
 
 namespace {
 constexpr GLuint kControlLocation = 4; // attributes 4..7: pigment, substrate, edge, abstraction
-}
+constexpr GLuint kTangentLocation = 8;
+} // namespace
 
 GpuPrimitive& MeshCache::get(const Primitive& p) {
     auto it = cache_.find(&p);
@@ -33,8 +34,19 @@ void MeshCache::upload(GpuPrimitive& g, const Primitive& p) {
     g.colors = gpu::Buffer(n * sizeof(TriMesh::Color),
                            n && m.has_vertex_colors() ? m.vertex_colors() : nullptr, false);
     g.vao.attribute(3, g.colors, 4, sizeof(TriMesh::Color));
-    size_t bytes = n * (sizeof(TriMesh::Point) + sizeof(TriMesh::Normal) + sizeof(TriMesh::TexCoord2D) +
-                        sizeof(TriMesh::Color));
+    // Tangents at attribute 8 on their own binding index (12: clear of the control maps' 8..11).
+    glDisableVertexArrayAttrib(g.vao.id(), kTangentLocation);
+    size_t tangentBytes = 0;
+    if (n && p.tangents.size() == n) {
+        g.tangents = gpu::Buffer(n * sizeof(glm::vec4), p.tangents.data(), false);
+        glVertexArrayVertexBuffer(g.vao.id(), 12, g.tangents.id(), 0, sizeof(glm::vec4));
+        glEnableVertexArrayAttrib(g.vao.id(), kTangentLocation);
+        glVertexArrayAttribFormat(g.vao.id(), kTangentLocation, 4, GL_FLOAT, GL_FALSE, 0);
+        glVertexArrayAttribBinding(g.vao.id(), kTangentLocation, 12);
+        tangentBytes = n * sizeof(glm::vec4);
+    }
+    size_t bytes = tangentBytes + n * (sizeof(TriMesh::Point) + sizeof(TriMesh::Normal) +
+                                       sizeof(TriMesh::TexCoord2D) + sizeof(TriMesh::Color));
     std::vector<uint32_t> idx;
     idx.reserve(p.triangles.size() * 3);
     for (const auto& t : p.triangles)
@@ -100,7 +112,8 @@ void MeshCache::updateAllControls(const Primitive& p) {
 size_t MeshCache::gpuBytes() const {
     size_t n = 0;
     for (const auto& [p, g] : cache_) {
-        n += g.positions.size() + g.normals.size() + g.texcoords.size() + g.colors.size() + g.indices.size();
+        n += g.positions.size() + g.normals.size() + g.texcoords.size() + g.colors.size() + g.indices.size() +
+             g.tangents.size();
         for (const auto& c : g.controls) n += c.size();
     }
     return n;

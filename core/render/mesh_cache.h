@@ -12,6 +12,7 @@ namespace easel::render {
 struct GpuPrimitive {
     gpu::VertexArray vao;
     gpu::Buffer positions, normals, texcoords, colors, indices;
+    gpu::Buffer tangents; // attribute 8 (xyz, w = handedness); empty = constant 0 (derivative frame)
     std::array<gpu::Buffer, kControlMapCount> controls; // empty = constant 0
     GLsizei indexCount = 0;
     size_t vertexCount = 0;

@@ -1,5 +1,8 @@
 #include "scene/primitives.h"
 
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <algorithm>
 #include <cmath>
 
 namespace easel {
@@ -213,6 +216,65 @@ int addObject(Scene& scene, const std::string& name, Primitive primitive, glm::v
     int index = static_cast<int>(scene.nodes.size()) - 1;
     scene.roots.push_back(index);
     return index;
+}
+
+int addProxy(Scene& scene, const std::string& name, Primitive primitive, glm::vec3 translation,
+             glm::vec3 scale) {
+    int node = addObject(scene, name, std::move(primitive), glm::vec3(1.0f), translation, scale);
+    Material& mat = scene.materials[static_cast<size_t>(
+        scene.meshes[static_cast<size_t>(scene.nodes[static_cast<size_t>(node)].mesh)]
+            .primitives[0]
+            .material)];
+    mat = Material{};
+    mat.name = name + "Proxy";
+    mat.kind = MaterialKind::Proxy;
+    return node;
+}
+
+std::optional<Primitive> makeProxyPrimitive(const std::string& shape) {
+    if (shape == "sphere") return makeSphere(0.5f, 32, 16);
+    if (shape == "box") return makeBox(glm::vec3(1.0f));
+    if (shape == "plane") return makePlane(1.0f, 1.0f, 1);
+    return std::nullopt;
+}
+
+int addLensProxy(Scene& scene, const ViewCamera& camera, int cameraNode, const std::string& name) {
+    float zfar = camera.zfar > camera.znear ? camera.zfar : camera.znear * 1e6f;
+    float distance = std::min(std::max(camera.znear, 1e-6f) * 2.0f, (camera.znear + zfar) * 0.5f);
+    float aspect =
+        static_cast<float>(std::max(camera.width, 1)) / static_cast<float>(std::max(camera.height, 1));
+    float halfHeight =
+        camera.orthographic ? camera.orthoHeight * 0.5f : distance * std::tan(camera.yfov * 0.5f);
+    const float margin = 1.25f;
+    glm::vec3 size(2.0f * halfHeight * aspect * margin, 1.0f, 2.0f * halfHeight * margin);
+    // The plane's +Y normal faces the camera (view +Z), its X along the view's right, its Z along view down.
+    glm::mat4 local(1.0f);
+    local[0] = glm::vec4(1, 0, 0, 0);
+    local[1] = glm::vec4(0, 0, 1, 0);
+    local[2] = glm::vec4(0, -1, 0, 0);
+    local[3] = glm::vec4(0, 0, -distance, 1);
+    glm::mat4 inCamera = local * glm::scale(glm::mat4(1.0f), size);
+    glm::mat4 camWorld = glm::inverse(camera.view);
+    bool attach = cameraNode >= 0 && static_cast<size_t>(cameraNode) < scene.nodes.size() &&
+                  scene.nodes[static_cast<size_t>(cameraNode)].camera >= 0;
+    int node = addProxy(scene, name, makePlane(1.0f, 1.0f, 1), glm::vec3(0.0f));
+    Node& n = scene.nodes[static_cast<size_t>(node)];
+    n.transform.useMatrix = true;
+    if (attach) {
+        // Relative to the camera node: undo the camera node's own world scale/shear via its world matrix.
+        glm::mat4 parentWorld = scene.worldMatrices()[static_cast<size_t>(cameraNode)];
+        n.transform.matrix = glm::inverse(parentWorld) * camWorld * inCamera;
+        scene.roots.erase(std::remove(scene.roots.begin(), scene.roots.end(), node), scene.roots.end());
+        scene.nodes[static_cast<size_t>(cameraNode)].children.push_back(node);
+    } else {
+        n.transform.matrix = camWorld * inCamera;
+    }
+    Material& mat =
+        scene
+            .materials[static_cast<size_t>(scene.meshes[static_cast<size_t>(n.mesh)].primitives[0].material)];
+    mat.painterly["feathering"] = 0.0; // uniform over the view
+    mat.doubleSided = true;
+    return node;
 }
 
 Scene makeDemoScene() {
