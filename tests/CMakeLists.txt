@@ -47,7 +47,9 @@ if(EASEL_BENCHMARKS)
     target_link_libraries(${name} PRIVATE easel_model benchmark::benchmark_main)
     easel_target_warnings(${name})
   endforeach()
-  add_executable(easel_make_bench_scene ${CMAKE_CURRENT_SOURCE_DIR}/bench/make_bench_scene.cpp)
-  target_link_libraries(easel_make_bench_scene PRIVATE easel_model)
-  easel_target_warnings(easel_make_bench_scene)
 endif()
+
+# The benchmark scene (>= 288,800 triangles) for `easel bench`: docs/performance.md.
+add_executable(easel_make_bench_scene ${CMAKE_CURRENT_SOURCE_DIR}/bench/make_bench_scene.cpp)
+target_link_libraries(easel_make_bench_scene PRIVATE easel_model)
+easel_target_warnings(easel_make_bench_scene)
