@@ -117,10 +117,21 @@ const gpu::Texture2D* ScenePass::sceneTexture(int index) {
             rgba[i * 4 + 3] = t.pixels[i * 2 + 1];
     int levels = 1 + static_cast<int>(std::floor(std::log2(std::max(t.width, t.height))));
     gpu::Texture2D tex(t.width, t.height, gpu::Format::RGBA8, true, levels);
-    tex.setWrap(GL_REPEAT);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     tex.upload(rgba.data(), GL_RGBA, GL_UNSIGNED_BYTE);
     glGenerateTextureMipmap(tex.id());
+    // The glTF sampler state (unset: repeat, trilinear).
+    auto wrap = [](int mode) {
+        return mode == GL_CLAMP_TO_EDGE || mode == GL_MIRRORED_REPEAT ? static_cast<GLint>(mode)
+                                                                      : static_cast<GLint>(GL_REPEAT);
+    };
+    glTextureParameteri(tex.id(), GL_TEXTURE_WRAP_S, wrap(t.wrapS));
+    glTextureParameteri(tex.id(), GL_TEXTURE_WRAP_T, wrap(t.wrapT));
+    if (t.magFilter == GL_NEAREST) glTextureParameteri(tex.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    if (t.minFilter == GL_NEAREST || t.minFilter == GL_NEAREST_MIPMAP_NEAREST ||
+        t.minFilter == GL_LINEAR_MIPMAP_NEAREST || t.minFilter == GL_NEAREST_MIPMAP_LINEAR ||
+        t.minFilter == GL_LINEAR)
+        glTextureParameteri(tex.id(), GL_TEXTURE_MIN_FILTER, t.minFilter);
     return &textures_.emplace(index, std::move(tex)).first->second;
 }
 
