@@ -113,6 +113,8 @@ class EditorApp {
     PresetBrowser presets_{shippedPresetFolder(PresetType::Style)};
     std::map<std::string, gpu::Texture2D> thumbnails_;
     std::string lastParam_;
+    bool showProxies_ = true;
+    void drawCreatePanel();
     Clock::time_point lastTick_ = Clock::now();
     ImTextureID thumbnailTexture(const std::string& path);
     void renderThumbnail(const StylePreset& preset, const std::string& path);
@@ -196,7 +198,7 @@ void EditorApp::renderSceneIfNeeded(int w, int h) {
         v.toSrgb = debug_.srgb;
         v.lab = debug_.lab;
         v.exposure = debug_.exposure;
-        presented_ = renderer_.present(v).id();
+        presented_ = renderer_.present(v, showProxies_ ? &scene_ : nullptr).id();
     }
     lastFrameMs_ = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
     sceneDirty_ = presentDirty_ = false;
@@ -344,6 +346,7 @@ void EditorApp::drawLeftPanel(float top, float height) {
             }
         }
     }
+    drawCreatePanel();
     if (ImGui::CollapsingHeader("Attributes", ImGuiTreeNodeFlags_DefaultOpen)) {
         if (editor_.selection().size() == 1) {
             int n = editor_.selection().front();
@@ -385,6 +388,53 @@ void EditorApp::drawLeftPanel(float top, float height) {
         }
     }
     ImGui::End();
+}
+
+void EditorApp::drawCreatePanel() {
+    if (!ImGui::CollapsingHeader("Proxies")) return;
+    // Proxies write only control values (invisible in renders); each creation is one undo step.
+    for (const char* shape : {"sphere", "box", "plane"}) {
+        std::string label = std::string("Proxy ") + shape;
+        if (ImGui::Button(label.c_str())) {
+            Transform t;
+            t.translation = camera_.target;
+            float r = sceneRadius(scene_) * 0.3f;
+            t.scale = glm::vec3(r);
+            if (auto prim = makeProxyPrimitive(shape)) {
+                Material m;
+                m.name = std::string("Proxy") + shape;
+                m.kind = MaterialKind::Proxy;
+                editor_.setSelection({editor_.addProxy(m.name, std::move(*prim), t, m)});
+            }
+        }
+        ImGui::SameLine();
+    }
+    if (ImGui::Button("Lens")) {
+        // Built in a scratch scene, then added through the editor so that it is undoable.
+        Scene scratch;
+        ViewCamera cam = viewCamera(std::max(viewportW_, 1), std::max(viewportH_, 1));
+        int n = addLensProxy(scratch, cam);
+        const Node& node = scratch.nodes[static_cast<size_t>(n)];
+        Primitive prim = scratch.meshes[static_cast<size_t>(node.mesh)].primitives.front();
+        Material m = scratch.materials[static_cast<size_t>(prim.material)];
+        editor_.setSelection({editor_.addProxy(node.name, std::move(prim), node.transform, m)});
+    }
+    if (ImGui::Checkbox("Show proxies (editor only)", &showProxies_)) presentDirty_ = true;
+    if (editor_.selection().size() == 1) {
+        const Node& node = scene_.nodes[static_cast<size_t>(editor_.selection().front())];
+        if (node.mesh >= 0 && !scene_.meshes[static_cast<size_t>(node.mesh)].primitives.empty()) {
+            int mi = scene_.meshes[static_cast<size_t>(node.mesh)].primitives.front().material;
+            if (mi >= 0 && static_cast<size_t>(mi) < scene_.materials.size()) {
+                Material m = scene_.materials[static_cast<size_t>(mi)];
+                bool proxy = m.kind == MaterialKind::Proxy;
+                if (ImGui::Checkbox("Selection's material is a proxy", &proxy)) {
+                    m.kind = proxy ? MaterialKind::Proxy : MaterialKind::Painterly;
+                    m.painterly.clear(); // the attribute sets differ between kinds
+                    editor_.setMaterial(mi, m, proxy ? "Make proxy" : "Make painterly");
+                }
+            }
+        }
+    }
 }
 
 void EditorApp::drawRightPanel(float top, float height) {

@@ -215,7 +215,7 @@ void Renderer::runFullscreen(const PassDecl& pass, PassContext& ctx) {
     glDrawArrays(GL_TRIANGLES, 0, 3);
 }
 
-const gpu::Texture2D& Renderer::present(const DebugView& view) {
+const gpu::Texture2D& Renderer::present(const DebugView& view, const Scene* proxyOverlay) {
     if (!present_ || present_.width() != viewport_.width || present_.height() != viewport_.height) {
         present_ = gpu::Texture2D(viewport_.width, viewport_.height, gpu::Format::RGBA8, true);
         presentFbo_.attachColor(0, present_);
@@ -243,8 +243,35 @@ const gpu::Texture2D& Renderer::present(const DebugView& view) {
         glBindVertexArray(emptyVao_.id());
         glDrawArrays(GL_TRIANGLES, 0, 3);
     }
+    if (proxyOverlay) drawProxyOverlay(*proxyOverlay);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     return present_;
+}
+
+void Renderer::drawProxyOverlay(const Scene& scene) {
+    const gpu::Program* prog = shaders_.program("debug/proxy_overlay.vert", "debug/proxy_overlay.frag");
+    if (!prog) return;
+    prog->use();
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    const auto world = scene.worldMatrices();
+    const glm::mat4 viewProj = camera_.projection * camera_.view;
+    for (size_t n = 0; n < scene.nodes.size(); ++n) {
+        const Node& node = scene.nodes[n];
+        if (!node.visible || node.mesh < 0 || static_cast<size_t>(node.mesh) >= scene.meshes.size()) continue;
+        for (const Primitive& p : scene.meshes[static_cast<size_t>(node.mesh)].primitives) {
+            if (p.material < 0 || static_cast<size_t>(p.material) >= scene.materials.size() ||
+                scene.materials[static_cast<size_t>(p.material)].kind != MaterialKind::Proxy)
+                continue;
+            GpuPrimitive& g = meshes_.get(p);
+            if (g.indexCount == 0) continue;
+            prog->set("u_modelViewProj", viewProj * world[n]);
+            g.vao.bind();
+            glDrawElements(GL_TRIANGLES, g.indexCount, GL_UNSIGNED_INT, nullptr);
+        }
+    }
+    glBindVertexArray(0);
+    glDisable(GL_BLEND);
 }
 
 namespace {

@@ -45,8 +45,10 @@ class Renderer {
     // Throws std::runtime_error (naming the style) when the style is unknown.
     void render(const Scene& scene, const ViewCamera& camera, Extent viewport, float renderScale = 0.0f);
 
-    // Draws a target through the debug/present pass into an RGBA8 texture at viewport size.
-    const gpu::Texture2D& present(const DebugView& view);
+    // Draws a target through the debug/present pass into an RGBA8 texture at viewport size. With
+    // `proxyOverlay`, the proxies of that scene are drawn over it in translucent blue (editor only: the
+    // render targets never contain them).
+    const gpu::Texture2D& present(const DebugView& view, const Scene* proxyOverlay = nullptr);
 
     // Reads a target back as float RGBA, row 0 at the top. Throws when the graph has no such target.
     Image readTarget(const std::string& name) const;
@@ -68,6 +70,7 @@ class Renderer {
     static glm::vec2 depthRange(const Scene& scene, const ViewCamera& camera, float margin);
 
   private:
+    void drawProxyOverlay(const Scene& scene);
     void ensureGraph(const StyleDecl& style, Extent scaled, Extent output);
     void runFullscreen(const PassDecl& pass, PassContext& ctx);
     void setParameters(const gpu::Program& program) const;
