@@ -114,6 +114,7 @@ class EditorApp {
     std::map<std::string, gpu::Texture2D> thumbnails_;
     std::string lastParam_;
     bool showProxies_ = true;
+    int overlayKey_ = -1;
     void drawCreatePanel();
     Clock::time_point lastTick_ = Clock::now();
     ImTextureID thumbnailTexture(const std::string& path);
@@ -198,6 +199,10 @@ void EditorApp::renderSceneIfNeeded(int w, int h) {
         v.toSrgb = debug_.srgb;
         v.lab = debug_.lab;
         v.exposure = debug_.exposure;
+        if (brushPanel_.active() && brushPanel_.overlay()) {
+            v.overlayTarget = std::string(controlMapName(editor_.brush.channel.map)) + "Ctrl";
+            v.overlayComponent = editor_.brush.channel.component;
+        }
         presented_ = renderer_.present(v, showProxies_ ? &scene_ : nullptr).id();
     }
     lastFrameMs_ = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
@@ -712,6 +717,9 @@ void EditorApp::frame() {
     ui::drawStatusBar(s, statusH);
     ImGui::Render();
 
+    // The channel overlay follows the brush: re-present when it appears, goes or changes channel.
+    int overlayKey = brushPanel_.active() && brushPanel_.overlay() ? editor_.brush.channel.index() : -1;
+    if (overlayKey != overlayKey_) presentDirty_ = true, overlayKey_ = overlayKey;
     renderSceneIfNeeded(viewportW_, viewportH_);
     int fw = 0, fh = 0;
     window_.framebufferSize(fw, fh);

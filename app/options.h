@@ -16,6 +16,7 @@ struct Options {
     int width = 960, height = 540;
     float scale = 0.0f; // 0 = the scene's (declared default 1)
     std::string target = "output";
+    std::string preset;                                      // a style preset, applied before --style/--param
     std::string style;                                       // empty = the scene's
     std::vector<std::pair<std::string, std::string>> params; // --param NAME=VALUE
     int frames = 0;         // edit: run N frames then exit (0 = interactive); bench: frames to time

@@ -2,6 +2,7 @@
 
 #include "io/scene_io.h"
 #include "scene/primitives.h"
+#include "style/preset.h"
 #include "style/style.h"
 
 #include <cstdio>
@@ -15,6 +16,11 @@ Scene openScene(const std::string& path) {
 }
 
 void applyOverrides(Scene& scene, const Options& options) {
+    if (!options.preset.empty()) {
+        PresetApplyResult r = applyStylePresetFile(options.preset, scene.stylization);
+        if (!r.ok) throw std::runtime_error("--preset: " + r.error);
+        for (const auto& w : r.warnings) std::fprintf(stderr, "easel: warning: %s\n", w.c_str());
+    }
     if (!options.style.empty()) {
         if (!findStyle(options.style)) {
             std::string names;

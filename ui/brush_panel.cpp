@@ -12,6 +12,8 @@ void BrushPanel::scaleRadius(Editor& editor, float factor) {
 
 void BrushPanel::draw(Editor& editor, const StyleDecl* style) {
     ImGui::Checkbox("Brush active (B)", &active_);
+    ImGui::SameLine();
+    ImGui::Checkbox("Overlay channel", &overlay_);
     BrushSettings b = editor.brush;
     bool changed = false;
     std::string current(controlChannelName(b.channel));

@@ -5,6 +5,7 @@
 #include "gpu/resources.h"
 #include "style/style.h"
 
+#include <algorithm>
 #include <chrono>
 #include <deque>
 #include <functional>
@@ -94,7 +95,10 @@ class PassGraph {
         bool readAndWritten = false;
     };
     void allocate();
-    Extent extentOf(const TargetDecl& d) const { return d.size == TargetSize::Output ? output_ : scaled_; }
+    Extent extentOf(const TargetDecl& d) const {
+        if (d.size == TargetSize::Fixed) return {std::max(d.width, 1), std::max(d.height, 1)};
+        return d.size == TargetSize::Output ? output_ : scaled_;
+    }
     void bindOutputs(const GraphPass& p, std::vector<int>& writeIndex);
 
     std::vector<GraphPass> passes_;

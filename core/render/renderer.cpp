@@ -240,6 +240,14 @@ const gpu::Texture2D& Renderer::present(const DebugView& view, const Scene* prox
         prog->set("u_lab", view.lab ? 1 : 0);
         prog->set("u_isDepth", src->format() == gpu::Format::Depth32F ? 1 : 0);
         prog->set("u_exposure", view.exposure);
+        const gpu::Texture2D* overlay =
+            view.overlayTarget.empty() ? nullptr : graph_.target(view.overlayTarget);
+        prog->set("u_overlay", overlay ? 1 : 0);
+        if (overlay) {
+            overlay->bind(1);
+            prog->set("u_overlaySource", 1);
+            prog->set("u_overlayComponent", std::clamp(view.overlayComponent, 0, 2));
+        }
         glBindVertexArray(emptyVao_.id());
         glDrawArrays(GL_TRIANGLES, 0, 3);
     }

@@ -24,6 +24,9 @@ struct DebugView {
     bool toSrgb = false;                          // encode linear values for display
     bool lab = false;                             // CIE Lab view
     float exposure = 1.0f;
+    // Overlay of one control channel on the shown image (positive blue, negative red), for painting.
+    std::string overlayTarget; // e.g. "pigmentCtrl"; empty = none
+    int overlayComponent = 0;  // 0 = R, 1 = G, 2 = B
 };
 
 struct RenderCounts {

@@ -69,7 +69,8 @@ void OrbitCamera::dolly(float amount) {
 void OrbitCamera::frame(glm::vec3 lo, glm::vec3 hi) {
     target = (lo + hi) * 0.5f;
     float radius = std::max(glm::length(hi - lo) * 0.5f, 1e-6f);
-    distance = radius / std::sin(yfov * 0.5f) * 1.05f;
+    // The bounding sphere is conservative: 0.9 of the distance that contains it keeps the scene in view.
+    distance = radius / std::sin(yfov * 0.5f) * 0.9f;
 }
 
 ViewCamera OrbitCamera::view(int width, int height, float sceneRadius) const {

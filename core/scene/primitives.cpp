@@ -280,7 +280,7 @@ int addLensProxy(Scene& scene, const ViewCamera& camera, int cameraNode, const s
 Scene makeDemoScene() {
     Scene s;
     s.name = "Easel demo";
-    addObject(s, "Ground", makePlane(7.0f, 7.0f, 24), glm::vec3(0.82f, 0.78f, 0.68f), glm::vec3(0.0f));
+    addObject(s, "Ground", makePlane(5.0f, 5.0f, 24), glm::vec3(0.82f, 0.78f, 0.68f), glm::vec3(0.0f));
     addObject(s, "Sphere", makeSphere(1.0f, 64, 32), glm::vec3(0.85f, 0.25f, 0.2f),
               glm::vec3(-1.6f, 1.0f, 0.3f));
     addObject(s, "Torus", makeTorus(0.9f, 0.35f), glm::vec3(0.2f, 0.45f, 0.8f), glm::vec3(1.5f, 0.35f, 0.9f));

@@ -13,6 +13,7 @@ enum class TargetFormat { RGBA8, RGBA16F, RGBA32F, RG16F, R16F, Depth32F };
 enum class TargetSize {
     Scaled, // viewport x render scale (internal targets)
     Output, // viewport size (anti-aliased output and present)
+    Fixed,  // TargetDecl::width x height, whatever the viewport (lookup tables, shadow atlases ...)
 };
 
 struct TargetDecl {
@@ -20,6 +21,7 @@ struct TargetDecl {
     TargetFormat format = TargetFormat::RGBA8;
     TargetSize size = TargetSize::Scaled;
     std::string description;
+    int width = 0, height = 0; // TargetSize::Fixed only
 };
 
 enum class PassKind {

@@ -9,6 +9,9 @@ uniform int u_toSrgb;         // 1: encode linear values for display
 uniform int u_lab;            // 1: show CIE Lab (L/100, 0.5 + a/254, 0.5 + b/254)
 uniform int u_isDepth;        // depth targets: show as grey
 uniform float u_exposure;
+uniform int u_overlay;            // 1: tint by one signed control channel
+uniform sampler2D u_overlaySource;
+uniform int u_overlayComponent;
 
 layout(location = 0) out vec4 o_colour;
 
@@ -50,5 +53,9 @@ void main() {
         }
     }
     if (u_toSrgb != 0) c = linearToSrgb(c);
+    if (u_overlay != 0) {
+        float s = finiteOr0(texture(u_overlaySource, v_uv))[u_overlayComponent];
+        c = mix(c, s > 0.0 ? vec3(0.1, 0.3, 1.0) : vec3(1.0, 0.15, 0.1), clamp(abs(s), 0.0, 1.0) * 0.65);
+    }
     o_colour = vec4(clamp(c, 0.0, 1.0), 1.0);
 }

@@ -49,6 +49,24 @@ TEST_F(PassGraphTest, AllocatesOnlyTargetsThatPassesUse) {
     EXPECT_FLOAT_EQ(g.target("b")->readRGBA()[0], 2.0f);
 }
 
+TEST_F(PassGraphTest, SizesFollowTheRenderScaleTheViewportOrAreFixed) {
+    std::vector<std::string> log;
+    PassGraph g;
+    TargetDecl fixed{"lut", TargetFormat::RGBA8, TargetSize::Fixed, "", 16, 2};
+    TargetDecl out{"out", TargetFormat::RGBA8, TargetSize::Output, ""};
+    std::vector<GraphPass> passes;
+    passes.push_back(fill("a", {}, {"scaled"}, 1.0f, log));
+    passes.push_back(fill("b", {}, {"lut"}, 1.0f, log));
+    passes.push_back(fill("c", {"scaled", "lut"}, {"out"}, 1.0f, log));
+    g.build(std::move(passes), {target("scaled"), fixed, out}, {50, 30}, {100, 60});
+    EXPECT_EQ(g.target("scaled")->width(), 50);
+    EXPECT_EQ(g.target("out")->width(), 100);
+    EXPECT_EQ(g.target("lut")->width(), 16);
+    g.resize({25, 15}, {100, 60});
+    EXPECT_EQ(g.target("scaled")->height(), 15);
+    EXPECT_EQ(g.target("lut")->height(), 2);
+}
+
 TEST_F(PassGraphTest, ReadBeforeWriteAndUndeclaredTargetsAreErrors) {
     std::vector<std::string> log;
     PassGraph g;
