@@ -8,6 +8,7 @@
 #include "gpu/context.h"
 #include "io/image.h"
 #include "io/scene_io.h"
+#include "material_panel.h"
 #include "panels.h"
 #include "preset_browser.h"
 #include "recovery.h"
@@ -111,8 +112,10 @@ class EditorApp {
     BrushPanel brushPanel_;
     TimelinePanel timeline_;
     PresetBrowser presets_{shippedPresetFolder(PresetType::Style)};
+    MaterialPanel materialPanel_;
+    void renderMaterialThumbnail(const Material& material, const std::string& path);
     std::map<std::string, gpu::Texture2D> thumbnails_;
-    std::string lastParam_;
+    std::string lastParam_, lastParamTarget_ = "style";
     bool showProxies_ = true;
     int overlayKey_ = -1;
     void drawCreatePanel();
@@ -381,10 +384,25 @@ void EditorApp::drawLeftPanel(float top, float height) {
                         editor_.setMaterial(mi, copy, "Base colour");
                     }
                     for (const auto& e : ui::drawParamSet(materialParams(m.kind), m.painterly, "material")) {
-                        if (e.commit)
+                        if (e.commit) {
                             editor_.setMaterialParam(mi, e.name, e.value);
-                        else
+                            lastParam_ = e.name;
+                            lastParamTarget_ = "material:" + std::to_string(mi);
+                        } else {
                             m.painterly[e.name] = e.value, editor_.changes().markMaterial(mi);
+                        }
+                    }
+                    if (ImGui::TreeNode("NoiseFX")) {
+                        materialPanel_.drawNoise(editor_, findStyle(scene_.stylization.style), mi);
+                        ImGui::TreePop();
+                    }
+                    if (ImGui::TreeNode("Material presets")) {
+                        MaterialPanelHooks hooks{[this](const std::string& p) { return thumbnailTexture(p); },
+                                                 [this](const Material& mat, const std::string& p) {
+                                                     renderMaterialThumbnail(mat, p);
+                                                 }};
+                        materialPanel_.drawPresets(editor_, mi, hooks);
+                        ImGui::TreePop();
                     }
                 }
             }
@@ -477,6 +495,7 @@ void EditorApp::drawRightPanel(float top, float height) {
                         else if (!warning.empty())
                             setMessage(warning);
                         lastParam_ = e.name;
+                        lastParamTarget_ = "style";
                         dragName_.clear();
                         dragStart_.reset();
                     } else {
@@ -666,6 +685,25 @@ ImTextureID EditorApp::thumbnailTexture(const std::string& path) {
     return it->second ? reinterpret_cast<ImTextureID>(static_cast<intptr_t>(it->second.id())) : ImTextureID{};
 }
 
+void EditorApp::renderMaterialThumbnail(const Material& material, const std::string& path) {
+    // A sphere with the material, lit by the default key light, on the current paper.
+    Scene s;
+    s.stylization = scene_.stylization;
+    int n = addObject(s, "Sphere", makeSphere(1.0f, 48, 24), glm::vec3(1.0f), glm::vec3(0.0f));
+    s.materials[static_cast<size_t>(
+        s.meshes[static_cast<size_t>(s.nodes[static_cast<size_t>(n)].mesh)].primitives[0].material)] =
+        material;
+    try {
+        render::Renderer r(shaders_);
+        OrbitCamera cam = framedCamera(s);
+        r.render(s, cam.view(100, 100, sceneRadius(s)), {100, 100});
+        writeImage(path, r.readTarget("output"));
+        thumbnails_.erase(path);
+    } catch (const std::exception& e) {
+        setMessage(e.what());
+    }
+}
+
 void EditorApp::renderThumbnail(const StylePreset& preset, const std::string& path) {
     // Thumbnails show the bundled demo scene, so that presets compare on the same subject.
     Scene demo = makeDemoScene();
@@ -696,7 +734,7 @@ void EditorApp::frame() {
     ImGui::SetNextWindowPos(ImVec2(300, top + height - timelineH));
     ImGui::SetNextWindowSize(ImVec2(viewW, timelineH));
     ImGui::Begin("Timeline", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove);
-    timeline_.draw(editor_, lastParam_);
+    timeline_.draw(editor_, lastParamTarget_, lastParam_);
     ImGui::End();
     handleShortcuts();
     drawModals();

@@ -39,7 +39,7 @@ bool TimelinePanel::advance(Editor& editor, double seconds) {
     return true;
 }
 
-void TimelinePanel::draw(Editor& editor, const std::string& paramName) {
+void TimelinePanel::draw(Editor& editor, const std::string& paramTarget, const std::string& paramName) {
     Scene& scene = editor.scene();
     Timeline& tl = scene.timeline;
     int frame = static_cast<int>(std::lround(tl.time * tl.fps));
@@ -96,12 +96,12 @@ void TimelinePanel::draw(Editor& editor, const std::string& paramName) {
         ImGui::SameLine();
         std::string label = "Key " + paramName;
         if (ImGui::Button(label.c_str())) {
-            auto err = editor.setParamKey("style", paramName, std::nullopt, interp);
+            auto err = editor.setParamKey(paramTarget, paramName, std::nullopt, interp);
             message_ = err ? *err : "";
         }
         ImGui::SameLine();
         if (ImGui::Button("Delete param key")) {
-            auto err = editor.deleteParamKey("style", paramName);
+            auto err = editor.deleteParamKey(paramTarget, paramName);
             message_ = err ? *err : "";
         }
     }

@@ -7,8 +7,9 @@ namespace easel {
 
 class TimelinePanel {
   public:
-    // Draws the panel; `paramName` is the style parameter offered for keying (the last one edited).
-    void draw(Editor& editor, const std::string& paramName);
+    // Draws the panel; `paramName` of `paramTarget` ("style" or "material:<i>") is the parameter offered for
+    // keying (the last one edited).
+    void draw(Editor& editor, const std::string& paramTarget, const std::string& paramName);
     // Advances playback by wall-clock seconds; returns true while playing (the app keeps rendering).
     bool advance(Editor& editor, double seconds);
     bool playing() const { return playing_; }
