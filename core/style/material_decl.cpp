@@ -11,58 +11,12 @@ namespace {
 
 ParamDecl number(std::string name, std::string label, double def, double hardMin, double hardMax,
                  double softMin, double softMax, std::string group, std::string unit = "") {
-    ParamDecl d;
-    d.name = std::move(name);
-    d.label = std::move(label);
-    d.type = ParamType::Float;
-    d.defaultValue = def;
-    d.hardMin = hardMin;
-    d.hardMax = hardMax;
-    d.softMin = softMin;
-    d.softMax = softMax;
-    d.unit = std::move(unit);
-    d.group = std::move(group);
-    return d;
+    return floatParam(std::move(name), std::move(label), def, hardMin, hardMax, softMin, softMax,
+                      std::move(unit), std::move(group));
 }
 
 ParamDecl unit01(std::string name, std::string label, double def, std::string group) {
     return number(std::move(name), std::move(label), def, 0.0, 1.0, 0.0, 1.0, std::move(group));
-}
-
-ParamDecl toggle(std::string name, std::string label, bool def, std::string group) {
-    ParamDecl d;
-    d.name = std::move(name);
-    d.label = std::move(label);
-    d.type = ParamType::Bool;
-    d.defaultValue = def;
-    d.group = std::move(group);
-    return d;
-}
-
-ParamDecl color(std::string name, std::string label, glm::vec3 def, std::string group) {
-    ParamDecl d;
-    d.name = std::move(name);
-    d.label = std::move(label);
-    d.type = ParamType::Color;
-    d.defaultValue = def;
-    d.hardMin = 0.0;
-    d.hardMax = 1.0;
-    d.softMin = 0.0;
-    d.softMax = 1.0;
-    d.group = std::move(group);
-    return d;
-}
-
-ParamDecl choice(std::string name, std::string label, std::vector<std::string> options, std::string def,
-                 std::string group) {
-    ParamDecl d;
-    d.name = std::move(name);
-    d.label = std::move(label);
-    d.type = ParamType::Enum;
-    d.defaultValue = std::move(def);
-    d.options = std::move(options);
-    d.group = std::move(group);
-    return d;
 }
 
 ParamSet makePainterly() {
@@ -72,47 +26,47 @@ ParamSet makePainterly() {
                       geometry = "Geometry";
     return ParamSet({
         // Shading: the light response that the painterly colour chain starts from.
-        choice(kReflectanceModel, "Reflectance model",
-               {"lambert", "halfLambert", "extendedLambert", "angularLambert"}, "lambert", shading),
-        color("colorTint", "Colour tint", glm::vec3(1.0f), shading),
+        enumParam(kReflectanceModel, "Reflectance model",
+                  {"lambert", "halfLambert", "extendedLambert", "angularLambert"}, "lambert", shading),
+        colorParam("colorTint", "Colour tint", glm::vec3(1.0f), shading),
         unit01("diffuseFactor", "Diffuse factor", 0.2, shading),
-        color("shadeColor", "Shade colour", glm::vec3(0.0f), shading),
-        toggle("shadeOverride", "Shade override", false, shading),
+        colorParam("shadeColor", "Shade colour", glm::vec3(0.0f), shading),
+        boolParam("shadeOverride", "Shade override", false, shading),
         unit01("shadeWrap", "Shade wrap", 0.0, shading),
         // Painterly colour: cangiante (hue shift toward light) and dilution (toward the dilute colour).
         number("cangiante", "Cangiante", 0.2, -1.0, 1.0, 0.0, 1.0, paint),
         unit01("cangianteArea", "Cangiante area", 1.0, paint),
-        color("diluteColor", "Dilute colour", glm::vec3(1.0f), paint),
+        colorParam("diluteColor", "Dilute colour", glm::vec3(1.0f), paint),
         unit01("dilutePaint", "Dilute paint", 0.8, paint),
         unit01("diluteArea", "Dilute area", 1.0, paint),
         // Painterly highlight (diluted paint in the brightest light), written to the specular target.
         unit01("highlightRollOff", "Highlight roll-off", 0.0, highlight),
         unit01("highlightTransparency", "Highlight transparency", 0.0, highlight),
         // Specular reflection.
-        choice(kSpecularModel, "Specular model", {"none", "blinn", "ward"}, "none", specular),
-        color("specularColor", "Specular colour", glm::vec3(1.0f), specular),
+        enumParam(kSpecularModel, "Specular model", {"none", "blinn", "ward"}, "none", specular),
+        colorParam("specularColor", "Specular colour", glm::vec3(1.0f), specular),
         number("specularRollOff", "Specular roll-off", 0.3, 0.001, 1.0, 0.01, 1.0, specular),
         number("specularRollOffU", "Specular roll-off U", 0.3, 0.001, 1.0, 0.01, 1.0, specular),
         number("specularRollOffV", "Specular roll-off V", 0.3, 0.001, 1.0, 0.01, 1.0, specular),
         unit01("specularDiffusion", "Specular diffusion", 0.0, specular),
         unit01("specularTransparency", "Specular transparency", 0.0, specular),
-        toggle(kSpecularMap, "Specular map", true, specular),
+        boolParam(kSpecularMap, "Specular map", true, specular),
         // Transparency.
-        toggle(kTransparent, "Transparent", false, transparency),
+        boolParam(kTransparent, "Transparent", false, transparency),
         unit01("transparency", "Transparency", 0.0, transparency),
-        color("transparentTint", "Transparent tint", glm::vec3(1.0f), transparency),
+        colorParam("transparentTint", "Transparent tint", glm::vec3(1.0f), transparency),
         // Textures.
-        toggle(kAlbedoTexture, "Albedo texture", true, textures),
-        toggle(kNormalMap, "Normal map", true, textures),
+        boolParam(kAlbedoTexture, "Albedo texture", true, textures),
+        boolParam(kNormalMap, "Normal map", true, textures),
         number("bumpDepth", "Bump depth", 1.0, -5.0, 5.0, -5.0, 5.0, textures),
-        toggle("invertU", "Invert U", false, textures),
-        toggle("invertV", "Invert V", false, textures),
-        toggle(kAlphaMask, "Alpha mask", false, textures),
+        boolParam("invertU", "Invert U", false, textures),
+        boolParam("invertV", "Invert V", false, textures),
+        boolParam(kAlphaMask, "Alpha mask", false, textures),
         unit01(kAlphaMaskCutoff, "Alpha mask cutoff", 0.5, textures),
         // Geometry and shadows.
-        toggle(kFlipBackFaces, "Flip back faces", false, geometry),
-        toggle(kCastShadows, "Cast shadows", true, geometry),
-        toggle(kReceiveShadows, "Receive shadows", true, geometry),
+        boolParam(kFlipBackFaces, "Flip back faces", false, geometry),
+        boolParam(kCastShadows, "Cast shadows", true, geometry),
+        boolParam(kReceiveShadows, "Receive shadows", true, geometry),
     });
 }
 
@@ -121,8 +75,8 @@ ParamSet makeProxy() {
     const std::string g = "Proxy";
     return ParamSet({
         number(kFeathering, "Feathering", 1.0, 0.0, 64.0, 0.0, 8.0, g),
-        toggle(kCookie, "Cookie texture", true, g),
-        toggle(kCookieInvert, "Invert cookie", false, g),
+        boolParam(kCookie, "Cookie texture", true, g),
+        boolParam(kCookieInvert, "Invert cookie", false, g),
         number("controlScale", "Control scale", 1.0, -10.0, 10.0, 0.0, 2.0, g),
     });
 }
@@ -130,8 +84,8 @@ ParamSet makeProxy() {
 ParamSet makeNoise() {
     const std::string g = "NoiseFX";
     return ParamSet({
-        toggle("enabled", "Enabled", false, g),
-        choice("space", "Space", {"uv", "object", "world"}, "uv", g),
+        boolParam("enabled", "Enabled", false, g),
+        enumParam("space", "Space", {"uv", "object", "world"}, "uv", g),
         number("scale", "Scale", 1.0, 0.0, 1000.0, 0.0, 10.0, g),
         number("intensity", "Intensity", 1.0, -10.0, 10.0, 0.0, 2.0, g),
         number("shift", "Shift", 0.0, -10.0, 10.0, -1.0, 1.0, g),

@@ -13,6 +13,52 @@ const ParamDecl* ParamSet::find(const std::string& name) const {
 }
 
 namespace {
+ParamDecl baseDecl(std::string name, std::string label, ParamType type, ParamValue def, std::string group) {
+    ParamDecl d;
+    d.name = std::move(name);
+    d.label = std::move(label);
+    d.type = type;
+    d.defaultValue = std::move(def);
+    d.group = std::move(group);
+    return d;
+}
+} // namespace
+
+ParamDecl floatParam(std::string name, std::string label, double def, double hardMin, double hardMax,
+                     double softMin, double softMax, std::string unit, std::string group) {
+    ParamDecl d = baseDecl(std::move(name), std::move(label), ParamType::Float, def, std::move(group));
+    d.hardMin = hardMin;
+    d.hardMax = hardMax;
+    d.softMin = softMin;
+    d.softMax = softMax;
+    d.unit = std::move(unit);
+    return d;
+}
+
+ParamDecl boolParam(std::string name, std::string label, bool def, std::string group) {
+    return baseDecl(std::move(name), std::move(label), ParamType::Bool, def, std::move(group));
+}
+
+ParamDecl colorParam(std::string name, std::string label, glm::vec3 def, std::string group) {
+    ParamDecl d = baseDecl(std::move(name), std::move(label), ParamType::Color, def, std::move(group));
+    d.hardMin = d.softMin = 0.0;
+    d.hardMax = d.softMax = 1.0;
+    return d;
+}
+
+ParamDecl enumParam(std::string name, std::string label, std::vector<std::string> options, std::string def,
+                    std::string group) {
+    ParamDecl d =
+        baseDecl(std::move(name), std::move(label), ParamType::Enum, std::move(def), std::move(group));
+    d.options = std::move(options);
+    return d;
+}
+
+ParamDecl stringParam(std::string name, std::string label, std::string def, std::string group) {
+    return baseDecl(std::move(name), std::move(label), ParamType::String, std::move(def), std::move(group));
+}
+
+namespace {
 const ParamValue* lookup(const ParamValues& values, const ParamDecl& decl) {
     auto it = values.find(decl.name);
     return it == values.end() ? nullptr : &it->second;

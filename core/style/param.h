@@ -45,6 +45,15 @@ class ParamSet {
     std::vector<ParamDecl> decls_;
 };
 
+// Building declarations (the style, framework and material declarations all use these).
+ParamDecl floatParam(std::string name, std::string label, double def, double hardMin, double hardMax,
+                     double softMin, double softMax, std::string unit = "", std::string group = "");
+ParamDecl boolParam(std::string name, std::string label, bool def, std::string group = "");
+ParamDecl colorParam(std::string name, std::string label, glm::vec3 def, std::string group = "");
+ParamDecl enumParam(std::string name, std::string label, std::vector<std::string> options, std::string def,
+                    std::string group = "");
+ParamDecl stringParam(std::string name, std::string label, std::string def, std::string group = "");
+
 // Reading values with their declared defaults.
 double paramNumber(const ParamValues& values, const ParamDecl& decl);
 bool paramBool(const ParamValues& values, const ParamDecl& decl);

@@ -6,18 +6,9 @@ namespace {
 ParamDecl number(std::string name, std::string label, double def, double hardMin, double hardMax,
                  double softMin, double softMax, std::string unit = "", bool scales = false,
                  std::string group = "") {
-    ParamDecl d;
-    d.name = std::move(name);
-    d.label = std::move(label);
-    d.type = ParamType::Float;
-    d.defaultValue = def;
-    d.hardMin = hardMin;
-    d.hardMax = hardMax;
-    d.softMin = softMin;
-    d.softMax = softMax;
-    d.unit = std::move(unit);
+    ParamDecl d = floatParam(std::move(name), std::move(label), def, hardMin, hardMax, softMin, softMax,
+                             std::move(unit), std::move(group));
     d.scalesWithRenderScale = scales;
-    d.group = std::move(group);
     return d;
 }
 
@@ -26,40 +17,6 @@ ParamDecl integer(std::string name, std::string label, double def, double lo, do
     ParamDecl d = number(std::move(name), std::move(label), def, lo, hi, lo, hi, std::move(unit), scales,
                          std::move(group));
     d.type = ParamType::Int;
-    return d;
-}
-
-ParamDecl toggle(std::string name, std::string label, bool def, std::string group) {
-    ParamDecl d;
-    d.name = std::move(name);
-    d.label = std::move(label);
-    d.type = ParamType::Bool;
-    d.defaultValue = def;
-    d.group = std::move(group);
-    return d;
-}
-
-ParamDecl color(std::string name, std::string label, glm::vec3 def, std::string group) {
-    ParamDecl d;
-    d.name = std::move(name);
-    d.label = std::move(label);
-    d.type = ParamType::Color;
-    d.defaultValue = def;
-    d.hardMin = 0.0;
-    d.hardMax = 1.0;
-    d.softMin = 0.0;
-    d.softMax = 1.0;
-    d.group = std::move(group);
-    return d;
-}
-
-ParamDecl text(std::string name, std::string label, std::string def, std::string group) {
-    ParamDecl d;
-    d.name = std::move(name);
-    d.label = std::move(label);
-    d.type = ParamType::String;
-    d.defaultValue = std::move(def);
-    d.group = std::move(group);
     return d;
 }
 
@@ -128,8 +85,8 @@ FrameworkDecl makeFramework() {
         number("saturation", "Saturation", 1.0, 0.0, 10.0, 0.0, 2.0, "", false, colourG),
         number("contrast", "Contrast", 1.0, 0.0, 10.0, 0.0, 2.0, "", false, colourG),
         number("brightness", "Brightness", 1.0, 0.0, 10.0, 0.0, 2.0, "", false, colourG),
-        color("substrateColor", "Paper colour", glm::vec3(1.0f, 1.0f, 1.0f), substrateG),
-        text("substrateTexture", "Paper height map", "", substrateG),
+        colorParam("substrateColor", "Paper colour", glm::vec3(1.0f, 1.0f, 1.0f), substrateG),
+        stringParam("substrateTexture", "Paper height map", "", substrateG),
         number("substrateScale", "Paper scale", 1.0, 0.01, 100.0, 0.25, 4.0, "", true, substrateG),
         number("substrateRoughness", "Paper roughness", 1.0, 0.0, 10.0, 0.0, 2.0, "", false, substrateG),
         number("substrateLightDir", "Paper light direction", 0.0, 0.0, 360.0, 0.0, 360.0, "deg", false,
@@ -137,13 +94,13 @@ FrameworkDecl makeFramework() {
         number("substrateLightTilt", "Paper light tilt", 45.0, 0.0, 89.0, 0.0, 89.0, "deg", false,
                substrateG),
         number("substrateShading", "Paper shading", 1.0, 0.0, 10.0, 0.0, 1.0, "", false, substrateG),
-        color("atmosphereTint", "Atmosphere tint", glm::vec3(1.0f, 1.0f, 1.0f), atmosphereG),
+        colorParam("atmosphereTint", "Atmosphere tint", glm::vec3(1.0f, 1.0f, 1.0f), atmosphereG),
         number("atmosphereStart", "Atmosphere start", 25.0, 0.0, 1e6, 0.0, 100.0, "units", false,
                atmosphereG),
         number("atmosphereEnd", "Atmosphere end", 300.0, 0.0, 1e6, 0.0, 1000.0, "units", false, atmosphereG),
         number("atmosphereAmount", "Atmosphere amount", 0.0, 0.0, 1.0, 0.0, 1.0, "", false, atmosphereG),
         number("depthRangeMargin", "Depth range margin", 0.05, 0.0, 10.0, 0.0, 1.0, "", false, depthG),
-        toggle("antiAliasing", "Anti-aliasing", true, outputG),
+        boolParam("antiAliasing", "Anti-aliasing", true, outputG),
         number("renderScale", "Render scale", 1.0, 0.25, 2.0, 0.25, 2.0, "x", false, outputG),
     });
     return f;
