@@ -305,6 +305,14 @@ void EditorApp::drawMenu() {
     }
     if (ImGui::BeginMenu("View")) {
         if (ImGui::MenuItem("Frame scene", "F")) camera_ = framedCamera(scene_), sceneDirty_ = true;
+        for (double scale : {0.5, 1.0, 2.0}) {
+            std::string label = "Render scale " + std::string(scale == 0.5   ? "0.5"
+                                                              : scale == 1.0 ? "1"
+                                                                             : "2");
+            if (ImGui::MenuItem(label.c_str(), nullptr, std::abs(renderer_.renderScale() - scale) < 1e-6))
+                if (auto err = editor_.setParam("renderScale", scale)) setMessage(*err);
+        }
+        ImGui::TextDisabled("(any value 0.25..2: Style > Framework > Output)");
         if (ImGui::MenuItem("Orthographic", nullptr, camera_.orthographic))
             camera_.orthographic = !camera_.orthographic, sceneDirty_ = true;
         ImGui::EndMenu();
