@@ -17,6 +17,7 @@
 #include "scene_source.h"
 #include "style/material_decl.h"
 #include "style/preset.h"
+#include "thumbnails.h"
 #include "timeline_panel.h"
 
 #define GLFW_INCLUDE_NONE
@@ -694,18 +695,8 @@ ImTextureID EditorApp::thumbnailTexture(const std::string& path) {
 }
 
 void EditorApp::renderMaterialThumbnail(const Material& material, const std::string& path) {
-    // A sphere with the material, lit by the default key light, on the current paper.
-    Scene s;
-    s.stylization = scene_.stylization;
-    int n = addObject(s, "Sphere", makeSphere(1.0f, 48, 24), glm::vec3(1.0f), glm::vec3(0.0f));
-    s.materials[static_cast<size_t>(
-        s.meshes[static_cast<size_t>(s.nodes[static_cast<size_t>(n)].mesh)].primitives[0].material)] =
-        material;
     try {
-        render::Renderer r(shaders_);
-        OrbitCamera cam = framedCamera(s);
-        r.render(s, cam.view(100, 100, sceneRadius(s)), {100, 100});
-        writeImage(path, r.readTarget("output"));
+        renderMaterialThumbnailFile(shaders_, scene_.stylization, material, path);
         thumbnails_.erase(path);
     } catch (const std::exception& e) {
         setMessage(e.what());
@@ -713,14 +704,8 @@ void EditorApp::renderMaterialThumbnail(const Material& material, const std::str
 }
 
 void EditorApp::renderThumbnail(const StylePreset& preset, const std::string& path) {
-    // Thumbnails show the bundled demo scene, so that presets compare on the same subject.
-    Scene demo = makeDemoScene();
-    applyStylePreset(preset, demo.stylization);
     try {
-        render::Renderer r(shaders_);
-        OrbitCamera cam = framedCamera(demo);
-        r.render(demo, cam.view(100, 100, sceneRadius(demo)), {100, 100});
-        writeImage(path, r.readTarget("output"));
+        renderStyleThumbnailFile(shaders_, preset, path);
         thumbnails_.erase(path);
     } catch (const std::exception& e) {
         setMessage(e.what());
