@@ -1,5 +1,7 @@
 #include "io/easel_extension.h"
 
+#include "style/material_decl.h"
+
 #include <stdexcept>
 
 namespace easel {
@@ -58,18 +60,6 @@ json writeParams(const ParamValues& values) {
     json j = json::object();
     for (const auto& [k, v] : values) j[k] = paramToJson(v);
     return j;
-}
-
-const char* spaceName(NoiseSpace s) {
-    switch (s) {
-    case NoiseSpace::UV:
-        return "uv";
-    case NoiseSpace::Object:
-        return "object";
-    case NoiseSpace::World:
-        return "world";
-    }
-    return "uv";
 }
 
 json writeTextureRef(const TextureRef& r) {
@@ -218,13 +208,7 @@ void readMaterialExtension(const json& ext, const std::string& ptr, size_t textu
             if (n.contains("enabled")) fx.enabled = boolean(n["enabled"], np + "/enabled");
             if (n.contains("space")) {
                 const std::string s = string(n["space"], np + "/space");
-                if (s == "uv")
-                    fx.space = NoiseSpace::UV;
-                else if (s == "object")
-                    fx.space = NoiseSpace::Object;
-                else if (s == "world")
-                    fx.space = NoiseSpace::World;
-                else
+                if (!parseNoiseSpace(s, fx.space))
                     bad(np + "/space", "unknown noise space '" + s + "' (uv, object or world)");
             }
             if (n.contains("scale")) fx.scale = numberF(n["scale"], np + "/scale");
@@ -248,7 +232,7 @@ json writeMaterialExtension(const Material& m) {
         if (fx == def) continue;
         noise[std::string(controlChannelName(ControlChannel::fromIndex(c)))] = {
             {"enabled", fx.enabled},
-            {"space", spaceName(fx.space)},
+            {"space", noiseSpaceName(fx.space)},
             {"scale", fx.scale},
             {"intensity", fx.intensity},
             {"shift", fx.shift}};
