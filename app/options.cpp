@@ -40,7 +40,7 @@ std::string usage() {
            "  easel [SCENE] [--frames N --screenshot PATH] [--script FILE]\n"
            "      open the editor (no SCENE = the bundled demo scene)\n"
            "  easel render [SCENE] --output PATH [--size WxH] [--scale S] [--target NAME]\n"
-           "               [--preset FILE] [--style NAME] [--param NAME=VALUE]...\n"
+           "               [--preset FILE] [--material-preset FILE] [--style NAME] [--param NAME=VALUE]...\n"
            "      render headless; PNG for display targets, EXR for float targets (negative values kept)\n"
            "  easel bench [SCENE] [--size WxH] [--style NAME] [--frames N] [--scale S]\n"
            "      time every pass; prints JSON\n"
@@ -82,6 +82,8 @@ Options parseOptions(int argc, char** argv) {
             o.scale = parseFloat(a, value(a), 0.25f, 2.0f);
         } else if (a == "--target") {
             o.target = value(a);
+        } else if (a == "--material-preset") {
+            o.materialPreset = value(a);
         } else if (a == "--preset") {
             o.preset = value(a);
         } else if (a == "--style") {

@@ -16,8 +16,9 @@ struct Options {
     int width = 960, height = 540;
     float scale = 0.0f; // 0 = the scene's (declared default 1)
     std::string target = "output";
-    std::string preset;                                      // a style preset, applied before --style/--param
-    std::string style;                                       // empty = the scene's
+    std::string materialPreset; // a material preset applied to every material of the scene
+    std::string preset;         // a style preset, applied before --style/--param
+    std::string style;          // empty = the scene's
     std::vector<std::pair<std::string, std::string>> params; // --param NAME=VALUE
     int frames = 0;         // edit: run N frames then exit (0 = interactive); bench: frames to time
     std::string screenshot; // edit: save the window image after the frames

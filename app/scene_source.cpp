@@ -21,6 +21,14 @@ void applyOverrides(Scene& scene, const Options& options) {
         if (!r.ok) throw std::runtime_error("--preset: " + r.error);
         for (const auto& w : r.warnings) std::fprintf(stderr, "easel: warning: %s\n", w.c_str());
     }
+    if (!options.materialPreset.empty()) {
+        if (scene.materials.empty())
+            throw std::runtime_error("--material-preset: the scene has no materials");
+        for (Material& m : scene.materials) {
+            PresetApplyResult r = applyMaterialPresetFile(options.materialPreset, m, scene.textures);
+            if (!r.ok) throw std::runtime_error("--material-preset: " + r.error);
+        }
+    }
     if (!options.style.empty()) {
         if (!findStyle(options.style)) {
             std::string names;

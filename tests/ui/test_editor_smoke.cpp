@@ -59,6 +59,20 @@ TEST(CommandLine, HelpAndBadOptions) {
     EXPECT_NE(run("render --output /tmp/x.png --param saturation=abc"), 0);
 }
 
+TEST(CommandLine, MaterialPresetChangesTheRender) {
+    std::string a = "/tmp/easel_mat_default.png", b = "/tmp/easel_mat_glossy.png";
+    std::string presets = std::string(EASEL_SOURCE_DIR) + "/presets/materials/";
+    ASSERT_EQ(run("render --output " + a + " --size 64x40 --style framework"), 0);
+    ASSERT_EQ(run("render --output " + b + " --size 64x40 --style framework --material-preset " + presets +
+                  "glossy.json"),
+              0);
+    easel::Image ia = easel::readImage(a), ib = easel::readImage(b);
+    double diff = 0.0;
+    for (size_t i = 0; i < ia.pixels.size(); ++i) diff += std::abs(ia.pixels[i] - ib.pixels[i]);
+    EXPECT_GT(diff / static_cast<double>(ia.pixels.size()), 1e-3);
+    EXPECT_NE(run("render --output " + b + " --material-preset /nonexistent.json"), 0);
+}
+
 TEST(CommandLine, RenderWritesPngAndSignedExr) {
     std::string png = "/tmp/easel_cli.png", exr = "/tmp/easel_cli.exr";
     ASSERT_EQ(run("render --output " + png + " --size 64x40 --scale 0.5"), 0);
