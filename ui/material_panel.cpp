@@ -95,7 +95,9 @@ void MaterialPanel::drawPresets(Editor& editor, int index, const MaterialPanelHo
         bool clicked = tex ? ImGui::ImageButton(tex, ImVec2(cell, cell))
                            : ImGui::Button(e.name.c_str(), ImVec2(cell + 8, cell + 8));
         if (ImGui::IsItemHovered())
-            ImGui::SetTooltip("%s [%s]\nclick: apply to the selection", e.name.c_str(), e.style.c_str());
+            ImGui::SetTooltip(
+                "%s [%s]\nclick: apply to the selection\nright-click: re-render, rename, delete",
+                e.name.c_str(), e.style.c_str());
         if (clicked) apply(e.id);
         if (ImGui::BeginPopupContextItem("ctx")) {
             if (ImGui::MenuItem("Re-render thumbnail") && hooks.renderThumbnail) {
@@ -107,7 +109,27 @@ void MaterialPanel::drawPresets(Editor& editor, int index, const MaterialPanelHo
                     hooks.renderThumbnail(m, e.thumbnail);
                 }
             }
+            const std::string id = e.id, name = e.name; // `e` dies when the library is rescanned
+            bool changed = false;
+            ImGui::SetNextItemWidth(140);
+            if (ImGui::InputTextWithHint("##rename", "rename to (Enter)", rename_, sizeof rename_,
+                                         ImGuiInputTextFlags_EnterReturnsTrue) &&
+                rename_[0]) {
+                auto r = library_.rename(id, rename_);
+                message_ = r.ok() ? "Renamed " + name + " to " + std::string(rename_) : r.message;
+                changed = true;
+                ImGui::CloseCurrentPopup();
+            }
+            if (!changed && ImGui::MenuItem("Delete")) {
+                auto r = library_.remove(id);
+                message_ = r.ok() ? "Deleted " + name : r.message;
+                changed = true;
+            }
             ImGui::EndPopup();
+            if (changed) {
+                ImGui::PopID();
+                break; // the entries were rescanned: the grid is drawn again next frame
+            }
         }
         ImGui::PopID();
         if (++col < columns)

@@ -32,6 +32,7 @@ class MaterialPanel {
     PresetLibrary library_;
     std::optional<Material> before_; // the material when a slider drag began
     char name_[64] = "";
+    char rename_[64] = "";
     std::string message_, pendingOverwrite_;
     std::set<std::string> tried_; // thumbnails already generated (or attempted) this session
 };
