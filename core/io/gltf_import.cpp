@@ -6,6 +6,7 @@
 #include "io/image.h"
 #include "io/primitive_builder.h"
 #include "io/tinygltf_config.h"
+#include "style/material_decl.h"
 
 #include <algorithm>
 #include <cmath>
@@ -498,6 +499,8 @@ class GltfImporter {
             if (auto ext = m.find("extensions"); ext != m.end() && ext->contains(kEaselExtension))
                 readMaterialExtension((*ext)[kEaselExtension], ptr + "/extensions/" + kEaselExtension,
                                       scene_.textures.size(), mat);
+            else
+                painterlyFromGltf(mat); // a plain glTF PBR material becomes a painterly one (alpha, sides)
             scene_.materials.push_back(std::move(mat));
         }
     }
