@@ -68,6 +68,8 @@ TEST_F(Materials, ControlMapsAreNoisePlusMappedPlusProxy) {
     gm.noise[3] = noise(NoiseSpace::World, 4.0f, 0.7f, -0.2f); // substrate.distortion
     gm.noise[7] = noise(NoiseSpace::Object, 6.0f, 0.4f, 0.0f); // edge.width
     gm.noise[11] = noise(NoiseSpace::UV, 9.0f, -0.6f, 0.3f);   // abstraction.blending
+    // Copied now: adding the proxy grows scene.materials, so `gm` must not be used after it.
+    const std::array<NoiseFx, 12> groundNoise = gm.noise;
     int prox = addProxy(scene, "Proxy", makePlane(proxySize, proxySize, 2), proxyCentre);
     paintAll(primitiveOf(scene, prox), proxyPaint);
     Material& pm = materialOf(scene, prox);
@@ -76,7 +78,7 @@ TEST_F(Materials, ControlMapsAreNoisePlusMappedPlusProxy) {
     pm.noise[0] = noise(NoiseSpace::UV, 5.0f, 0.3f, 0.05f);     // pigment.variation
     pm.noise[2] = noise(NoiseSpace::World, 7.0f, 0.5f, 0.0f);   // pigment.density
     pm.noise[10] = noise(NoiseSpace::Object, 3.0f, 1.0f, 0.2f); // abstraction.shape
-    const std::array<NoiseFx, 12> groundNoise = gm.noise, proxyNoise = pm.noise;
+    const std::array<NoiseFx, 12> proxyNoise = pm.noise;
 
     const int w = 96, h = 72;
     ViewCamera cam = lookAtCamera(w, h, glm::vec3(0.3f, 4.0f, 1.2f), glm::vec3(0.0f), glm::vec3(0, 0, -1));
