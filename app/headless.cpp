@@ -41,15 +41,31 @@ double median(std::vector<double> v) {
     return v[v.size() / 2];
 }
 
+// What `render` and `bench` share: the scene with its overrides, a headless context, a renderer, a camera.
+struct Headless {
+    explicit Headless(const Options& o)
+        : scene(loaded(o)), context(gpu::createHeadlessContext()), shaders(shaderRoot()), renderer(shaders),
+          cam(cameraFor(scene, o.width, o.height)) {}
+    static Scene loaded(const Options& o) {
+        Scene s = openScene(o.scene);
+        applyOverrides(s, o);
+        return s;
+    }
+    Scene scene;
+    std::unique_ptr<gpu::Context> context;
+    gpu::ShaderLibrary shaders;
+    render::Renderer renderer;
+    ViewCamera cam;
+};
+
 } // namespace
 
 int runRender(const Options& o) {
-    Scene scene = openScene(o.scene);
-    applyOverrides(scene, o);
-    auto context = gpu::createHeadlessContext();
-    gpu::ShaderLibrary shaders(shaderRoot());
-    render::Renderer renderer(shaders);
-    ViewCamera cam = cameraFor(scene, o.width, o.height);
+    Headless h(o);
+    Scene& scene = h.scene;
+    gpu::ShaderLibrary& shaders = h.shaders;
+    render::Renderer& renderer = h.renderer;
+    const ViewCamera& cam = h.cam;
     // Two frames: the second has a valid previous-frame depth and velocity.
     renderer.render(scene, cam, {o.width, o.height}, o.scale);
     renderer.render(scene, cam, {o.width, o.height}, o.scale);
@@ -77,12 +93,12 @@ int runRender(const Options& o) {
 }
 
 int runBench(const Options& o) {
-    Scene scene = openScene(o.scene);
-    applyOverrides(scene, o);
-    auto context = gpu::createHeadlessContext();
-    gpu::ShaderLibrary shaders(shaderRoot());
-    render::Renderer renderer(shaders);
-    ViewCamera cam = cameraFor(scene, o.width, o.height);
+    Headless h(o);
+    Scene& scene = h.scene;
+    auto& context = h.context;
+    gpu::ShaderLibrary& shaders = h.shaders;
+    render::Renderer& renderer = h.renderer;
+    const ViewCamera& cam = h.cam;
     const int warmup = 3;
     std::map<std::string, std::vector<double>> gpuMs, cpuMs;
     std::vector<double> frameMs;
