@@ -16,6 +16,10 @@ set(EASEL_GL_FREE_DIRS scene paint style io edit)
 include(${EASEL_SOURCE_DIR}/cmake/CheckGlFree.cmake)
 easel_check_gl_free("${CMAKE_CURRENT_SOURCE_DIR}" "${EASEL_GL_FREE_DIRS}")
 
+# One direction of dependency inside core/ (the order is written once, in cmake/CheckCoreOrder.cmake).
+include(${EASEL_SOURCE_DIR}/cmake/CheckCoreOrder.cmake)
+easel_check_core_order("${CMAKE_CURRENT_SOURCE_DIR}")
+
 # easel_render: the only code that speaks OpenGL (gpu/) and the renderer built on it (render/).
 file(GLOB_RECURSE EASEL_RENDER_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/gpu/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/render/*.cpp)

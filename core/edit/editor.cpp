@@ -3,7 +3,7 @@
 #include "edit/commands.h"
 #include "scene/keyframes.h"
 #include "style/material_decl.h"
-#include "style/preset.h"
+#include "io/preset_file.h"
 #include "style/style.h"
 
 #include <algorithm>

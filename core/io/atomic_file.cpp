@@ -1,8 +1,8 @@
 #include "io/atomic_file.h"
 
 #include <cstdio>
-#include <filesystem>
 #include <fcntl.h>
+#include <filesystem>
 #include <stdexcept>
 #include <unistd.h>
 
@@ -19,13 +19,16 @@ void syncFile(const std::string& path) {
 }
 } // namespace
 
-void simulateAtomicWriteFailureOnce() { failNext = true; }
+void simulateAtomicWriteFailureOnce() {
+    failNext = true;
+}
 
 void writeFileAtomically(const std::string& path, const std::function<void(const std::string&)>& write) {
     namespace fs = std::filesystem;
     fs::path target(path);
     fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
-    std::string temp = (dir / ("." + target.filename().string() + ".tmp-" + std::to_string(::getpid()))).string();
+    std::string temp =
+        (dir / ("." + target.filename().string() + ".tmp-" + std::to_string(::getpid()))).string();
     auto cleanup = [&] {
         std::error_code ec;
         fs::remove(temp, ec);
@@ -39,7 +42,8 @@ void writeFileAtomically(const std::string& path, const std::function<void(const
     if (failNext) {
         failNext = false;
         cleanup();
-        throw std::runtime_error(path + ": simulated failure while saving; the existing file was not changed");
+        throw std::runtime_error(path +
+                                 ": simulated failure while saving; the existing file was not changed");
     }
     syncFile(temp);
     std::error_code ec;

@@ -8,7 +8,8 @@ namespace easel {
 
 // Calls `write(tempPath)` and renames the result onto `path`. If `write` throws or the rename fails, the
 // temporary file is removed, the original is untouched and std::runtime_error names the file and problem.
-void writeFileAtomically(const std::string& path, const std::function<void(const std::string& tempPath)>& write);
+void writeFileAtomically(const std::string& path,
+                         const std::function<void(const std::string& tempPath)>& write);
 
 // Test hook: when set, the next atomic write fails after writing the temporary file (simulates a crash or
 // a full disk at the worst moment).

@@ -1,6 +1,7 @@
 #include "io/image.h"
 
 #include "io/atomic_file.h"
+#include "style/substrate.h"
 
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
@@ -57,19 +58,24 @@ void writeImage(const std::string& path, const Image& image) {
     if (image.width <= 0 || image.height <= 0 || image.channels <= 0)
         throw std::runtime_error(path + ": nothing to write (empty image)");
     std::string ext = OIIO::Filesystem::extension(path);
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
     bool exr = ext == ".exr";
-    if (!exr && ext != ".png") throw std::runtime_error(path + ": unsupported output format '" + ext + "' (use .png or .exr)");
+    if (!exr && ext != ".png")
+        throw std::runtime_error(path + ": unsupported output format '" + ext + "' (use .png or .exr)");
     writeFileAtomically(path, [&](const std::string& temp) {
         // OIIO picks the format from the name: give the temporary file the same extension.
         std::string tempNamed = temp + ext;
         auto out = OIIO::ImageOutput::create(tempNamed);
-        if (!out) throw std::runtime_error(path + ": cannot create an image writer (" + OIIO::geterror() + ")");
-        OIIO::ImageSpec spec(image.width, image.height, image.channels, exr ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::UINT8);
+        if (!out)
+            throw std::runtime_error(path + ": cannot create an image writer (" + OIIO::geterror() + ")");
+        OIIO::ImageSpec spec(image.width, image.height, image.channels,
+                             exr ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::UINT8);
         if (exr) spec.attribute("compression", "zip");
         // Our alpha is coverage, not premultiplication: write colour as it is.
         spec.attribute("oiio:UnassociatedAlpha", 1);
-        if (!out->open(tempNamed, spec)) throw std::runtime_error(path + ": cannot open for writing (" + out->geterror() + ")");
+        if (!out->open(tempNamed, spec))
+            throw std::runtime_error(path + ": cannot open for writing (" + out->geterror() + ")");
         std::vector<float> data = image.pixels;
         for (float& p : data) {
             if (!std::isfinite(p)) p = 0.0f;
@@ -81,8 +87,13 @@ void writeImage(const std::string& path, const Image& image) {
             std::remove(tempNamed.c_str());
             throw std::runtime_error(path + ": write failed (" + out->geterror() + ")");
         }
-        if (std::rename(tempNamed.c_str(), temp.c_str()) != 0) throw std::runtime_error(path + ": cannot stage the file");
+        if (std::rename(tempNamed.c_str(), temp.c_str()) != 0)
+            throw std::runtime_error(path + ": cannot stage the file");
     });
+}
+
+Image loadPaper(const std::string& path) {
+    return paperFromHeight(readImage(path));
 }
 
 } // namespace easel

@@ -1,6 +1,6 @@
 #pragma once
 // Materials: glTF's PBR core (kept for round trips) plus Easel's painterly or proxy material.
-#include "style/param.h"
+#include "scene/param_value.h"
 
 #include <glm/glm.hpp>
 
@@ -54,10 +54,10 @@ struct Material {
 
     // Easel (EASEL_stylization on the material)
     MaterialKind kind = MaterialKind::Painterly;
-    ParamValues painterly;                          // declared painterly/proxy attributes, non-defaults only
-    std::array<NoiseFx, 12> noise;                  // per control channel (ControlChannel::index())
-    TextureRef specularTexture;                     // painterly specular map
-    TextureRef cookieTexture;                       // proxy cookie (alpha)
+    ParamValues painterly;         // declared painterly/proxy attributes, non-defaults only
+    std::array<NoiseFx, 12> noise; // per control channel (ControlChannel::index())
+    TextureRef specularTexture;    // painterly specular map
+    TextureRef cookieTexture;      // proxy cookie (alpha)
     friend bool operator==(const Material&, const Material&) = default;
 };
 

@@ -35,14 +35,14 @@ struct Primitive {
     TriMesh mesh;
     int material = -1; // index into Scene::materials, -1 = default material
 
-    bool hasNormals = false;  // normals came from the file (else computed, angle-weighted)
+    bool hasNormals = false; // normals came from the file (else computed, angle-weighted)
     bool hasTexcoords = false;
     bool hasColors = false;
-    std::vector<glm::vec4> tangents; // per OpenMesh vertex; empty when the file has none
+    std::vector<glm::vec4> tangents;   // per OpenMesh vertex; empty when the file has none
     std::vector<glm::vec2> texcoords1; // TEXCOORD_1 per OpenMesh vertex (kept for round trips); empty if none
 
-    std::vector<uint32_t> sourceVertex;                 // OpenMesh vertex -> source vertex
-    uint32_t sourceVertexCount = 0;                     // vertices in the source primitive
+    std::vector<uint32_t> sourceVertex;                   // OpenMesh vertex -> source vertex
+    uint32_t sourceVertexCount = 0;                       // vertices in the source primitive
     std::vector<std::array<uint32_t, 3>> sourceTriangles; // triangles in source vertex indices, file order
     // OpenMesh vertex indices per triangle, in the same order as sourceTriangles (the render index buffer).
     std::vector<std::array<uint32_t, 3>> triangles;

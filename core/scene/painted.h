@@ -35,10 +35,10 @@ enum class Interpolation { Step, Linear, Smooth };
 // One key of one control map: only the vertices whose value is non-zero are stored (sparse); every other
 // vertex is 0 at this key.
 struct PaintKey {
-    double time = 0.0; // seconds
+    double time = 0.0;                                   // seconds
     Interpolation interpolation = Interpolation::Linear; // how to go from this key to the next
-    std::vector<uint32_t> vertices;                       // sorted ascending
-    std::vector<glm::vec3> values;                        // same length as vertices
+    std::vector<uint32_t> vertices;                      // sorted ascending
+    std::vector<glm::vec3> values;                       // same length as vertices
     friend bool operator==(const PaintKey&, const PaintKey&) = default;
 };
 

@@ -3,7 +3,7 @@
 // GL-free and ImGui-free: tested without a context.
 #include "scene/material.h"
 #include "scene/mesh.h"
-#include "style/param.h"
+#include "scene/param_value.h"
 
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
@@ -37,8 +37,8 @@ struct Node {
 struct Camera {
     std::string name;
     bool orthographic = false;
-    float yfov = 0.8f;        // radians (perspective)
-    float aspectRatio = 0.0f; // 0 = use the viewport's
+    float yfov = 0.8f;              // radians (perspective)
+    float aspectRatio = 0.0f;       // 0 = use the viewport's
     float xmag = 1.0f, ymag = 1.0f; // orthographic half extents
     float znear = 0.01f;
     float zfar = 0.0f; // 0 = infinite (perspective)
@@ -59,12 +59,12 @@ struct Light {
 
 struct Texture {
     std::string name;
-    std::string uri;      // as written in the file (relative to it), empty when embedded
-    std::string mimeType; // "image/png", "image/jpeg"
+    std::string uri;                    // as written in the file (relative to it), empty when embedded
+    std::string mimeType;               // "image/png", "image/jpeg"
     std::vector<unsigned char> encoded; // the encoded file bytes (PNG/JPEG), kept for lossless export
     int width = 0, height = 0, channels = 0;
     std::vector<unsigned char> pixels; // decoded 8-bit pixels, row 0 at the top
-    int sampler = -1; // glTF sampler index in the source file, -1 = none
+    int sampler = -1;                  // glTF sampler index in the source file, -1 = none
     // Sampler state (glTF/OpenGL enums; -1 = unset, 10497 = REPEAT), written back on export.
     int magFilter = -1, minFilter = -1;
     int wrapS = 10497, wrapT = 10497;

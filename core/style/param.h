@@ -1,21 +1,17 @@
 #pragma once
 // Declared parameters: one mechanism for style globals, framework settings and material attributes.
 // The parameter panel, presets, `--param` and the file format all read these declarations.
+#include "scene/param_value.h"
+
 #include <glm/glm.hpp>
 
-#include <map>
 #include <optional>
 #include <string>
-#include <variant>
 #include <vector>
 
 namespace easel {
 
 enum class ParamType { Float, Int, Bool, Color, Enum, String };
-
-// Numbers (Float, Int) are double; Color is linear RGB; Enum holds the option's name; String is free text
-// (a file path, for example).
-using ParamValue = std::variant<double, bool, glm::vec3, std::string>;
 
 struct ParamDecl {
     std::string name;  // identifier used in files, scripts and --param, e.g. "bleedingRadius"
@@ -29,8 +25,6 @@ struct ParamDecl {
     std::vector<std::string> options;    // Enum only
     std::string group;                   // UI grouping, e.g. "Substrate"
 };
-
-using ParamValues = std::map<std::string, ParamValue>;
 
 // A set of declarations with lookups; values absent from a ParamValues map take the declared default.
 class ParamSet {

@@ -97,8 +97,4 @@ Image makeProceduralPaper(int size, uint32_t seed) {
     return paperFromHeight(height);
 }
 
-Image loadPaper(const std::string& path) {
-    return paperFromHeight(readImage(path));
-}
-
 } // namespace easel

@@ -1,6 +1,6 @@
 #pragma once
 // Paper (substrate) textures: RG = slope (0.5 flat), B = height (valleys low). GL-free.
-#include "io/image.h"
+#include "scene/image.h"
 
 #include <cstdint>
 #include <string>
@@ -13,8 +13,5 @@ Image makeProceduralPaper(int size = 512, uint32_t seed = 7);
 // Any grey height map (channel 0, or luminance of RGB) to a substrate: slopes from central differences with
 // wrap-around so that tiling stays seamless.
 Image paperFromHeight(const Image& height);
-
-// Loads a height map through OpenImageIO and converts it; throws naming the file.
-Image loadPaper(const std::string& path);
 
 } // namespace easel

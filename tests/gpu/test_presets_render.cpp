@@ -3,7 +3,7 @@
 #include "gpu_fixture.h"
 #include "render_helpers.h"
 #include "scene/primitives.h"
-#include "style/preset.h"
+#include "io/preset_file.h"
 
 #include <filesystem>
 

@@ -1,7 +1,7 @@
 #include "io/atomic_file.h"
 #include "io/image.h"
 #include "style/material_decl.h"
-#include "style/preset.h"
+#include "io/preset_file.h"
 #include "style/style.h"
 
 #include <gtest/gtest.h>

@@ -1,0 +1,42 @@
+# The dependency order of core/: each folder may include its own headers and those of folders before it in
+# EASEL_CORE_ORDER, never those after it. This list is the one place the order is written; README's layout
+# section says it in words. Run at configure time (core/CMakeLists.txt) and as the `core_dependency_order`
+# test, like CheckGlFree.cmake.
+set(EASEL_CORE_ORDER scene paint style io edit gpu render)
+
+# Fails naming each file and include that runs up the order (or reaches ui/ or app/ from core).
+function(easel_check_core_order root_in)
+  get_filename_component(root "${root_in}" ABSOLUTE)
+  set(bad "")
+  list(LENGTH EASEL_CORE_ORDER count)
+  math(EXPR last "${count} - 1")
+  foreach(i RANGE ${last})
+    list(GET EASEL_CORE_ORDER ${i} lower)
+    set(forbidden ui app)
+    if(i LESS last)
+      math(EXPR next "${i} + 1")
+      foreach(j RANGE ${next} ${last})
+        list(GET EASEL_CORE_ORDER ${j} higher)
+        list(APPEND forbidden ${higher})
+      endforeach()
+    endif()
+    list(JOIN forbidden "|" alternatives)
+    file(GLOB_RECURSE files ${root}/${lower}/*.h ${root}/${lower}/*.cpp)
+    foreach(f ${files})
+      file(STRINGS ${f} hits REGEX "^[ \t]*#[ \t]*include[ \t]*\"(${alternatives})/")
+      if(hits)
+        file(RELATIVE_PATH rel ${root} ${f})
+        list(APPEND bad "  ${rel}: ${hits}")
+      endif()
+    endforeach()
+  endforeach()
+  if(bad)
+    list(JOIN EASEL_CORE_ORDER " < " order)
+    list(JOIN bad "\n" lines)
+    message(FATAL_ERROR "core/ includes that run up the dependency order (${order}):\n${lines}")
+  endif()
+endfunction()
+
+if(CMAKE_SCRIPT_MODE_FILE)
+  easel_check_core_order("${ROOT}")
+endif()

@@ -1,0 +1,3 @@
+#pragma once
+// Test data: style may include scene (downward), which the check allows.
+#include "scene/upward.h"
