@@ -1,8 +1,8 @@
 #include "scene_source.h"
 
+#include "io/preset_file.h"
 #include "io/scene_io.h"
 #include "scene/primitives.h"
-#include "style/preset.h"
 #include "style/style.h"
 
 #include <cstdio>

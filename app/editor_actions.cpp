@@ -1,0 +1,110 @@
+#include "editor_window.h"
+
+#include "io/scene_io.h"
+#include "scene/primitives.h"
+#include "scene_source.h"
+
+#include <algorithm>
+#include <filesystem>
+
+namespace easel::app {
+
+void EditorApp::replaceScene(Scene scene, const std::string& path) {
+    scene_ = std::move(scene);
+    editor_.sceneReplaced();
+    renderer_.invalidateScene();
+    editor_.evaluateKeys();
+    path_ = path;
+    savedRevision_ = editor_.history().revision();
+    camera_ = framedCamera(scene_);
+    sceneDirty_ = true;
+}
+
+void EditorApp::openDemo() {
+    replaceScene(openScene(""), "");
+}
+
+void EditorApp::showOpenBrowser() {
+    browserIntent_ = BrowserIntent::Open;
+    browser_.open("Open scene", std::filesystem::path(path_).parent_path().string(),
+                  {".gltf", ".glb", ".obj", ".ply", ".off", ".stl"}, false);
+}
+
+bool EditorApp::savesInPlace() const {
+    const auto ext = std::filesystem::path(path_).extension();
+    return !path_.empty() && (ext == ".gltf" || ext == ".glb");
+}
+
+void EditorApp::save() {
+    // A new, demo or imported (OBJ, PLY, ...) scene has no glTF file of its own yet: ask where.
+    if (savesInPlace())
+        saveTo(path_);
+    else
+        saveAs();
+}
+
+void EditorApp::saveAs() {
+    browserIntent_ = BrowserIntent::SaveAs;
+    browser_.open("Save scene as", std::filesystem::path(path_).parent_path().string(), {".gltf", ".glb"},
+                  true, path_.empty() ? "scene.glb" : std::filesystem::path(path_).stem().string() + ".glb");
+}
+
+void EditorApp::openFile(const std::string& path) {
+    try {
+        replaceScene(loadScene(path), path); // the open scene stays untouched if loading throws
+        recent_.add(path);
+        setMessage(
+            "Opened " + path +
+            (scene_.warnings.empty() ? "" : " (" + std::to_string(scene_.warnings.size()) + " warnings)"));
+    } catch (const std::exception& e) {
+        setMessage(e.what());
+    }
+}
+
+void EditorApp::saveTo(const std::string& path) {
+    try {
+        saveScene(scene_, path);
+        path_ = path;
+        savedRevision_ = editor_.history().revision();
+        recent_.add(path);
+        recovery_.discard();
+        setMessage("Saved " + path);
+    } catch (const std::exception& e) {
+        setMessage(e.what()); // the file on disk is unchanged (atomic save)
+    }
+}
+
+void EditorApp::requestDiscard(std::function<void()> then) {
+    if (!modified()) {
+        then();
+        return;
+    }
+    pendingDiscard_ = std::move(then);
+    askDiscard_ = true;
+}
+
+void EditorApp::createProxy(const std::string& shape) {
+    // Proxies write only control values (invisible in renders); each creation is one undo step.
+    Transform t;
+    t.translation = camera_.target;
+    t.scale = glm::vec3(sceneRadius(scene_) * 0.3f);
+    if (auto prim = makeProxyPrimitive(shape)) {
+        Material m;
+        m.name = "Proxy" + shape;
+        m.kind = MaterialKind::Proxy;
+        editor_.setSelection({editor_.addProxy(m.name, std::move(*prim), t, m)});
+    }
+}
+
+void EditorApp::createLensProxy() {
+    // Built in a scratch scene, then added through the editor so that it is undoable.
+    Scene scratch;
+    ViewCamera cam = viewCamera(std::max(viewportW_, 1), std::max(viewportH_, 1));
+    int n = addLensProxy(scratch, cam);
+    const Node& node = scratch.nodes[static_cast<size_t>(n)];
+    Primitive prim = scratch.meshes[static_cast<size_t>(node.mesh)].primitives.front();
+    Material m = scratch.materials[static_cast<size_t>(prim.material)];
+    editor_.setSelection({editor_.addProxy(node.name, std::move(prim), node.transform, m)});
+}
+
+} // namespace easel::app

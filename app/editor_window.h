@@ -1,0 +1,120 @@
+#pragma once
+// The editor application: one window tying the model (Editor), the renderer and the panels together.
+// Its code lives by concern:
+//   editor_app.cpp          construction, the frame loop, rendering on change, window screenshots
+//   editor_input.cpp        viewport mouse input (camera, brush, picking) and keyboard shortcuts
+//   editor_actions.cpp      file and scene actions (open, save, demo, proxies), shared by menus and scripts
+//   editor_panels.cpp       the menu bar, side panels, viewport window and modal dialogs
+//   editor_jobs.cpp         work done for the panels outside the frame's render (preset thumbnails)
+//   editor_script_host.cpp  script commands that need the application (open, save, screenshot, quit)
+#include "brush_panel.h"
+#include "edit/editor.h"
+#include "file_browser.h"
+#include "gpu/context.h"
+#include "io/preset_file.h"
+#include "material_panel.h"
+#include "options.h"
+#include "panels.h"
+#include "preset_browser.h"
+#include "recovery.h"
+#include "render/renderer.h"
+#include "timeline_panel.h"
+
+#include <imgui.h>
+
+#include <chrono>
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+
+namespace easel::app {
+
+using Clock = std::chrono::steady_clock;
+
+std::string shaderRoot();
+void sectionTitle(const char* text);
+float sceneRadius(const Scene& s);
+
+class EditorApp {
+  public:
+    explicit EditorApp(const Options& o);
+    ~EditorApp();
+
+    int run();
+
+  private:
+    friend class AppScriptHost;
+    int runScript();
+    void saveWindowImage(const std::string& path);
+    void frame();
+    void drawMenu();
+    void drawLeftPanel(float top, float height);
+    void drawRightPanel(float top, float height);
+    void drawViewport(float left, float top, float width, float height);
+    void handleViewportInput(ImVec2 origin, ImVec2 size);
+    void handleShortcuts();
+    void renderSceneIfNeeded(int w, int h);
+    // Actions (editor_actions.cpp): what menus, shortcuts and scripts do, each in one place.
+    void replaceScene(Scene scene, const std::string& path);
+    void openFile(const std::string& path);
+    void openDemo();
+    void showOpenBrowser();
+    bool savesInPlace() const;
+    void save();
+    void saveAs();
+    void saveTo(const std::string& path);
+    void requestDiscard(std::function<void()> then);
+    void createProxy(const std::string& shape);
+    void createLensProxy();
+    void drawModals();
+    void setMessage(std::string m) { message_ = std::move(m); }
+    ViewCamera viewCamera(int w, int h) const { return camera_.view(w, h, sceneRadius(scene_)); }
+    ui::RenderReport report() const;
+    bool modified() { return editor_.history().revision() != savedRevision_; }
+
+    Options options_;
+    gpu::WindowContext window_;
+    gpu::ShaderLibrary shaders_;
+    render::Renderer renderer_;
+    Scene scene_;
+    Editor editor_;
+    std::string path_;
+    OrbitCamera camera_;
+    ui::DebugState debug_;
+    ui::FileBrowser browser_;
+    enum class BrowserIntent { None, Open, SaveAs } browserIntent_ = BrowserIntent::None;
+    BrushPanel brushPanel_;
+    TimelinePanel timeline_;
+    PresetBrowser presets_{shippedPresetFolder(PresetType::Style)};
+    MaterialPanel materialPanel_;
+    void renderMaterialThumbnail(const Material& material, const std::string& path);
+    std::map<std::string, gpu::Texture2D> thumbnails_;
+    std::string lastParam_, lastParamTarget_ = "style";
+    bool showProxies_ = true;
+    int overlayKey_ = -1;
+    void drawCreatePanel();
+    Clock::time_point lastTick_ = Clock::now();
+    ImTextureID thumbnailTexture(const std::string& path);
+    void renderThumbnail(const StylePreset& preset, const std::string& path);
+    Recovery recovery_;
+    RecentFiles recent_;
+    std::function<void()> pendingDiscard_;
+    bool askDiscard_ = false, quit_ = false;
+    bool sceneDirty_ = true, presentDirty_ = true;
+    uint64_t seenChanges_ = ~0ull;
+    int viewportW_ = 0, viewportH_ = 0;
+    ImVec2 viewportOrigin_{0, 0};
+    GLuint presented_ = 0;
+    double lastFrameMs_ = 0.0;
+    Clock::time_point lastReloadCheck_ = Clock::now();
+    uint64_t savedRevision_ = 0;
+    std::string message_;
+    std::optional<ParamValue> dragStart_; // parameter value before a slider drag (live preview)
+    std::string dragName_;
+    int framesRun_ = 0;
+    bool painting_ = false;
+    std::optional<Transform> transformBeforeEdit_;
+};
+
+} // namespace easel::app
