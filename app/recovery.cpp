@@ -1,5 +1,6 @@
 #include "recovery.h"
 
+#include "io/files.h"
 #include "io/scene_io.h"
 
 #include <cstdio>
@@ -71,8 +72,13 @@ void RecentFiles::add(const std::string& path) {
     std::erase(files_, abs);
     files_.push_front(abs);
     while (files_.size() > 10) files_.pop_back();
-    std::ofstream out(store_);
-    for (const auto& f : files_) out << f << "\n";
+    std::string text;
+    for (const auto& f : files_) text += f + "\n";
+    try {
+        writeTextFileAtomically(store_, text);
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "easel: cannot remember recent files: %s\n", e.what());
+    }
 }
 
 } // namespace easel::app

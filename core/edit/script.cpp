@@ -1,5 +1,6 @@
 #include "edit/script.h"
 
+#include "io/files.h"
 #include "scene/keyframes.h"
 
 #include <nlohmann/json.hpp>
@@ -389,13 +390,16 @@ ScriptResult ScriptRunner::runText(const std::string& text) {
 }
 
 ScriptResult ScriptRunner::runFile(const std::string& path) {
-    std::ifstream in(path);
-    if (!in) {
+    std::string text;
+    try {
+        text = readFileText(path); // regular files only: a FIFO or device never hangs the editor
+    } catch (const std::exception& e) {
         ScriptResult r;
         r.ok = false;
-        r.error = "cannot open script '" + path + "'";
+        r.error = std::string("cannot open script: ") + e.what();
         return r;
     }
+    std::istringstream in(text);
     ScriptResult r = run(in);
     if (!r.ok) r.error = path + ":" + r.error.substr(5); // "path:N: ..."
     return r;
