@@ -4,6 +4,9 @@
 #include "scene/primitives.h"
 #include "scene_source.h"
 
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+
 #include <algorithm>
 #include <filesystem>
 
@@ -18,6 +21,25 @@ void EditorApp::replaceScene(Scene scene, const std::string& path) {
     savedRevision_ = editor_.history().revision();
     camera_ = framedCamera(scene_);
     sceneDirty_ = true;
+}
+
+void EditorApp::newScene() {
+    replaceScene(Scene{}, "");
+    setMessage("New scene");
+}
+
+void EditorApp::requestQuit() {
+    requestDiscard([this] {
+        recovery_.discard(); // the user chose to leave without saving: the autosave goes too
+        quit_ = true;
+    });
+}
+
+void EditorApp::updateTitle() {
+    // "name.glb * - Easel": the file and a modified mark, as desktop applications show them.
+    std::string name = path_.empty() ? "untitled" : std::filesystem::path(path_).filename().string();
+    std::string title = name + (modified() ? " *" : "") + " - Easel";
+    if (title != title_) glfwSetWindowTitle(window_.window(), title.c_str()), title_ = title;
 }
 
 void EditorApp::openDemo() {

@@ -38,6 +38,7 @@ EditorApp::EditorApp(const Options& o)
     ImGui::CreateContext();
     ImGui::GetIO().IniFilename = nullptr;
     ImGui::StyleColorsDark();
+    installInputCallbacks();
     ImGui_ImplGlfw_InitForOpenGL(window_.window(), true);
     ImGui_ImplOpenGL3_Init("#version 450");
     recovery_.start();
@@ -139,7 +140,9 @@ void EditorApp::frame() {
     timeline_.draw(editor_, lastParamTarget_, lastParam_);
     ImGui::End();
     handleShortcuts();
+    if (closeRequested_) closeRequested_ = false, requestQuit();
     drawModals();
+    updateTitle();
     ui::StatusInfo s;
     s.viewportW = viewportW_;
     s.viewportH = viewportH_;
@@ -168,6 +171,7 @@ void EditorApp::frame() {
     glClearColor(0.1f, 0.1f, 0.1f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    pointerQueue_.clear(); // this frame's input is consumed
 }
 
 int EditorApp::run() {
@@ -209,7 +213,7 @@ int EditorApp::run() {
         }
         window_.swapBuffers();
     }
-    recovery_.stop();
+    recovery_.stop(modified()); // unsaved work at exit keeps its autosave
     return exitCode;
 }
 

@@ -7,6 +7,48 @@
 
 namespace easel::app {
 
+namespace {
+EditorApp* appOf(GLFWwindow* w) {
+    return static_cast<EditorApp*>(glfwGetWindowUserPointer(w));
+}
+} // namespace
+
+void EditorApp::installInputCallbacks() {
+    // Installed before ImGui's backend, which chains to the mouse-button callback it finds.
+    glfwSetWindowUserPointer(window_.window(), this);
+    glfwSetCursorPosCallback(window_.window(), [](GLFWwindow* w, double x, double y) {
+        appOf(w)->queuePointer(PointerEvent::Kind::Move, x, y);
+    });
+    glfwSetMouseButtonCallback(window_.window(), [](GLFWwindow* w, int button, int action, int) {
+        if (button != GLFW_MOUSE_BUTTON_LEFT) return;
+        double x = 0.0, y = 0.0;
+        glfwGetCursorPos(w, &x, &y);
+        appOf(w)->queuePointer(action == GLFW_PRESS ? PointerEvent::Kind::Press : PointerEvent::Kind::Release,
+                               x, y);
+    });
+    glfwSetWindowCloseCallback(window_.window(), [](GLFWwindow* w) {
+        // Never close with unsaved work: the frame loop asks Save / Discard / Cancel first.
+        glfwSetWindowShouldClose(w, GLFW_FALSE);
+        appOf(w)->closeRequested_ = true;
+    });
+}
+
+void EditorApp::queuePointer(PointerEvent::Kind kind, double x, double y) {
+    constexpr size_t kMaxQueued = 100000; // a frame that stalls for minutes keeps the newest events
+    if (pointerQueue_.size() >= kMaxQueued) pointerQueue_.erase(pointerQueue_.begin());
+    pointerQueue_.push_back({kind, x, y});
+}
+
+std::vector<PointerEvent> EditorApp::viewportPointerEvents() const {
+    std::vector<PointerEvent> out;
+    out.reserve(pointerQueue_.size());
+    const float w = std::max(viewportSize_.x, 1.0f), h = std::max(viewportSize_.y, 1.0f);
+    for (const RawPointer& e : pointerQueue_)
+        out.push_back({e.kind, glm::vec2((static_cast<float>(e.x) - viewportOrigin_.x) / w,
+                                         (static_cast<float>(e.y) - viewportOrigin_.y) / h)});
+    return out;
+}
+
 void EditorApp::handleViewportInput(ImVec2 origin, ImVec2 size) {
     ImGuiIO& io = ImGui::GetIO();
     bool hovered = ImGui::IsItemHovered();
@@ -26,16 +68,9 @@ void EditorApp::handleViewportInput(ImVec2 origin, ImVec2 size) {
     ViewCamera cam = viewCamera(static_cast<int>(size.x), static_cast<int>(size.y));
     if (brushPanel_.active()) {
         // The brush: LMB paints; it yields to the UI (ImGui reports the item as hovered only when no window
-        // covers it).
-        if (hovered && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
-            editor_.beginStroke();
-            painting_ = true;
-        }
-        if (painting_ && ImGui::IsMouseDown(ImGuiMouseButton_Left)) editor_.strokeTo(cam, uv);
-        if (painting_ && ImGui::IsMouseReleased(ImGuiMouseButton_Left)) {
-            editor_.endStroke();
-            painting_ = false;
-        }
+        // covers it). Every queued event is fed in order, so the stroke ends at the release point.
+        pointerStroke_.feed(editor_, cam, viewportPointerEvents(), hovered);
+        painting_ = pointerStroke_.painting();
         if (hovered) brushPanel_.drawCursor(editor_, cam, uv, origin, size);
         return;
     }
@@ -60,11 +95,15 @@ void EditorApp::handleShortcuts() {
     if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_Z)) io.KeyShift ? editor_.redo() : editor_.undo();
     if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_Y)) editor_.redo();
     if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_S)) io.KeyShift ? saveAs() : save();
+    if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_O)) requestDiscard([this] { showOpenBrowser(); });
+    if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_N)) requestDiscard([this] { newScene(); });
+    if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_Q)) requestQuit();
     if (!ctrl && ImGui::IsKeyPressed(GLFW_KEY_F)) camera_ = framedCamera(scene_), sceneDirty_ = true;
     if (!ctrl && ImGui::IsKeyPressed(GLFW_KEY_B)) brushPanel_.toggle();
     if (ImGui::IsKeyPressed(GLFW_KEY_LEFT_BRACKET)) brushPanel_.scaleRadius(editor_, 1.0f / 1.2f);
     if (ImGui::IsKeyPressed(GLFW_KEY_RIGHT_BRACKET)) brushPanel_.scaleRadius(editor_, 1.2f);
-    if (ImGui::IsKeyPressed(GLFW_KEY_ESCAPE) && editor_.inStroke()) editor_.cancelStroke(), painting_ = false;
+    if (ImGui::IsKeyPressed(GLFW_KEY_ESCAPE) && editor_.inStroke())
+        editor_.cancelStroke(), pointerStroke_.reset(), painting_ = false;
 }
 
 } // namespace easel::app

@@ -15,17 +15,18 @@ namespace easel::app {
 void EditorApp::drawMenu() {
     if (!ImGui::BeginMainMenuBar()) return;
     if (ImGui::BeginMenu("File")) {
+        if (ImGui::MenuItem("New", "Ctrl+N")) requestDiscard([this] { newScene(); });
         if (ImGui::MenuItem("Open...", "Ctrl+O")) requestDiscard([this] { showOpenBrowser(); });
         if (ImGui::MenuItem("Open demo scene")) requestDiscard([this] { openDemo(); });
         if (ImGui::MenuItem("Save", "Ctrl+S")) save();
-        if (ImGui::MenuItem("Save As...")) saveAs();
+        if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S")) saveAs();
         if (ImGui::BeginMenu("Recent", !recent_.files().empty())) {
             for (const auto& f : recent_.files())
                 if (ImGui::MenuItem(f.c_str())) requestDiscard([this, f] { openFile(f); });
             ImGui::EndMenu();
         }
         ImGui::Separator();
-        if (ImGui::MenuItem("Quit")) requestDiscard([this] { quit_ = true; });
+        if (ImGui::MenuItem("Quit", "Ctrl+Q")) requestQuit();
         ImGui::EndMenu();
     }
     if (ImGui::BeginMenu("Edit")) {
@@ -269,6 +270,7 @@ void EditorApp::drawViewport(float left, float top, float width, float height) {
     viewportW_ = w;
     viewportH_ = h;
     viewportOrigin_ = ImGui::GetCursorScreenPos();
+    viewportSize_ = avail;
     if (w > 0 && h > 0 && presented_) {
         // The presented texture has row 0 at the bottom: flip V.
         ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(presented_)), avail, ImVec2(0, 1),
@@ -283,25 +285,66 @@ void EditorApp::drawViewport(float left, float top, float width, float height) {
 
 void EditorApp::drawModals() {
     if (auto chosen = browser_.draw()) {
-        if (browserIntent_ == BrowserIntent::Open)
+        if (browserIntent_ == BrowserIntent::Open) {
             openFile(*chosen);
-        else if (browserIntent_ == BrowserIntent::SaveAs)
-            saveTo(*chosen);
+        } else if (browserIntent_ == BrowserIntent::SaveAs) {
+            std::error_code ec;
+            if (std::filesystem::exists(*chosen, ec)) {
+                overwritePath_ = *chosen;
+                askOverwrite_ = true;
+            } else {
+                saveTo(*chosen);
+            }
+        }
         browserIntent_ = BrowserIntent::None;
+    }
+    if (!browser_.isOpen() && browserIntent_ == BrowserIntent::None && !askOverwrite_ && pendingAfterSave_) {
+        // Save As on behalf of the unsaved-changes prompt ended: go on only if the scene was saved.
+        auto then = std::move(pendingAfterSave_);
+        pendingAfterSave_ = nullptr;
+        if (!modified()) then();
+    }
+    if (askOverwrite_) {
+        ImGui::OpenPopup("Overwrite?");
+        askOverwrite_ = false;
+    }
+    if (ImGui::BeginPopupModal("Overwrite?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+        ImGui::Text("%s already exists. Replace it?", overwritePath_.c_str());
+        if (ImGui::Button("Replace")) saveTo(overwritePath_), ImGui::CloseCurrentPopup();
+        ImGui::SameLine();
+        if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape)))
+            ImGui::CloseCurrentPopup();
+        ImGui::EndPopup();
     }
     if (askDiscard_) {
         ImGui::OpenPopup("Unsaved changes");
         askDiscard_ = false;
     }
     if (ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-        ImGui::TextUnformatted("The scene has unsaved changes. Discard them?");
+        const std::string name =
+            path_.empty() ? "The scene" : std::filesystem::path(path_).filename().string();
+        ImGui::Text("%s has unsaved changes. Save them first?", name.c_str());
+        if (ImGui::Button("Save")) {
+            auto then = std::move(pendingDiscard_);
+            pendingDiscard_ = nullptr;
+            ImGui::CloseCurrentPopup();
+            if (savesInPlace()) {
+                saveTo(path_);
+                if (!modified() && then) then(); // a failed save keeps the scene open, with its message
+            } else {
+                pendingAfterSave_ = std::move(then);
+                saveAs();
+            }
+        }
+        ImGui::SameLine();
         if (ImGui::Button("Discard")) {
             if (pendingDiscard_) pendingDiscard_();
             pendingDiscard_ = nullptr;
             ImGui::CloseCurrentPopup();
         }
         ImGui::SameLine();
-        if (ImGui::Button("Cancel")) pendingDiscard_ = nullptr, ImGui::CloseCurrentPopup();
+        if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape)))
+            pendingDiscard_ = nullptr, ImGui::CloseCurrentPopup();
         ImGui::EndPopup();
     }
     if (recovery_.offer()) ImGui::OpenPopup("Recover");

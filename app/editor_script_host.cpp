@@ -9,6 +9,7 @@
 #include <GLFW/glfw3.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 namespace easel::app {
@@ -49,6 +50,13 @@ class AppScriptHost : public ScriptHost {
                 writeImage(p, app_.renderer_.readPresented());
                 return std::nullopt;
             }
+            if (op == "close") {
+                // As the window manager's close button: with unsaved changes the prompt opens and the
+                // editor stays; otherwise the window closes and the script ends.
+                app_.closeRequested_ = true;
+                return std::nullopt;
+            }
+            if (op == "pointer") return pointer(command);
             if (op == "quit") {
                 app_.quit_ = true;
                 return std::nullopt;
@@ -61,6 +69,7 @@ class AppScriptHost : public ScriptHost {
     std::optional<ViewCamera> viewCamera() override {
         return app_.viewCamera(std::max(app_.viewportW_, 1), std::max(app_.viewportH_, 1));
     }
+    bool finished() override { return app_.quit_; }
     void afterCommand() override {
         // Each command shows in the real window, as if the user had done it.
         glfwPollEvents();
@@ -69,6 +78,39 @@ class AppScriptHost : public ScriptHost {
     }
 
   private:
+    // Raw pointer events with the brush tool on, queued as the GLFW callbacks queue them and consumed by the
+    // next frame:
+    // {"op":"pointer","events":[["press",u,v],["move",u,v],["release",u,v]]}, u v in the viewport (0..1).
+    EditError pointer(const nlohmann::json& command) {
+        if (!command.contains("events") || !command["events"].is_array() || command["events"].empty())
+            return std::string("field 'events' must be a non-empty array of [kind, u, v]");
+        std::vector<EditorApp::RawPointer> events;
+        for (const auto& e : command["events"]) {
+            if (!e.is_array() || e.size() != 3 || !e[0].is_string() || !e[1].is_number() || !e[2].is_number())
+                return std::string("each event must be [\"press\"|\"move\"|\"release\", u, v]");
+            const std::string kind = e[0].get<std::string>();
+            PointerEvent::Kind k = PointerEvent::Kind::Move;
+            if (kind == "press")
+                k = PointerEvent::Kind::Press;
+            else if (kind == "release")
+                k = PointerEvent::Kind::Release;
+            else if (kind != "move")
+                return "unknown pointer event '" + kind + "' (press, move or release)";
+            const double u = e[1].get<double>(), v = e[2].get<double>();
+            if (!std::isfinite(u) || !std::isfinite(v)) return std::string("an event position is not finite");
+            events.push_back({k, app_.viewportOrigin_.x + u * app_.viewportSize_.x,
+                              app_.viewportOrigin_.y + v * app_.viewportSize_.y});
+        }
+        if (!app_.brushPanel_.active())
+            app_.brushPanel_.toggle(); // pointer events paint with the brush tool (B)
+        // The cursor goes where the first event is, so the viewport is hovered as under a real mouse.
+        glfwSetCursorPos(app_.window_.window(), events.front().x, events.front().y);
+        glfwPollEvents();
+        app_.pointerQueue_.clear();
+        for (const auto& e : events) app_.queuePointer(e.kind, e.x, e.y);
+        return std::nullopt;
+    }
+
     EditorApp& app_;
 };
 

@@ -9,6 +9,7 @@
 //   editor_script_host.cpp  script commands that need the application (open, save, screenshot, quit)
 #include "brush_panel.h"
 #include "edit/editor.h"
+#include "edit/pointer_stroke.h"
 #include "file_browser.h"
 #include "gpu/context.h"
 #include "io/preset_file.h"
@@ -99,12 +100,30 @@ class EditorApp {
     void renderThumbnail(const StylePreset& preset, const std::string& path);
     Recovery recovery_;
     RecentFiles recent_;
-    std::function<void()> pendingDiscard_;
-    bool askDiscard_ = false, quit_ = false;
+    std::function<void()> pendingDiscard_;   // what "Discard" (or a successful "Save") goes on to do
+    std::function<void()> pendingAfterSave_; // set while Save As runs on behalf of the unsaved-changes prompt
+    std::string overwritePath_;              // Save As chose an existing file: confirm first
+    bool askDiscard_ = false, askOverwrite_ = false, quit_ = false;
+    std::string title_;
+    void updateTitle();
+    void newScene();
+    void requestQuit();
     bool sceneDirty_ = true, presentDirty_ = true;
     uint64_t seenChanges_ = ~0ull;
     int viewportW_ = 0, viewportH_ = 0;
-    ImVec2 viewportOrigin_{0, 0};
+    ImVec2 viewportOrigin_{0, 0}, viewportSize_{0, 0}; // window coordinates
+
+    // Every primary-button event and cursor motion since the last frame, in window coordinates (GLFW
+    // callbacks, editor_input.cpp), so that a slow frame loses no part of a stroke.
+    struct RawPointer {
+        PointerEvent::Kind kind;
+        double x, y;
+    };
+    std::vector<RawPointer> pointerQueue_;
+    PointerStroke pointerStroke_;
+    void installInputCallbacks();
+    void queuePointer(PointerEvent::Kind kind, double x, double y);
+    std::vector<PointerEvent> viewportPointerEvents() const;
     GLuint presented_ = 0;
     double lastFrameMs_ = 0.0;
     Clock::time_point lastReloadCheck_ = Clock::now();
@@ -114,6 +133,7 @@ class EditorApp {
     std::string dragName_;
     int framesRun_ = 0;
     bool painting_ = false;
+    bool closeRequested_ = false; // the window manager asked to close: ask about unsaved changes first
     std::optional<Transform> transformBeforeEdit_;
 };
 

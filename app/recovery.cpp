@@ -30,10 +30,10 @@ void Recovery::start() {
     last_ = std::chrono::steady_clock::now();
 }
 
-void Recovery::stop() {
+void Recovery::stop(bool keepAutosave) {
     std::error_code ec;
     fs::remove(lock_, ec);
-    if (!pending_) fs::remove(file_, ec); // an unanswered offer keeps the file for the next start
+    if (!pending_ && !keepAutosave) fs::remove(file_, ec); // an unanswered offer keeps the file too
 }
 
 bool Recovery::offer() {

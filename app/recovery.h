@@ -14,7 +14,9 @@ class Recovery {
   public:
     Recovery();
     void start();
-    void stop(); // clean exit: remove the lock and the recovery file
+    // Clean exit: removes the lock, and the recovery file unless `keepAutosave` (the scene still has unsaved
+    // changes: nobody chose to discard them) or an offer from a crashed session was never answered.
+    void stop(bool keepAutosave = false);
     // True once when a recovery file from a crashed session is waiting.
     bool offer();
     void offered() { pending_ = false; }

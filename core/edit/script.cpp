@@ -376,7 +376,7 @@ ScriptResult ScriptRunner::run(std::istream& in) {
             return r;
         }
         ++r.commands;
-        if (quit) {
+        if (quit || (host_ && host_->finished())) {
             r.quit = true;
             return r;
         }

@@ -23,6 +23,9 @@ class ScriptHost {
     virtual std::optional<ViewCamera> viewCamera() { return std::nullopt; }
     // After every successful command (the editor renders a frame here).
     virtual void afterCommand() {}
+    // True once the application has ended (for example a "close" with nothing unsaved closed the window):
+    // the runner stops after the current line, as after "quit".
+    virtual bool finished() { return false; }
 };
 
 struct ScriptResult {

@@ -1,0 +1,101 @@
+// The editor as artists use it, driven in the real window under Xvfb: strokes from raw pointer events
+// (a slow frame that holds the last motion and the release still paints to the release point), and
+// closing the window never loses unsaved work.
+#include "io/scene_io.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <string>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string easel() {
+    return std::string(EASEL_BINARY_DIR) + "/app/easel";
+}
+
+// Runs the editor with a script, its own state folder (no recovery offers from other runs) and log.
+int runScript(const fs::path& dir, const std::string& lines) {
+    const fs::path script = dir / "script.jsonl";
+    std::ofstream(script) << lines;
+    const std::string cmd = "XDG_STATE_HOME=" + (dir / "state").string() + " " + easel() + " --script " +
+                            script.string() + " > " + (dir / "log.txt").string() + " 2>&1";
+    int rc = std::system(cmd.c_str());
+    return WIFEXITED(rc) ? WEXITSTATUS(rc) : 128;
+}
+
+fs::path freshDir(const std::string& name) {
+    fs::path dir = fs::temp_directory_path() / name;
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    return dir;
+}
+
+std::set<uint32_t> paintedVertices(const easel::Primitive& p, easel::ControlMap map, int component) {
+    std::set<uint32_t> out;
+    if (!p.painted.painted(map)) return out;
+    const auto& values = p.painted.values(map);
+    for (uint32_t v = 0; v < values.size(); ++v)
+        if (values[v][component] != 0.0f) out.insert(v);
+    return out;
+}
+
+} // namespace
+
+// One slow frame holds press, motions and release: the stroke is painted to the release point, the same
+// vertices as the same path painted point by point through the stroke command.
+TEST(EditorWorkflow, PointerStrokeInOneFramePaintsToTheReleasePoint) {
+    ASSERT_NE(std::getenv("DISPLAY"), nullptr) << "the editor tests need a display (xvfb-run)";
+    const fs::path dir = freshDir("easel_pointer");
+    const std::string saved = (dir / "painted.glb").string();
+    const std::string path = "[0.35,0.55],[0.45,0.56],[0.55,0.57],[0.62,0.58]";
+    std::string s;
+    s += "{\"op\":\"select\",\"name\":\"Sphere\"}\n";
+    s += "{\"op\":\"brush\",\"channel\":\"pigment.density\",\"mode\":\"add\",\"radius_px\":14,\"strength\":1,"
+         "\"falloff\":\"constant\"}\n";
+    s += "{\"op\":\"pointer\",\"events\":[[\"press\",0.35,0.55],[\"move\",0.45,0.56],[\"move\",0.55,0.57],"
+         "[\"release\",0.62,0.58]]}\n";
+    s += "{\"op\":\"brush\",\"channel\":\"edge.intensity\"}\n";
+    s += "{\"op\":\"stroke\",\"points\":[" + path + "]}\n";
+    s += "{\"op\":\"save\",\"path\":\"" + saved + "\"}\n{\"op\":\"quit\"}\n";
+    ASSERT_EQ(runScript(dir, s), 0) << "see " << (dir / "log.txt");
+    easel::Scene scene = easel::loadScene(saved);
+    const easel::Primitive* sphere = nullptr;
+    for (const auto& n : scene.nodes)
+        if (n.name == "Sphere") sphere = &scene.meshes.at(static_cast<size_t>(n.mesh)).primitives.at(0);
+    ASSERT_NE(sphere, nullptr);
+    auto byPointer = paintedVertices(*sphere, easel::ControlMap::Pigment, 2);
+    auto byStroke = paintedVertices(*sphere, easel::ControlMap::Edge, 0);
+    ASSERT_GT(byStroke.size(), 20u);
+    size_t common = 0;
+    for (uint32_t v : byPointer) common += byStroke.count(v);
+    // The pointer path reaches the release point: it covers what the point-by-point stroke covers.
+    EXPECT_GE(common, byStroke.size() * 95 / 100) << byPointer.size() << " vs " << byStroke.size();
+    EXPECT_LE(byPointer.size(), byStroke.size() * 105 / 100);
+}
+
+// The window manager's close with unsaved changes asks first: the editor stays open (the script goes on
+// and can still save), and the autosave is not thrown away on a close nobody confirmed.
+TEST(EditorWorkflow, CloseWithUnsavedChangesAsksInsteadOfExiting) {
+    ASSERT_NE(std::getenv("DISPLAY"), nullptr) << "the editor tests need a display (xvfb-run)";
+    const fs::path dir = freshDir("easel_close");
+    const std::string after = (dir / "after-close.glb").string();
+    std::string s;
+    s += "{\"op\":\"select\",\"name\":\"Sphere\"}\n";
+    s += "{\"op\":\"flood\",\"channel\":\"pigment.density\",\"value\":1}\n";
+    s += "{\"op\":\"close\"}\n";
+    s += "{\"op\":\"save\",\"path\":\"" + after + "\"}\n{\"op\":\"quit\"}\n";
+    ASSERT_EQ(runScript(dir, s), 0) << "see " << (dir / "log.txt");
+    EXPECT_TRUE(fs::exists(after)) << "the editor exited at the close instead of asking";
+
+    // Nothing unsaved: the close closes, and the script stops there.
+    const fs::path dir2 = freshDir("easel_close_clean");
+    const std::string never = (dir2 / "never.glb").string();
+    ASSERT_EQ(runScript(dir2, "{\"op\":\"close\"}\n{\"op\":\"save\",\"path\":\"" + never + "\"}\n"), 0);
+    EXPECT_FALSE(fs::exists(never)) << "the window should have closed at once";
+}
