@@ -8,6 +8,7 @@
 #include <GLFW/glfw3.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 namespace easel::app {
@@ -20,7 +21,20 @@ void EditorApp::replaceScene(Scene scene, const std::string& path) {
     path_ = path;
     savedRevision_ = editor_.history().revision();
     camera_ = framedCamera(scene_);
-    sceneDirty_ = true;
+    // Nothing of the previous scene's session state carries over: the debug view goes back to the output
+    // (a control target of the old scene would leave the viewport black), half-done edits and messages go.
+    debug_ = ui::DebugState{};
+    timeline_ = TimelinePanel{};
+    pointerStroke_.reset();
+    painting_ = false;
+    lastParam_.clear();
+    lastParamTarget_ = "style";
+    dragName_.clear();
+    dragStart_.reset();
+    transformBeforeEdit_.reset();
+    colourBeforeEdit_.reset();
+    message_.clear();
+    sceneDirty_ = presentDirty_ = true;
 }
 
 void EditorApp::newScene() {
@@ -75,9 +89,11 @@ void EditorApp::openFile(const std::string& path) {
     try {
         replaceScene(loadScene(path), path); // the open scene stays untouched if loading throws
         recent_.add(path);
-        setMessage(
-            "Opened " + path +
-            (scene_.warnings.empty() ? "" : " (" + std::to_string(scene_.warnings.size()) + " warnings)"));
+        setMessage("Opened " + path +
+                   (scene_.warnings.empty() ? ""
+                                            : " (" + std::to_string(scene_.warnings.size()) +
+                                                  " warnings: Help > Import warnings)"));
+        showWarnings_ = !scene_.warnings.empty(); // shown as a list, with the elements they name
     } catch (const std::exception& e) {
         setMessage(e.what());
     }
@@ -103,6 +119,32 @@ void EditorApp::requestDiscard(std::function<void()> then) {
     }
     pendingDiscard_ = std::move(then);
     askDiscard_ = true;
+}
+
+void EditorApp::frameNodes(const std::vector<int>& nodes) {
+    // The selection's world bounds (the whole scene when nothing is selected), seen from the current
+    // direction: framing never turns the view.
+    const auto world = scene_.worldMatrices();
+    glm::vec3 lo(1e30f), hi(-1e30f);
+    for (int n : nodes) {
+        if (n < 0 || static_cast<size_t>(n) >= scene_.nodes.size()) continue;
+        const Node& node = scene_.nodes[static_cast<size_t>(n)];
+        if (node.mesh < 0 || static_cast<size_t>(node.mesh) >= scene_.meshes.size()) continue;
+        for (const auto& p : scene_.meshes[static_cast<size_t>(node.mesh)].primitives)
+            for (auto v : p.mesh.vertices()) {
+                auto q = p.mesh.point(v);
+                glm::vec3 w(world[static_cast<size_t>(n)] * glm::vec4(q[0], q[1], q[2], 1.0f));
+                if (!std::isfinite(w.x) || !std::isfinite(w.y) || !std::isfinite(w.z)) continue;
+                lo = glm::min(lo, w), hi = glm::max(hi, w);
+            }
+    }
+    if (lo.x > hi.x) {
+        auto b = scene_.bounds();
+        if (!b) return;
+        lo = b->min, hi = b->max;
+    }
+    camera_.frame(lo, hi);
+    sceneDirty_ = true;
 }
 
 void EditorApp::createProxy(const std::string& shape) {

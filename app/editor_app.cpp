@@ -75,6 +75,7 @@ ui::RenderReport EditorApp::report() const {
                 r.paintedMaps += p.painted.painted(static_cast<ControlMap>(k));
             r.meshMaps += kControlMapCount;
         }
+    r.frameMs.assign(frameTimes_.begin(), frameTimes_.end());
     return r;
 }
 
@@ -119,6 +120,8 @@ void EditorApp::renderSceneIfNeeded(int w, int h) {
         presented_ = renderer_.present(v, showProxies_ ? &scene_ : nullptr).id();
     }
     lastFrameMs_ = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+    frameTimes_.push_back(static_cast<float>(lastFrameMs_));
+    if (frameTimes_.size() > 120) frameTimes_.pop_front();
     sceneDirty_ = presentDirty_ = false;
 }
 

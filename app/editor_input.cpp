@@ -1,5 +1,7 @@
 #include "editor_window.h"
 
+#include "paint/hit.h"
+
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
@@ -72,6 +74,16 @@ void EditorApp::handleViewportInput(ImVec2 origin, ImVec2 size) {
         pointerStroke_.feed(editor_, cam, viewportPointerEvents(), hovered);
         painting_ = pointerStroke_.painting();
         if (hovered) brushPanel_.drawCursor(editor_, cam, uv, origin, size);
+        // With a selection the brush paints only the selected objects: say so over an unselected one rather
+        // than leaving the artist to wonder why nothing happens.
+        const auto& sel = editor_.selection();
+        if (hovered && !sel.empty() && !painting_) {
+            auto under = hitTest(scene_, editor_.index(), cam.rayThrough(uv));
+            if (under && !std::binary_search(sel.begin(), sel.end(), under->node))
+                ImGui::SetTooltip("%s is not selected: the brush paints only the selection.\n"
+                                  "Select it (brush off, click), or click empty space to paint anything.",
+                                  scene_.nodes[static_cast<size_t>(under->node)].name.c_str());
+        }
         return;
     }
     if (hovered && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
@@ -98,7 +110,14 @@ void EditorApp::handleShortcuts() {
     if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_O)) requestDiscard([this] { showOpenBrowser(); });
     if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_N)) requestDiscard([this] { newScene(); });
     if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_Q)) requestQuit();
-    if (!ctrl && ImGui::IsKeyPressed(GLFW_KEY_F)) camera_ = framedCamera(scene_), sceneDirty_ = true;
+    if (ImGui::IsKeyPressed(GLFW_KEY_F1)) showHelp_ = !showHelp_;
+    if (!ctrl && ImGui::IsKeyPressed(GLFW_KEY_F)) frameNodes(editor_.selection());
+    if (ImGui::IsKeyPressed(GLFW_KEY_DELETE) && !editor_.selection().empty()) {
+        if (auto err = editor_.deleteNodes(editor_.selection())) setMessage(*err);
+    }
+    if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_D) && !editor_.selection().empty()) {
+        if (auto err = editor_.duplicateNodes(editor_.selection())) setMessage(*err);
+    }
     if (!ctrl && ImGui::IsKeyPressed(GLFW_KEY_B)) brushPanel_.toggle();
     if (ImGui::IsKeyPressed(GLFW_KEY_LEFT_BRACKET)) brushPanel_.scaleRadius(editor_, 1.0f / 1.2f);
     if (ImGui::IsKeyPressed(GLFW_KEY_RIGHT_BRACKET)) brushPanel_.scaleRadius(editor_, 1.2f);

@@ -36,7 +36,7 @@ void EditorApp::drawMenu() {
         ImGui::EndMenu();
     }
     if (ImGui::BeginMenu("View")) {
-        if (ImGui::MenuItem("Frame scene", "F")) camera_ = framedCamera(scene_), sceneDirty_ = true;
+        if (ImGui::MenuItem("Frame selection (or scene)", "F")) frameNodes(editor_.selection());
         for (double scale : {0.5, 1.0, 2.0}) {
             std::string label = "Render scale " + std::string(scale == 0.5   ? "0.5"
                                                               : scale == 1.0 ? "1"
@@ -47,6 +47,11 @@ void EditorApp::drawMenu() {
         ImGui::TextDisabled("(any value 0.25..2: Style > Framework > Output)");
         if (ImGui::MenuItem("Orthographic", nullptr, camera_.orthographic))
             camera_.orthographic = !camera_.orthographic, sceneDirty_ = true;
+        ImGui::EndMenu();
+    }
+    if (ImGui::BeginMenu("Help")) {
+        if (ImGui::MenuItem("Keyboard shortcuts", "F1")) showHelp_ = true;
+        if (ImGui::MenuItem("Import warnings", nullptr, false, true)) showWarnings_ = true;
         ImGui::EndMenu();
     }
     ImGui::EndMainMenuBar();
@@ -78,21 +83,7 @@ void EditorApp::drawLeftPanel(float top, float height) {
                     std::make_unique<RenameNodeCommand>(a.rename->first, before, a.rename->second), scene_,
                     editor_.changes());
         }
-        if (a.frame) {
-            // Frame one node: its world bounds.
-            auto world = scene_.worldMatrices();
-            const Node& n = scene_.nodes[static_cast<size_t>(*a.frame)];
-            if (n.mesh >= 0) {
-                glm::vec3 lo(1e30f), hi(-1e30f);
-                for (const auto& p : scene_.meshes[static_cast<size_t>(n.mesh)].primitives)
-                    for (auto v : p.mesh.vertices()) {
-                        auto q = p.mesh.point(v);
-                        glm::vec3 w(world[static_cast<size_t>(*a.frame)] * glm::vec4(q[0], q[1], q[2], 1));
-                        lo = glm::min(lo, w), hi = glm::max(hi, w);
-                    }
-                if (lo.x <= hi.x) camera_.frame(lo, hi), sceneDirty_ = true;
-            }
-        }
+        if (a.frame) frameNodes({*a.frame});
     }
     drawCreatePanel();
     if (ImGui::CollapsingHeader("Attributes", ImGuiTreeNodeFlags_DefaultOpen)) {
@@ -117,11 +108,18 @@ void EditorApp::drawLeftPanel(float top, float height) {
                 if (mi >= 0 && static_cast<size_t>(mi) < scene_.materials.size()) {
                     Material& m = scene_.materials[static_cast<size_t>(mi)];
                     sectionTitle(("Material: " + m.name).c_str());
+                    // A colour drag previews live and becomes one undo step when it ends.
                     glm::vec4 base = m.baseColorFactor;
                     if (ImGui::ColorEdit4("Base colour", &base.x)) {
-                        Material copy = m;
-                        copy.baseColorFactor = base;
-                        editor_.setMaterial(mi, copy, "Base colour");
+                        if (!colourBeforeEdit_) colourBeforeEdit_ = m.baseColorFactor;
+                        m.baseColorFactor = base;
+                        editor_.changes().markMaterial(mi);
+                    }
+                    if (ImGui::IsItemDeactivatedAfterEdit() && colourBeforeEdit_) {
+                        Material edited = m;
+                        m.baseColorFactor = *colourBeforeEdit_;
+                        colourBeforeEdit_.reset();
+                        editor_.setMaterial(mi, edited, "Base colour");
                     }
                     for (const auto& e : ui::drawParamSet(materialParams(m.kind), m.painterly, "material")) {
                         if (e.commit) {
@@ -284,6 +282,8 @@ void EditorApp::drawViewport(float left, float top, float width, float height) {
 }
 
 void EditorApp::drawModals() {
+    ui::drawHelpWindow(showHelp_, std::string(EASEL_SOURCE_DIR) + "/docs");
+    ui::drawWarningsWindow(showWarnings_, path_, scene_.warnings);
     if (auto chosen = browser_.draw()) {
         if (browserIntent_ == BrowserIntent::Open) {
             openFile(*chosen);

@@ -24,6 +24,7 @@
 #include <imgui.h>
 
 #include <chrono>
+#include <deque>
 #include <functional>
 #include <map>
 #include <optional>
@@ -68,6 +69,7 @@ class EditorApp {
     void requestDiscard(std::function<void()> then);
     void createProxy(const std::string& shape);
     void createLensProxy();
+    void frameNodes(const std::vector<int>& nodes);
     void drawModals();
     void setMessage(std::string m) { message_ = std::move(m); }
     ViewCamera viewCamera(int w, int h) const { return camera_.view(w, h, sceneRadius(scene_)); }
@@ -105,6 +107,8 @@ class EditorApp {
     std::string overwritePath_;              // Save As chose an existing file: confirm first
     bool askDiscard_ = false, askOverwrite_ = false, quit_ = false;
     std::string title_;
+    bool showHelp_ = false, showWarnings_ = false;
+    std::deque<float> frameTimes_; // the last rendered frames, for the debug panel's graph
     void updateTitle();
     void newScene();
     void requestQuit();
@@ -135,6 +139,7 @@ class EditorApp {
     bool painting_ = false;
     bool closeRequested_ = false; // the window manager asked to close: ask about unsaved changes first
     std::optional<Transform> transformBeforeEdit_;
+    std::optional<glm::vec4> colourBeforeEdit_; // base colour before a colour drag
 };
 
 } // namespace easel::app

@@ -50,10 +50,24 @@ DebugActions drawDebugPanel(const RenderReport& r, DebugState& s) {
             ImGui::SliderFloat("Exposure", &s.exposure, 0.01f, 100.0f, "%.2f", ImGuiSliderFlags_Logarithmic);
     }
     if (ImGui::CollapsingHeader("Passes", ImGuiTreeNodeFlags_DefaultOpen)) {
+        if (!r.frameMs.empty()) {
+            // Whole-frame time of the last frames the editor rendered (CPU wall clock, render + present).
+            float worst = 0.0f, sum = 0.0f;
+            for (float f : r.frameMs) worst = std::max(worst, f), sum += f;
+            const std::string overlay =
+                "frame " + std::to_string(static_cast<int>(r.frameMs.back() + 0.5f)) + " ms, mean " +
+                std::to_string(static_cast<int>(sum / static_cast<float>(r.frameMs.size()) + 0.5f)) +
+                ", max " + std::to_string(static_cast<int>(worst + 0.5f));
+            ImGui::PlotLines("##frames", r.frameMs.data(), static_cast<int>(r.frameMs.size()), 0,
+                             overlay.c_str(), 0.0f, worst * 1.1f + 1.0f,
+                             ImVec2(ImGui::GetContentRegionAvail().x, 48));
+        }
         if (ImGui::BeginTable("passes", 4, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp)) {
             ImGui::TableSetupColumn("on", ImGuiTableColumnFlags_WidthFixed, 24.0f);
             ImGui::TableSetupColumn("pass");
-            ImGui::TableSetupColumn("GPU / CPU ms");
+            // Wide enough for "1234.56 / 1234.56" at any panel width.
+            ImGui::TableSetupColumn("GPU / CPU ms", ImGuiTableColumnFlags_WidthFixed,
+                                    ImGui::CalcTextSize("0000.00 / 0000.00").x);
             ImGui::TableSetupColumn("last frames", ImGuiTableColumnFlags_WidthFixed, 90.0f);
             ImGui::TableHeadersRow();
             for (const auto& p : r.passes) {

@@ -42,6 +42,7 @@ struct RenderReport {
     size_t framesRendered = 0;
     size_t primitivesUploaded = 0, controlRangeUploads = 0, bytesUploaded = 0;
     size_t paintedBytes = 0, paintedMaps = 0, meshMaps = 0;
+    std::vector<float> frameMs; // the last rendered frames' times, oldest first
 };
 struct DebugActions {
     std::vector<std::pair<std::string, bool>> passToggles;
@@ -91,5 +92,12 @@ struct StatusInfo {
 void drawStatusBar(const StatusInfo& info, float height);
 
 std::string formatBytes(size_t bytes);
+
+// ---- help ----
+// The shortcut list (Help > Keyboard shortcuts, F1) and where the documentation is; `open` is set while
+// the window shows.
+void drawHelpWindow(bool& open, const std::string& docsFolder);
+// Import warnings of the open scene as a readable list (one row each, with the element's name).
+void drawWarningsWindow(bool& open, const std::string& file, const std::vector<std::string>& warnings);
 
 } // namespace easel::ui

@@ -104,8 +104,9 @@ void PresetBrowser::draw(Editor& editor, const PresetBrowserHooks& hooks) {
         if (ImGui::BeginPopup("confirm delete")) {
             ImGui::Text("Delete preset '%s'?", sel->name.c_str());
             if (ImGui::Button("Delete")) {
+                const std::string name = sel->name; // the entry goes when the library is rescanned
                 auto r = library_.remove(sel->id);
-                message_ = r.ok() ? "Deleted " + sel->name : r.message;
+                message_ = r.ok() ? "Deleted " + name : r.message;
                 selected_.clear();
                 sel = nullptr; // the library was rescanned
                 ImGui::CloseCurrentPopup();

@@ -69,14 +69,23 @@ void TimelinePanel::draw(Editor& editor, const std::string& paramTarget, const s
                                   IM_COL32(255, 200, 60, 255));
         }
     }
-    int range[2] = {tl.firstFrame, tl.lastFrame};
+    // Range and rate are edited in place and become one undo step when the field is left (Enter, Tab,
+    // click away), as sliders do.
+    if (!editingRange_)
+        range_[0] = tl.firstFrame, range_[1] = tl.lastFrame, fps_ = static_cast<float>(tl.fps);
     ImGui::SetNextItemWidth(160);
-    if (ImGui::InputInt2("Range", range))
-        tl.firstFrame = range[0], tl.lastFrame = std::max(range[1], range[0]);
+    ImGui::InputInt2("Range", range_);
+    editingRange_ = ImGui::IsItemActive();
+    bool commit = ImGui::IsItemDeactivatedAfterEdit();
     ImGui::SameLine();
-    float fps = static_cast<float>(tl.fps);
     ImGui::SetNextItemWidth(80);
-    if (ImGui::InputFloat("fps", &fps, 0, 0, "%.3g") && fps > 0.0f && std::isfinite(fps)) tl.fps = fps;
+    ImGui::InputFloat("fps", &fps_, 0, 0, "%.3g");
+    editingRange_ = editingRange_ || ImGui::IsItemActive();
+    commit = commit || ImGui::IsItemDeactivatedAfterEdit();
+    if (commit) {
+        auto err = editor.setTimeline(range_[0], std::max(range_[1], range_[0]), fps_);
+        message_ = err ? *err : "";
+    }
     ImGui::SameLine();
     const char* interps[] = {"step", "linear", "smooth"};
     ImGui::SetNextItemWidth(90);

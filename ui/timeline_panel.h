@@ -20,6 +20,9 @@ class TimelinePanel {
     double accumulated_ = 0.0;
     int interpolation_ = 1; // step, linear, smooth
     std::string message_;
+    int range_[2] = {1, 120}; // the range and rate being typed, committed when the field is left
+    float fps_ = 24.0f;
+    bool editingRange_ = false;
 };
 
 } // namespace easel

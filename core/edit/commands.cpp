@@ -173,6 +173,45 @@ size_t AddNodeCommand::bytes() const {
     return n;
 }
 
+void NodeTreeCommand::apply(Scene& scene, SceneChanges& changes) {
+    scene.nodes = after_.nodes;
+    scene.roots = after_.roots;
+    changes.markStructure();
+}
+
+void NodeTreeCommand::revert(Scene& scene, SceneChanges& changes) {
+    scene.nodes = before_.nodes;
+    scene.roots = before_.roots;
+    changes.markStructure();
+}
+
+size_t NodeTreeCommand::bytes() const {
+    size_t n = sizeof(*this) + label_.capacity();
+    for (const Tree* t : {&before_, &after_}) {
+        n += t->roots.capacity() * sizeof(int);
+        for (const auto& node : t->nodes)
+            n += sizeof(Node) + node.name.capacity() + node.children.capacity() * sizeof(int);
+    }
+    return n;
+}
+
+namespace {
+void putTimeline(Scene& scene, SceneChanges& changes, const Timeline& t) {
+    const double time = scene.timeline.time;
+    scene.timeline = t;
+    scene.timeline.time = time;
+    changes.markKeys(); // the timeline panel redraws its range
+}
+} // namespace
+
+void TimelineCommand::apply(Scene& scene, SceneChanges& changes) {
+    putTimeline(scene, changes, after_);
+}
+
+void TimelineCommand::revert(Scene& scene, SceneChanges& changes) {
+    putTimeline(scene, changes, before_);
+}
+
 void CompositeCommand::apply(Scene& scene, SceneChanges& changes) {
     for (auto& c : parts_) c->apply(scene, changes);
 }

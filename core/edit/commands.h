@@ -134,6 +134,39 @@ class AddNodeCommand : public Command {
     std::optional<Material> material_;
 };
 
+// The node hierarchy (nodes and roots) as a whole: deleting nodes, which renumbers the ones after them.
+// Meshes, materials and everything else stay, so undo restores the exact scene.
+class NodeTreeCommand : public Command {
+  public:
+    struct Tree {
+        std::vector<Node> nodes;
+        std::vector<int> roots;
+    };
+    NodeTreeCommand(std::string label, Tree before, Tree after)
+        : label_(std::move(label)), before_(std::move(before)), after_(std::move(after)) {}
+    void apply(Scene& scene, SceneChanges& changes) override;
+    void revert(Scene& scene, SceneChanges& changes) override;
+    size_t bytes() const override;
+    std::string label() const override { return label_; }
+
+  private:
+    std::string label_;
+    Tree before_, after_;
+};
+
+// The timeline's range and rate (the current time is not an edit and is left alone).
+class TimelineCommand : public Command {
+  public:
+    TimelineCommand(Timeline before, Timeline after) : before_(before), after_(after) {}
+    void apply(Scene& scene, SceneChanges& changes) override;
+    void revert(Scene& scene, SceneChanges& changes) override;
+    size_t bytes() const override { return sizeof(*this); }
+    std::string label() const override { return "Timeline range"; }
+
+  private:
+    Timeline before_, after_;
+};
+
 // Several commands as one step (applied in order, reverted in reverse).
 class CompositeCommand : public Command {
   public:

@@ -1,9 +1,9 @@
 #include "edit/editor.h"
 
 #include "edit/commands.h"
+#include "io/preset_file.h"
 #include "scene/keyframes.h"
 #include "style/material_decl.h"
-#include "io/preset_file.h"
 #include "style/style.h"
 
 #include <algorithm>
@@ -313,6 +313,91 @@ EditError Editor::setVisible(int node, bool visible) {
     return std::nullopt;
 }
 
+EditError Editor::deleteNodes(const std::vector<int>& nodes) {
+    const size_t count = scene_.nodes.size();
+    std::vector<bool> gone(count, false);
+    std::vector<int> stack;
+    for (int n : nodes) {
+        if (n < 0 || static_cast<size_t>(n) >= count) return "no node " + std::to_string(n);
+        stack.push_back(n);
+    }
+    if (stack.empty()) return std::string("nothing selected to delete");
+    while (!stack.empty()) {
+        int n = stack.back();
+        stack.pop_back();
+        if (gone[static_cast<size_t>(n)]) continue;
+        gone[static_cast<size_t>(n)] = true;
+        for (int c : scene_.nodes[static_cast<size_t>(n)].children)
+            if (c >= 0 && static_cast<size_t>(c) < count) stack.push_back(c);
+    }
+    std::vector<int> remap(count, -1);
+    NodeTreeCommand::Tree after;
+    for (size_t i = 0; i < count; ++i)
+        if (!gone[i]) remap[i] = static_cast<int>(after.nodes.size()), after.nodes.push_back(scene_.nodes[i]);
+    auto keep = [&](std::vector<int>& list) {
+        std::vector<int> out;
+        for (int i : list)
+            if (i >= 0 && static_cast<size_t>(i) < count && remap[static_cast<size_t>(i)] >= 0)
+                out.push_back(remap[static_cast<size_t>(i)]);
+        list = std::move(out);
+    };
+    for (auto& n : after.nodes) keep(n.children);
+    after.roots = scene_.roots;
+    keep(after.roots);
+    const size_t removed = count - after.nodes.size();
+    std::string label = removed == 1 ? "Delete " + scene_.nodes[static_cast<size_t>(nodes.front())].name
+                                     : "Delete " + std::to_string(removed) + " nodes";
+    selection_.clear();
+    history_.execute(std::make_unique<NodeTreeCommand>(
+                         label, NodeTreeCommand::Tree{scene_.nodes, scene_.roots}, std::move(after)),
+                     scene_, changes_);
+    return std::nullopt;
+}
+
+EditError Editor::duplicateNodes(const std::vector<int>& nodes) {
+    auto world = scene_.worldMatrices();
+    auto composite = std::make_unique<CompositeCommand>("Duplicate");
+    std::vector<int> copies;
+    int next = static_cast<int>(scene_.nodes.size());
+    for (int n : nodes) {
+        if (n < 0 || static_cast<size_t>(n) >= scene_.nodes.size()) return "no node " + std::to_string(n);
+        const Node& src = scene_.nodes[static_cast<size_t>(n)];
+        if (src.mesh < 0 || static_cast<size_t>(src.mesh) >= scene_.meshes.size()) continue;
+        Node copy;
+        copy.name = src.name + " copy";
+        copy.visible = src.visible;
+        copy.transform.useMatrix = true; // the world placement, exactly, whatever the hierarchy above it
+        copy.transform.matrix = world[static_cast<size_t>(n)];
+        composite->add(std::make_unique<AddNodeCommand>(
+            "Duplicate " + src.name, copy, scene_.meshes[static_cast<size_t>(src.mesh)], std::nullopt));
+        copies.push_back(next++);
+    }
+    if (copies.empty()) return std::string("nothing to duplicate (select nodes with geometry)");
+    history_.execute(std::move(composite), scene_, changes_);
+    setSelection(copies);
+    return std::nullopt;
+}
+
+EditError Editor::setTimeline(int firstFrame, int lastFrame, double fps) {
+    constexpr int kFrameLimit = 10'000'000;
+    if (!std::isfinite(fps) || fps <= 0.0 || fps > 1000.0)
+        return "fps " + std::to_string(fps) + " is outside (0, 1000]";
+    if (std::abs(firstFrame) > kFrameLimit || std::abs(lastFrame) > kFrameLimit)
+        return std::string("frame numbers are limited to +-10,000,000");
+    if (lastFrame < firstFrame)
+        return "the last frame (" + std::to_string(lastFrame) + ") is before the first (" +
+               std::to_string(firstFrame) + ")";
+    Timeline after = scene_.timeline;
+    after.firstFrame = firstFrame;
+    after.lastFrame = lastFrame;
+    after.fps = fps;
+    const Timeline& before = scene_.timeline;
+    if (before.firstFrame == firstFrame && before.lastFrame == lastFrame && before.fps == fps)
+        return std::nullopt;
+    history_.execute(std::make_unique<TimelineCommand>(before, after), scene_, changes_);
+    return std::nullopt;
+}
+
 int Editor::addProxy(const std::string& name, Primitive geometry, const Transform& transform,
                      Material material) {
     material.kind = MaterialKind::Proxy;
@@ -459,12 +544,16 @@ void Editor::evaluateKeys() {
 
 bool Editor::undo() {
     if (stroking_) endStroke();
-    return history_.undo(scene_, changes_);
+    bool done = history_.undo(scene_, changes_);
+    if (changes_.structure) setSelection(selection_); // nodes may have gone: keep only those that exist
+    return done;
 }
 
 bool Editor::redo() {
     if (stroking_) endStroke();
-    return history_.redo(scene_, changes_);
+    bool done = history_.redo(scene_, changes_);
+    if (changes_.structure) setSelection(selection_);
+    return done;
 }
 
 } // namespace easel

@@ -88,6 +88,15 @@ class Editor {
                                std::string* warning = nullptr);
     EditError setTransform(int node, const Transform& t);
     EditError setVisible(int node, bool visible);
+    // Deletes the nodes and everything under them (one step; later nodes are renumbered, meshes and
+    // materials stay so that undo is exact). Clears the selection.
+    EditError deleteNodes(const std::vector<int>& nodes);
+    // Duplicates each node with a mesh as a new root at the same world placement, with its own copy of the
+    // mesh (painted values and keys included) and the same material; children are not copied. One step;
+    // selects the copies.
+    EditError duplicateNodes(const std::vector<int>& nodes);
+    // The timeline's range and rate (one step): first <= last, fps in (0, 1000].
+    EditError setTimeline(int firstFrame, int lastFrame, double fps);
     // Adds a proxy: a root node named `name` holding `geometry` with a new proxy material. Returns the node.
     int addProxy(const std::string& name, Primitive geometry, const Transform& transform,
                  Material material = {});

@@ -204,6 +204,20 @@ EditError ScriptRunner::runCommand(const std::string& line, bool& quit, std::vec
 EditError ScriptRunner::execute(const json& cmd, const std::string& op, bool& quit,
                                 std::vector<std::string>& warnings) {
     Editor& ed = editor_;
+    if (op == "delete") return ed.deleteNodes(ed.selection());
+    if (op == "duplicate") return ed.duplicateNodes(ed.selection());
+    if (op == "timeline") {
+        const Timeline& t = ed.scene().timeline;
+        double first = t.firstFrame, last = t.lastFrame, fps = t.fps;
+        if (auto e = needNumber(cmd, "first", first, false)) return e;
+        if (auto e = needNumber(cmd, "last", last, false)) return e;
+        if (auto e = needNumber(cmd, "fps", fps, false)) return e;
+        for (double f : {first, last})
+            if (!std::isfinite(f) || f != std::floor(f) || std::abs(f) > 1e7)
+                return std::string(
+                    "fields 'first' and 'last' must be whole frame numbers within +-10,000,000");
+        return ed.setTimeline(static_cast<int>(first), static_cast<int>(last), fps);
+    }
     if (op == "select") {
         bool add = false;
         if (auto e = needBool(cmd, "add", add)) return e;

@@ -1,0 +1,99 @@
+// Node edits through the Editor: delete (with the subtree, renumbering), duplicate (own mesh copy at the
+// same world placement), timeline range and rate; each one undo step, undone exactly.
+#include "edit/editor.h"
+#include "grid_mesh.h"
+
+#include <gtest/gtest.h>
+
+using namespace easel;
+using namespace easel::testing;
+
+namespace {
+Scene threeNodes() {
+    Scene s;
+    addNode(s, makeGridPrimitive(3, 1.0f), "a", {1, 0, 0});
+    int b = addNode(s, makeGridPrimitive(3, 1.0f), "b", {0, 2, 0});
+    int c = addNode(s, makeGridPrimitive(3, 1.0f), "c", {0, 0, 3});
+    // c is a child of b (not a root)
+    std::erase(s.roots, c);
+    s.nodes[static_cast<size_t>(b)].children.push_back(c);
+    return s;
+}
+} // namespace
+
+TEST(EditorNodes, DeleteRemovesTheSubtreeRenumbersAndUndoesExactly) {
+    Scene s = threeNodes();
+    Editor ed(s);
+    const std::vector<Node> before = s.nodes;
+    const std::vector<int> roots = s.roots;
+    ed.setSelection({1});
+    ASSERT_FALSE(ed.deleteNodes(ed.selection()));
+    ASSERT_EQ(s.nodes.size(), 1u); // b and its child c
+    EXPECT_EQ(s.nodes[0].name, "a");
+    EXPECT_EQ(s.roots, std::vector<int>{0});
+    EXPECT_TRUE(ed.selection().empty());
+    EXPECT_EQ(s.meshes.size(), 3u); // geometry stays for an exact undo
+    EXPECT_EQ(ed.history().undoLabel(), "Delete 2 nodes");
+    ASSERT_TRUE(ed.undo());
+    ASSERT_EQ(s.nodes.size(), before.size());
+    for (size_t i = 0; i < before.size(); ++i) {
+        EXPECT_EQ(s.nodes[i].name, before[i].name);
+        EXPECT_EQ(s.nodes[i].children, before[i].children);
+    }
+    EXPECT_EQ(s.roots, roots);
+
+    // Deleting the first node renumbers the rest, children included.
+    ASSERT_FALSE(ed.deleteNodes({0}));
+    ASSERT_EQ(s.nodes.size(), 2u);
+    EXPECT_EQ(s.nodes[0].name, "b");
+    EXPECT_EQ(s.nodes[0].children, std::vector<int>{1});
+    EXPECT_EQ(s.roots, std::vector<int>{0});
+    EXPECT_TRUE(ed.deleteNodes({7}).has_value());
+    EXPECT_TRUE(ed.deleteNodes({}).has_value());
+}
+
+TEST(EditorNodes, DuplicateCopiesTheMeshAtTheWorldPlacementAndUndoClearsTheSelection) {
+    Scene s = threeNodes();
+    Editor ed(s);
+    // Paint the child's mesh so that the copy is seen to carry its own painted values.
+    s.meshes[2].primitives[0].painted.ensure(ControlMap::Pigment, 9)[0] = glm::vec3(0, 0, 0.5f);
+    const glm::mat4 world = s.worldMatrices()[2];
+    ASSERT_FALSE(ed.duplicateNodes({2}));
+    ASSERT_EQ(s.nodes.size(), 4u);
+    const Node& copy = s.nodes[3];
+    EXPECT_EQ(copy.name, "c copy");
+    EXPECT_EQ(ed.selection(), std::vector<int>{3});
+    EXPECT_NE(copy.mesh, s.nodes[2].mesh); // its own mesh
+    EXPECT_EQ(s.meshes[static_cast<size_t>(copy.mesh)].primitives[0].painted.value(ControlMap::Pigment, 0).z,
+              0.5f);
+    const glm::mat4 copyWorld = s.worldMatrices()[3];
+    for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) EXPECT_FLOAT_EQ(copyWorld[i][j], world[i][j]);
+    // Painting the copy leaves the original alone.
+    s.meshes[static_cast<size_t>(copy.mesh)].primitives[0].painted.ensure(ControlMap::Pigment, 9)[0] =
+        glm::vec3(0, 0, -1);
+    EXPECT_EQ(s.meshes[2].primitives[0].painted.value(ControlMap::Pigment, 0).z, 0.5f);
+    ASSERT_TRUE(ed.undo());
+    EXPECT_EQ(s.nodes.size(), 3u);
+    EXPECT_TRUE(ed.selection().empty()) << "the selection must not name a node that is gone";
+}
+
+TEST(EditorNodes, TimelineRangeAndFpsAreOneValidatedUndoStep) {
+    Scene s;
+    Editor ed(s);
+    s.timeline.time = 2.0;
+    ASSERT_FALSE(ed.setTimeline(10, 50, 30.0));
+    EXPECT_EQ(s.timeline.firstFrame, 10);
+    EXPECT_EQ(s.timeline.lastFrame, 50);
+    EXPECT_EQ(s.timeline.fps, 30.0);
+    EXPECT_EQ(s.timeline.time, 2.0);
+    EXPECT_EQ(ed.history().undoLabel(), "Timeline range");
+    EXPECT_TRUE(ed.setTimeline(5, 4, 24.0).has_value());
+    EXPECT_TRUE(ed.setTimeline(1, 4, 0.0).has_value());
+    EXPECT_TRUE(ed.setTimeline(1, 4, std::nan("")).has_value());
+    ASSERT_TRUE(ed.undo());
+    EXPECT_EQ(s.timeline.firstFrame, 1);
+    EXPECT_EQ(s.timeline.lastFrame, 120);
+    EXPECT_EQ(s.timeline.fps, 24.0);
+    EXPECT_FALSE(ed.history().canUndo());
+}
