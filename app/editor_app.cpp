@@ -131,15 +131,21 @@ void EditorApp::frame() {
     ImGui::NewFrame();
     drawMenu();
     const ImGuiViewport* vp = ImGui::GetMainViewport();
-    const float statusH = 26.0f, timelineH = 64.0f;
+    const float statusH = 26.0f;
     float top = vp->WorkPos.y, height = std::max(vp->WorkSize.y - statusH, 1.0f);
+    // Panels never squeeze the viewport below a third of the window.
+    leftW_ = std::clamp(leftW_, 180.0f, std::max(vp->WorkSize.x * 0.35f, 180.0f));
+    rightW_ = std::clamp(rightW_, 240.0f, std::max(vp->WorkSize.x * 0.45f, 240.0f));
     drawLeftPanel(top, height);
     drawRightPanel(top, height);
-    float viewW = std::max(vp->WorkSize.x - 660, 1.0f);
-    drawViewport(300, top, viewW, std::max(height - timelineH, 1.0f));
-    ImGui::SetNextWindowPos(ImVec2(300, top + height - timelineH));
+    const float viewX = vp->WorkPos.x + leftW_, viewW = std::max(vp->WorkSize.x - leftW_ - rightW_, 1.0f);
+    const float timelineH = viewW < 720.0f ? 112.0f : 64.0f; // narrow: the key buttons wrap to more rows
+    drawViewport(viewX, top, viewW, std::max(height - timelineH, 1.0f));
+    ImGui::SetNextWindowPos(ImVec2(viewX, top + height - timelineH));
     ImGui::SetNextWindowSize(ImVec2(viewW, timelineH));
-    ImGui::Begin("Timeline", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove);
+    ImGui::Begin("Timeline", nullptr,
+                 ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove |
+                     ImGuiWindowFlags_NoCollapse);
     timeline_.draw(editor_, lastParamTarget_, lastParam_);
     ImGui::End();
     handleShortcuts();

@@ -58,10 +58,14 @@ void EditorApp::drawMenu() {
 }
 
 void EditorApp::drawLeftPanel(float top, float height) {
-    ImGui::SetNextWindowPos(ImVec2(0, top));
-    ImGui::SetNextWindowSize(ImVec2(300, height));
-    ImGui::Begin("Scene", nullptr,
-                 ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+    // Side panels follow the window's height and keep the width the artist drags them to.
+    const ImGuiViewport* vp = ImGui::GetMainViewport();
+    ImGui::SetNextWindowPos(ImVec2(vp->WorkPos.x, top));
+    ImGui::SetNextWindowSize(ImVec2(leftW_, height));
+    ImGui::SetNextWindowSizeConstraints(ImVec2(180, height),
+                                        ImVec2(std::max(vp->WorkSize.x * 0.35f, 180.0f), height));
+    ImGui::Begin("Scene", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse);
+    if (ImGui::IsWindowHovered() || ImGui::IsWindowFocused()) leftW_ = ImGui::GetWindowWidth();
     if (ImGui::CollapsingHeader("Outliner", ImGuiTreeNodeFlags_DefaultOpen)) {
         ui::OutlinerActions a = ui::drawOutliner(scene_, editor_.selection());
         if (a.select) {
@@ -179,10 +183,12 @@ void EditorApp::drawCreatePanel() {
 
 void EditorApp::drawRightPanel(float top, float height) {
     const ImGuiViewport* vp = ImGui::GetMainViewport();
-    ImGui::SetNextWindowPos(ImVec2(vp->WorkPos.x + vp->WorkSize.x - 360, top));
-    ImGui::SetNextWindowSize(ImVec2(360, height));
-    ImGui::Begin("Style", nullptr,
-                 ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+    ImGui::SetNextWindowPos(ImVec2(vp->WorkPos.x + vp->WorkSize.x - rightW_, top));
+    ImGui::SetNextWindowSize(ImVec2(rightW_, height));
+    ImGui::SetNextWindowSizeConstraints(ImVec2(240, height),
+                                        ImVec2(std::max(vp->WorkSize.x * 0.45f, 240.0f), height));
+    ImGui::Begin("Style", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse);
+    if (ImGui::IsWindowHovered() || ImGui::IsWindowFocused()) rightW_ = ImGui::GetWindowWidth();
     if (ImGui::BeginTabBar("tabs")) {
         if (ImGui::BeginTabItem("Style")) {
             const StyleDecl* style = findStyle(scene_.stylization.style);

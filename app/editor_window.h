@@ -107,6 +107,7 @@ class EditorApp {
     std::string overwritePath_;              // Save As chose an existing file: confirm first
     bool askDiscard_ = false, askOverwrite_ = false, quit_ = false;
     std::string title_;
+    float leftW_ = 300.0f, rightW_ = 390.0f; // side panel widths (the artist can drag them)
     bool showHelp_ = false, showWarnings_ = false;
     std::deque<float> frameTimes_; // the last rendered frames, for the debug panel's graph
     void updateTitle();

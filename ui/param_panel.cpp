@@ -1,5 +1,6 @@
 #include "panels.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <map>
@@ -29,6 +30,12 @@ void finishItem(std::vector<ParamEdit>& edits, const ParamDecl& d, const ParamVa
 std::vector<ParamEdit> drawParamSet(const ParamSet& set, const ParamValues& values, const char* id) {
     std::vector<ParamEdit> edits;
     ImGui::PushID(id);
+    // Widgets leave room for the widest label of the set, so that no label is cut off at any panel width.
+    float labelW = 0.0f;
+    for (const ParamDecl& d : set.decls())
+        labelW = std::max(labelW, ImGui::CalcTextSize(labelWithUnit(d).c_str()).x);
+    ImGui::PushItemWidth(-std::min(labelW + ImGui::GetStyle().ItemInnerSpacing.x * 2.0f,
+                                   ImGui::GetContentRegionAvail().x * 0.6f));
     std::string group = "\x01";
     bool open = true;
     for (const ParamDecl& d : set.decls()) {
@@ -89,6 +96,7 @@ std::vector<ParamEdit> drawParamSet(const ParamSet& set, const ParamValues& valu
         }
         }
     }
+    ImGui::PopItemWidth();
     ImGui::PopID();
     return edits;
 }

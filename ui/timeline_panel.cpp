@@ -23,6 +23,26 @@ std::set<int> paintKeyFrames(const Editor& editor, const Scene& scene) {
     return frames;
 }
 
+// Frames that carry a key of the parameter offered for keying (the last one edited).
+std::set<int> paramKeyFrames(const Scene& scene, const std::string& target, const std::string& param) {
+    std::set<int> frames;
+    const double fps = std::max(scene.timeline.fps, 1e-3);
+    for (const auto& t : scene.paramTracks)
+        if (t.target == target && t.param == param)
+            for (const auto& k : t.keys) frames.insert(static_cast<int>(std::lround(k.time * fps)));
+    return frames;
+}
+
+// Keeps the next item of `width` on this row when it fits, else starts a new row (narrow windows).
+void sameLineIfFits(float width) {
+    const float right = ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x;
+    if (ImGui::GetItemRectMax().x + ImGui::GetStyle().ItemSpacing.x + width <= right) ImGui::SameLine();
+}
+
+float buttonWidth(const char* label) {
+    return ImGui::CalcTextSize(label).x + ImGui::GetStyle().FramePadding.x * 2.0f;
+}
+
 } // namespace
 
 bool TimelinePanel::advance(Editor& editor, double seconds) {
@@ -57,16 +77,25 @@ void TimelinePanel::draw(Editor& editor, const std::string& paramTarget, const s
     if (ImGui::SliderInt("##frame", &frame, tl.firstFrame, std::max(tl.lastFrame, tl.firstFrame + 1),
                          "frame %d"))
         editor.setFrame(frame);
-    // Key marks under the slider.
-    std::set<int> keyed = paintKeyFrames(editor, scene);
-    if (!keyed.empty()) {
+    // Key marks under the slider: paint keys of the selection (amber, below) and keys of the parameter
+    // offered for keying (cyan, above).
+    const std::set<int> keyed = paintKeyFrames(editor, scene);
+    const std::set<int> paramKeyed =
+        paramName.empty() ? std::set<int>{} : paramKeyFrames(scene, paramTarget, paramName);
+    if (!keyed.empty() || !paramKeyed.empty()) {
         ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
         ImDrawList* dl = ImGui::GetWindowDrawList();
         float span = static_cast<float>(std::max(tl.lastFrame - tl.firstFrame, 1));
+        auto xOf = [&](int f) { return lo.x + (hi.x - lo.x) * static_cast<float>(f - tl.firstFrame) / span; };
         for (int f : keyed) {
-            float x = lo.x + (hi.x - lo.x) * static_cast<float>(f - tl.firstFrame) / span;
+            float x = xOf(f);
             dl->AddTriangleFilled(ImVec2(x - 4, hi.y), ImVec2(x + 4, hi.y), ImVec2(x, hi.y - 6),
                                   IM_COL32(255, 200, 60, 255));
+        }
+        for (int f : paramKeyed) {
+            float x = xOf(f);
+            dl->AddTriangleFilled(ImVec2(x - 4, lo.y), ImVec2(x, lo.y + 6), ImVec2(x + 4, lo.y),
+                                  IM_COL32(80, 220, 255, 255));
         }
     }
     // Range and rate are edited in place and become one undo step when the field is left (Enter, Tab,
@@ -86,36 +115,36 @@ void TimelinePanel::draw(Editor& editor, const std::string& paramTarget, const s
         auto err = editor.setTimeline(range_[0], std::max(range_[1], range_[0]), fps_);
         message_ = err ? *err : "";
     }
-    ImGui::SameLine();
+    sameLineIfFits(90);
     const char* interps[] = {"step", "linear", "smooth"};
     ImGui::SetNextItemWidth(90);
     ImGui::Combo("##interp", &interpolation_, interps, 3);
     auto interp = static_cast<Interpolation>(interpolation_);
-    ImGui::SameLine();
+    sameLineIfFits(buttonWidth("Key paint"));
     if (ImGui::Button("Key paint")) {
         auto err = editor.setPaintKeys(std::nullopt, interp);
         message_ = err ? *err : "";
     }
-    ImGui::SameLine();
+    sameLineIfFits(buttonWidth("Delete paint key"));
     if (ImGui::Button("Delete paint key")) {
         auto err = editor.deletePaintKeys(std::nullopt);
         message_ = err ? *err : "";
     }
     if (!paramName.empty()) {
-        ImGui::SameLine();
         std::string label = "Key " + paramName;
+        sameLineIfFits(buttonWidth(label.c_str()));
         if (ImGui::Button(label.c_str())) {
             auto err = editor.setParamKey(paramTarget, paramName, std::nullopt, interp);
             message_ = err ? *err : "";
         }
-        ImGui::SameLine();
+        sameLineIfFits(buttonWidth("Delete param key"));
         if (ImGui::Button("Delete param key")) {
             auto err = editor.deleteParamKey(paramTarget, paramName);
             message_ = err ? *err : "";
         }
     }
     if (!message_.empty()) {
-        ImGui::SameLine();
+        sameLineIfFits(ImGui::CalcTextSize(message_.c_str()).x);
         ImGui::TextColored(ImVec4(1, 0.6f, 0.4f, 1), "%s", message_.c_str());
     }
 }
