@@ -117,7 +117,11 @@ void EditorApp::renderSceneIfNeeded(int w, int h) {
             v.overlayTarget = std::string(controlMapName(editor_.brush.channel.map)) + "Ctrl";
             v.overlayComponent = editor_.brush.channel.component;
         }
-        presented_ = renderer_.present(v, showProxies_ ? &scene_ : nullptr).id();
+        render::Renderer::EditorOverlay overlay;
+        overlay.scene = &scene_;
+        overlay.proxies = showProxies_;
+        overlay.selection = editor_.selection();
+        presented_ = renderer_.present(v, &overlay).id();
     }
     lastFrameMs_ = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
     frameTimes_.push_back(static_cast<float>(lastFrameMs_));
@@ -172,6 +176,7 @@ void EditorApp::frame() {
     // The channel overlay follows the brush: re-present when it appears, goes or changes channel.
     int overlayKey = brushPanel_.active() && brushPanel_.overlay() ? editor_.brush.channel.index() : -1;
     if (overlayKey != overlayKey_) presentDirty_ = true, overlayKey_ = overlayKey;
+    if (editor_.selection() != shownSelection_) presentDirty_ = true, shownSelection_ = editor_.selection();
     renderSceneIfNeeded(viewportW_, viewportH_);
     int fw = 0, fh = 0;
     window_.framebufferSize(fw, fh);

@@ -281,6 +281,24 @@ void EditorApp::drawViewport(float left, float top, float width, float height) {
                      ImVec2(1, 0));
         handleViewportInput(viewportOrigin_, avail);
     }
+    if (brushPanel_.active() && brushPanel_.overlay() && w > 0 && h > 0) {
+        // The overlay's legend: which channel is shown and what its colours mean.
+        ImDrawList* dl = ImGui::GetWindowDrawList();
+        const std::string text = "Painting " + std::string(controlChannelName(editor_.brush.channel));
+        const ImVec2 p(viewportOrigin_.x + 10, viewportOrigin_.y + avail.y - 30);
+        const float tw = ImGui::CalcTextSize(text.c_str()).x;
+        dl->AddRectFilled(ImVec2(p.x - 6, p.y - 4),
+                          ImVec2(p.x + tw + 14 + 98 + ImGui::CalcTextSize("+1 (outlined)").x + 8, p.y + 22),
+                          IM_COL32(20, 20, 20, 200), 4);
+        dl->AddText(p, IM_COL32(240, 240, 240, 255), text.c_str());
+        const float x0 = p.x + tw + 14;
+        dl->AddRectFilled(ImVec2(x0, p.y + 2), ImVec2(x0 + 14, p.y + 16), IM_COL32(255, 31, 13, 255));
+        dl->AddText(ImVec2(x0 + 18, p.y), IM_COL32(240, 240, 240, 255), "-1");
+        dl->AddRectFilled(ImVec2(x0 + 44, p.y + 2), ImVec2(x0 + 58, p.y + 16), IM_COL32(128, 128, 128, 255));
+        dl->AddText(ImVec2(x0 + 62, p.y), IM_COL32(240, 240, 240, 255), "0");
+        dl->AddRectFilled(ImVec2(x0 + 80, p.y + 2), ImVec2(x0 + 94, p.y + 16), IM_COL32(13, 89, 255, 255));
+        dl->AddText(ImVec2(x0 + 98, p.y), IM_COL32(240, 240, 240, 255), "+1 (outlined)");
+    }
     ImGui::SetCursorPos(ImVec2(8, 8));
     ui::drawShaderErrors(report());
     ImGui::End();

@@ -96,6 +96,7 @@ class EditorApp {
     std::string lastParam_, lastParamTarget_ = "style";
     bool showProxies_ = true;
     int overlayKey_ = -1;
+    std::vector<int> shownSelection_; // the selection the presented image outlines
     void drawCreatePanel();
     Clock::time_point lastTick_ = Clock::now();
     ImTextureID thumbnailTexture(const std::string& path);

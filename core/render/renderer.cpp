@@ -215,7 +215,7 @@ void Renderer::runFullscreen(const PassDecl& pass, PassContext& ctx) {
     glDrawArrays(GL_TRIANGLES, 0, 3);
 }
 
-const gpu::Texture2D& Renderer::present(const DebugView& view, const Scene* proxyOverlay) {
+const gpu::Texture2D& Renderer::present(const DebugView& view, const EditorOverlay* editorOverlay) {
     if (!present_ || present_.width() != viewport_.width || present_.height() != viewport_.height) {
         present_ = gpu::Texture2D(viewport_.width, viewport_.height, gpu::Format::RGBA8, true);
         presentFbo_.attachColor(0, present_);
@@ -251,9 +251,69 @@ const gpu::Texture2D& Renderer::present(const DebugView& view, const Scene* prox
         glBindVertexArray(emptyVao_.id());
         glDrawArrays(GL_TRIANGLES, 0, 3);
     }
-    if (proxyOverlay) drawProxyOverlay(*proxyOverlay);
+    if (editorOverlay && editorOverlay->scene) {
+        if (editorOverlay->proxies) drawProxyOverlay(*editorOverlay->scene);
+        if (!editorOverlay->selection.empty()) drawSelectionOutline(*editorOverlay->scene, editorOverlay->selection);
+    }
+    if (!editorOverlay || editorOverlay->selection.empty())
+        selectionMask_ = gpu::Texture2D(); // nothing selected: no mask
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     return present_;
+}
+
+template <class KeepNode, class KeepPrimitive>
+void Renderer::drawNodes(const Scene& scene, const gpu::Program& prog, KeepNode keepNode,
+                         KeepPrimitive keepPrimitive) {
+    const auto world = scene.worldMatrices();
+    const glm::mat4 viewProj = camera_.projection * camera_.view;
+    for (size_t n = 0; n < scene.nodes.size(); ++n) {
+        const Node& node = scene.nodes[n];
+        if (!node.visible || node.mesh < 0 || static_cast<size_t>(node.mesh) >= scene.meshes.size()) continue;
+        if (!keepNode(static_cast<int>(n))) continue;
+        for (const Primitive& p : scene.meshes[static_cast<size_t>(node.mesh)].primitives) {
+            if (!keepPrimitive(p)) continue;
+            GpuPrimitive& g = meshes_.get(p);
+            if (g.indexCount == 0) continue;
+            prog.set("u_modelViewProj", viewProj * world[n]);
+            g.vao.bind();
+            glDrawElements(GL_TRIANGLES, g.indexCount, GL_UNSIGNED_INT, nullptr);
+        }
+    }
+    glBindVertexArray(0);
+}
+
+void Renderer::drawSelectionOutline(const Scene& scene, const std::vector<int>& selection) {
+    const gpu::Program* maskProg = shaders_.program("debug/proxy_overlay.vert", "debug/selection_mask.frag");
+    const gpu::Program* outlineProg = shaders_.program(kFullscreenVs, "debug/selection_outline.frag");
+    if (!maskProg || !outlineProg) return;
+    if (!selectionMask_ || selectionMask_.width() != viewport_.width ||
+        selectionMask_.height() != viewport_.height) {
+        selectionMask_ = gpu::Texture2D(viewport_.width, viewport_.height, gpu::Format::R16F, false);
+        if (!selectionFbo_) selectionFbo_ = gpu::Framebuffer::create();
+        selectionFbo_.attachColor(0, selectionMask_);
+        selectionFbo_.setDrawBuffers(1);
+    }
+    selectionFbo_.bind();
+    glViewport(0, 0, viewport_.width, viewport_.height);
+    const float zero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+    glClearBufferfv(GL_COLOR, 0, zero);
+    maskProg->use();
+    drawNodes(
+        scene, *maskProg, [&](int n) { return std::binary_search(selection.begin(), selection.end(), n); },
+        [](const Primitive&) { return true; });
+    presentFbo_.bind();
+    glViewport(0, 0, viewport_.width, viewport_.height);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    outlineProg->use();
+    selectionMask_.bind(0);
+    outlineProg->set("u_mask", 0);
+    outlineProg->set("u_texel", glm::vec2(1.0f / static_cast<float>(viewport_.width),
+                                          1.0f / static_cast<float>(viewport_.height)));
+    glBindVertexArray(emptyVao_.id());
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glBindVertexArray(0);
+    glDisable(GL_BLEND);
 }
 
 void Renderer::drawProxyOverlay(const Scene& scene) {
@@ -262,23 +322,12 @@ void Renderer::drawProxyOverlay(const Scene& scene) {
     prog->use();
     glEnable(GL_BLEND);
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-    const auto world = scene.worldMatrices();
-    const glm::mat4 viewProj = camera_.projection * camera_.view;
-    for (size_t n = 0; n < scene.nodes.size(); ++n) {
-        const Node& node = scene.nodes[n];
-        if (!node.visible || node.mesh < 0 || static_cast<size_t>(node.mesh) >= scene.meshes.size()) continue;
-        for (const Primitive& p : scene.meshes[static_cast<size_t>(node.mesh)].primitives) {
-            if (p.material < 0 || static_cast<size_t>(p.material) >= scene.materials.size() ||
-                scene.materials[static_cast<size_t>(p.material)].kind != MaterialKind::Proxy)
-                continue;
-            GpuPrimitive& g = meshes_.get(p);
-            if (g.indexCount == 0) continue;
-            prog->set("u_modelViewProj", viewProj * world[n]);
-            g.vao.bind();
-            glDrawElements(GL_TRIANGLES, g.indexCount, GL_UNSIGNED_INT, nullptr);
-        }
-    }
-    glBindVertexArray(0);
+    drawNodes(
+        scene, *prog, [](int) { return true; },
+        [&](const Primitive& p) {
+            return p.material >= 0 && static_cast<size_t>(p.material) < scene.materials.size() &&
+                   scene.materials[static_cast<size_t>(p.material)].kind == MaterialKind::Proxy;
+        });
     glDisable(GL_BLEND);
 }
 

@@ -48,10 +48,15 @@ class Renderer {
     // Throws std::runtime_error (naming the style) when the style is unknown.
     void render(const Scene& scene, const ViewCamera& camera, Extent viewport, float renderScale = 0.0f);
 
-    // Draws a target through the debug/present pass into an RGBA8 texture at viewport size. With
-    // `proxyOverlay`, the proxies of that scene are drawn over it in translucent blue (editor only: the
-    // render targets never contain them).
-    const gpu::Texture2D& present(const DebugView& view, const Scene* proxyOverlay = nullptr);
+    // Editor-only drawing over the presented image (render targets never contain it).
+    struct EditorOverlay {
+        const Scene* scene = nullptr;
+        bool proxies = false;       // the proxies in translucent blue
+        std::vector<int> selection; // these nodes get an orange outline
+    };
+    // Draws a target through the debug/present pass into an RGBA8 texture at viewport size, then the
+    // editor overlay when given.
+    const gpu::Texture2D& present(const DebugView& view, const EditorOverlay* overlay = nullptr);
 
     // Reads a target back as float RGBA, row 0 at the top. Throws when the graph has no such target.
     Image readTarget(const std::string& name) const;
@@ -74,6 +79,12 @@ class Renderer {
 
   private:
     void drawProxyOverlay(const Scene& scene);
+    void drawSelectionOutline(const Scene& scene, const std::vector<int>& selection);
+    // Draws, with `prog` bound and u_modelViewProj set, every primitive of the visible nodes for which
+    // keepNode(node index) and keepPrimitive(primitive) hold.
+    template <class KeepNode, class KeepPrimitive>
+    void drawNodes(const Scene& scene, const gpu::Program& prog, KeepNode keepNode,
+                   KeepPrimitive keepPrimitive);
     void ensureGraph(const StyleDecl& style, Extent scaled, Extent output);
     void runFullscreen(const PassDecl& pass, PassContext& ctx);
     void setParameters(const gpu::Program& program) const;
@@ -87,6 +98,8 @@ class Renderer {
     std::string paperSource_ = "<none>";
     gpu::Texture2D present_;
     gpu::Framebuffer presentFbo_;
+    gpu::Texture2D selectionMask_; // allocated only while something is selected
+    gpu::Framebuffer selectionFbo_;
     gpu::VertexArray emptyVao_;
 
     // Per frame

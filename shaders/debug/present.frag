@@ -54,8 +54,14 @@ void main() {
     }
     if (u_toSrgb != 0) c = linearToSrgb(c);
     if (u_overlay != 0) {
+        // The painted channel over a muted grey copy of the image, so that blue (+) and red (-) read on any
+        // paint colour (a blue wash, a red object), with a dark or light contour where painting begins.
         float s = finiteOr0(texture(u_overlaySource, v_uv))[u_overlayComponent];
-        c = mix(c, s > 0.0 ? vec3(0.1, 0.3, 1.0) : vec3(1.0, 0.15, 0.1), clamp(abs(s), 0.0, 1.0) * 0.65);
+        float l = dot(clamp(c, 0.0, 1.0), vec3(0.2126, 0.7152, 0.0722));
+        c = mix(c, vec3(0.25 + 0.5 * l), 0.8);
+        c = mix(c, s > 0.0 ? vec3(0.05, 0.35, 1.0) : vec3(1.0, 0.12, 0.05), clamp(abs(s), 0.0, 1.0) * 0.85);
+        float painted = step(0.02, abs(s));
+        if (fwidth(painted) > 0.0) c = l > 0.5 ? vec3(0.0) : vec3(1.0);
     }
     o_colour = vec4(clamp(c, 0.0, 1.0), 1.0);
 }
