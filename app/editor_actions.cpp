@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 
 namespace easel::app {
@@ -60,7 +61,24 @@ void EditorApp::openDemo() {
     replaceScene(openScene(""), "");
 }
 
+void EditorApp::setBrowserBookmarks() {
+    namespace fs = std::filesystem;
+    std::vector<std::pair<std::string, std::string>> marks;
+    if (const char* home = std::getenv("HOME"); home && *home) marks.emplace_back("Home", home);
+    if (!path_.empty()) marks.emplace_back("Scene folder", fs::absolute(path_).parent_path().string());
+    std::error_code ec;
+    marks.emplace_back("Working folder", fs::current_path(ec).string());
+    for (const auto& f : recent_.files()) {
+        std::string dir = fs::path(f).parent_path().string();
+        bool seen = false;
+        for (const auto& m : marks) seen = seen || m.second == dir;
+        if (!seen) marks.emplace_back(fs::path(dir).filename().string() + " (recent)", dir);
+    }
+    browser_.setBookmarks(std::move(marks));
+}
+
 void EditorApp::showOpenBrowser() {
+    setBrowserBookmarks();
     browserIntent_ = BrowserIntent::Open;
     browser_.open("Open scene", std::filesystem::path(path_).parent_path().string(),
                   {".gltf", ".glb", ".obj", ".ply", ".off", ".stl"}, false);
@@ -80,6 +98,7 @@ void EditorApp::save() {
 }
 
 void EditorApp::saveAs() {
+    setBrowserBookmarks();
     browserIntent_ = BrowserIntent::SaveAs;
     browser_.open("Save scene as", std::filesystem::path(path_).parent_path().string(), {".gltf", ".glb"},
                   true, path_.empty() ? "scene.glb" : std::filesystem::path(path_).stem().string() + ".glb");
@@ -87,15 +106,21 @@ void EditorApp::saveAs() {
 
 void EditorApp::openFile(const std::string& path) {
     try {
-        replaceScene(loadScene(path), path); // the open scene stays untouched if loading throws
+        openLoaded(loadScene(path), path); // the open scene stays untouched if loading throws
+    } catch (const std::exception& e) {
+        setMessage(e.what());
+    }
+}
+
+void EditorApp::openLoaded(Scene scene, const std::string& path) {
+    {
+        replaceScene(std::move(scene), path);
         recent_.add(path);
         setMessage("Opened " + path +
                    (scene_.warnings.empty() ? ""
                                             : " (" + std::to_string(scene_.warnings.size()) +
                                                   " warnings: Help > Import warnings)"));
         showWarnings_ = !scene_.warnings.empty(); // shown as a list, with the elements they name
-    } catch (const std::exception& e) {
-        setMessage(e.what());
     }
 }
 

@@ -196,13 +196,14 @@ int EditorApp::run() {
         double dt = std::chrono::duration<double>(now - lastTick_).count();
         lastTick_ = now;
         timeline_.advance(editor_, dt);
+        const bool loading = pollJobs();
         bool busy = sceneDirty_ || presentDirty_ || editor_.changes().any() || painting_ ||
                     timeline_.playing() || options_.frames > 0 ||
                     (!options_.script.empty() && framesRun_ < 2) || ImGui::IsAnyMouseDown();
         if (busy)
             glfwPollEvents();
         else
-            glfwWaitEventsTimeout(0.5);
+            glfwWaitEventsTimeout(loading ? 0.05 : 0.5); // a load in the background: look again soon
         int fw = 0, fh = 0;
         window_.framebufferSize(fw, fh);
         if (fw == 0 || fh == 0) continue; // minimised: nothing to draw, nothing to crash on

@@ -22,7 +22,7 @@ void EditorApp::drawMenu() {
         if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S")) saveAs();
         if (ImGui::BeginMenu("Recent", !recent_.files().empty())) {
             for (const auto& f : recent_.files())
-                if (ImGui::MenuItem(f.c_str())) requestDiscard([this, f] { openFile(f); });
+                if (ImGui::MenuItem(f.c_str())) requestDiscard([this, f] { openFileInBackground(f); });
             ImGui::EndMenu();
         }
         ImGui::Separator();
@@ -306,11 +306,12 @@ void EditorApp::drawViewport(float left, float top, float width, float height) {
 }
 
 void EditorApp::drawModals() {
+    drawJobs();
     ui::drawHelpWindow(showHelp_, std::string(EASEL_SOURCE_DIR) + "/docs");
     ui::drawWarningsWindow(showWarnings_, path_, scene_.warnings);
     if (auto chosen = browser_.draw()) {
         if (browserIntent_ == BrowserIntent::Open) {
-            openFile(*chosen);
+            openFileInBackground(*chosen);
         } else if (browserIntent_ == BrowserIntent::SaveAs) {
             std::error_code ec;
             if (std::filesystem::exists(*chosen, ec)) {

@@ -28,8 +28,25 @@ class AppScriptHost : public ScriptHost {
             if (op == "open") {
                 std::string p = path();
                 app_.message_.clear();
+                if (command.value("background", false)) {
+                    app_.openFileInBackground(p); // as the File menu does; "wait" or "cancel" follows
+                    return std::nullopt;
+                }
                 app_.openFile(p);
                 if (app_.path_ != p) return app_.message_;
+                return std::nullopt;
+            }
+            if (op == "wait") {
+                // Until background work is done (a load): its outcome is the command's.
+                if (!app_.loadJob_) return std::nullopt;
+                const std::string p = app_.loadJob_->path;
+                app_.pollJobs(true);
+                if (app_.path_ != p) return app_.message_;
+                return std::nullopt;
+            }
+            if (op == "cancel") {
+                if (!app_.loadJob_) return std::string("nothing is loading");
+                app_.cancelLoad();
                 return std::nullopt;
             }
             if (op == "save") {

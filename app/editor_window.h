@@ -26,7 +26,9 @@
 #include <chrono>
 #include <deque>
 #include <functional>
+#include <future>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -59,9 +61,25 @@ class EditorApp {
     void renderSceneIfNeeded(int w, int h);
     // Actions (editor_actions.cpp): what menus, shortcuts and scripts do, each in one place.
     void replaceScene(Scene scene, const std::string& path);
-    void openFile(const std::string& path);
+    void openFile(const std::string& path); // synchronous (scripts, recovery)
+    void openLoaded(Scene scene, const std::string& path);
+    // Background work (editor_jobs.cpp): a scene load on a worker thread, with a progress dialog.
+    struct LoadJob {
+        std::string path;
+        uintmax_t bytes = 0;
+        Clock::time_point started;
+        std::future<Scene> result;
+    };
+    std::unique_ptr<LoadJob> loadJob_;
+    std::vector<std::future<Scene>> abandoned_; // cancelled loads still finishing on their threads
+    void openFileInBackground(const std::string& path);
+    void cancelLoad();
+    // Takes a finished load (waits for it when `wait`); true while one is still running.
+    bool pollJobs(bool wait = false);
+    void drawJobs();
     void openDemo();
     void showOpenBrowser();
+    void setBrowserBookmarks();
     bool savesInPlace() const;
     void save();
     void saveAs();

@@ -3,6 +3,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 
@@ -13,14 +14,29 @@ void FileBrowser::open(const std::string& title, const std::string& startDir,
                        std::vector<std::string> extensions, bool saving, const std::string& defaultName) {
     title_ = title;
     std::error_code ec;
-    dir_ =
-        fs::is_directory(startDir, ec) ? fs::absolute(startDir, ec).string() : fs::current_path(ec).string();
+    if (!go(startDir.empty() ? "." : startDir)) go(fs::current_path(ec).string());
     extensions_ = std::move(extensions);
     saving_ = saving;
     name_ = defaultName;
     error_.clear();
     visible_ = pendingOpen_ = true;
     refresh();
+}
+
+bool FileBrowser::go(const std::string& folder) {
+    std::error_code ec;
+    fs::path p = fs::absolute(fs::path(folder), ec).lexically_normal();
+    std::string clean = p.string();
+    while (clean.size() > 1 && clean.back() == '/') clean.pop_back(); // "/a/b/" -> "/a/b"
+    if (ec || !fs::is_directory(clean, ec)) {
+        error_ = folder + ": not a folder";
+        return false;
+    }
+    dir_ = clean;
+    pathField_ = dir_;
+    error_.clear();
+    refresh();
+    return true;
 }
 
 void FileBrowser::refresh() {
@@ -54,25 +70,38 @@ std::optional<std::string> FileBrowser::draw() {
     std::optional<std::string> chosen;
     ImGui::SetNextWindowSize(ImVec2(560, 420), ImGuiCond_Appearing);
     if (ImGui::BeginPopupModal(title_.c_str(), &visible_)) {
-        ImGui::TextWrapped("%s", dir_.c_str());
-        if (ImGui::Button("Up")) {
-            dir_ = fs::path(dir_).parent_path().string();
-            refresh();
-        }
+        char path[1024];
+        std::snprintf(path, sizeof path, "%s", pathField_.c_str());
+        ImGui::SetNextItemWidth(-60);
+        const bool entered =
+            ImGui::InputText("##path", path, sizeof path, ImGuiInputTextFlags_EnterReturnsTrue);
+        pathField_ = path;
+        if (entered) go(pathField_);
         ImGui::SameLine();
-        ImGui::TextDisabled("filter: ");
+        if (ImGui::Button("Up")) go(fs::path(dir_).parent_path().string());
+        ImGui::TextDisabled("filter:");
         for (const auto& e : extensions_) {
             ImGui::SameLine();
             ImGui::TextDisabled("%s", e.c_str());
         }
+        ImGui::BeginChild("bookmarks", ImVec2(140, -60), true);
+        std::error_code ec;
+        for (const auto& [label, folder] : bookmarks_) {
+            if (folder.empty() || !fs::is_directory(folder, ec)) continue;
+            if (ImGui::Selectable(label.c_str(), fs::path(folder).lexically_normal() == fs::path(dir_)))
+                go(folder);
+            if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", folder.c_str());
+        }
+        ImGui::EndChild();
+        ImGui::SameLine();
         ImGui::BeginChild("entries", ImVec2(0, -60), true);
+        std::string enter;
         for (const auto& [name, folder] : entries_) {
             std::string label = folder ? "[" + name + "]" : name;
             if (ImGui::Selectable(label.c_str(), !folder && name == name_,
                                   ImGuiSelectableFlags_AllowDoubleClick)) {
                 if (folder) {
-                    dir_ = (fs::path(dir_) / name).string();
-                    refresh();
+                    enter = (fs::path(dir_) / name).string();
                     break;
                 }
                 name_ = name;
@@ -80,15 +109,20 @@ std::optional<std::string> FileBrowser::draw() {
             }
         }
         ImGui::EndChild();
+        if (!enter.empty()) go(enter);
         char buf[512];
         std::strncpy(buf, name_.c_str(), sizeof buf - 1);
         buf[sizeof buf - 1] = '\0';
         if (ImGui::InputText("File name", buf, sizeof buf)) name_ = buf;
         if (!error_.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", error_.c_str());
-        if (ImGui::Button(saving_ ? "Save" : "Open") && !name_.empty())
-            chosen = (fs::path(dir_) / name_).string();
+        if (ImGui::Button(saving_ ? "Save" : "Open") && !name_.empty()) {
+            // A typed absolute path is taken as it is; a name is in the folder shown.
+            fs::path typed(name_);
+            chosen = (typed.is_absolute() ? typed : fs::path(dir_) / typed).lexically_normal().string();
+        }
         ImGui::SameLine();
-        if (ImGui::Button("Cancel")) visible_ = false;
+        if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape)))
+            visible_ = false;
         if (chosen) visible_ = false;
         if (!visible_) ImGui::CloseCurrentPopup();
         ImGui::EndPopup();

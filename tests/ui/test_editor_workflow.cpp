@@ -99,3 +99,45 @@ TEST(EditorWorkflow, CloseWithUnsavedChangesAsksInsteadOfExiting) {
     ASSERT_EQ(runScript(dir2, "{\"op\":\"close\"}\n{\"op\":\"save\",\"path\":\"" + never + "\"}\n"), 0);
     EXPECT_FALSE(fs::exists(never)) << "the window should have closed at once";
 }
+
+// File > Open loads on a worker thread: the result replaces the scene when it is done; a cancelled load
+// leaves the open scene as it was.
+TEST(EditorWorkflow, BackgroundOpenLoadsOrCancels) {
+    ASSERT_NE(std::getenv("DISPLAY"), nullptr) << "the editor tests need a display (xvfb-run)";
+    const fs::path dir = freshDir("easel_bgload");
+    const std::string marked = (dir / "marked.glb").string(), loaded = (dir / "loaded.glb").string(),
+                      kept = (dir / "kept.glb").string();
+    // A scene told apart from the demo by its painted sphere.
+    ASSERT_EQ(runScript(dir, "{\"op\":\"select\",\"name\":\"Sphere\"}\n"
+                             "{\"op\":\"flood\",\"channel\":\"pigment.density\",\"value\":1}\n"
+                             "{\"op\":\"save\",\"path\":\"" +
+                                 marked + "\"}\n{\"op\":\"quit\"}\n"),
+              0);
+    auto sphereIsPainted = [](const std::string& file) {
+        easel::Scene s = easel::loadScene(file);
+        for (const auto& n : s.nodes)
+            if (n.name == "Sphere")
+                return s.meshes.at(static_cast<size_t>(n.mesh)).primitives.at(0).painted.anyPainted();
+        ADD_FAILURE() << "no Sphere in " << file;
+        return false;
+    };
+    ASSERT_TRUE(sphereIsPainted(marked));
+    ASSERT_EQ(runScript(dir, "{\"op\":\"open\",\"path\":\"" + marked +
+                                 "\",\"background\":true}\n"
+                                 "{\"op\":\"wait\"}\n{\"op\":\"save\",\"path\":\"" +
+                                 loaded + "\"}\n{\"op\":\"quit\"}\n"),
+              0)
+        << "see " << (dir / "log.txt");
+    EXPECT_TRUE(sphereIsPainted(loaded)) << "the background load replaced the scene";
+    ASSERT_EQ(runScript(dir, "{\"op\":\"open\",\"path\":\"" + marked +
+                                 "\",\"background\":true}\n"
+                                 "{\"op\":\"cancel\"}\n{\"op\":\"save\",\"path\":\"" +
+                                 kept + "\"}\n{\"op\":\"quit\"}\n"),
+              0)
+        << "see " << (dir / "log.txt");
+    EXPECT_FALSE(sphereIsPainted(kept)) << "a cancelled load must leave the open (demo) scene";
+    // A failing background load reports its reason through "wait".
+    EXPECT_NE(runScript(dir, "{\"op\":\"open\",\"path\":\"/nonexistent.glb\",\"background\":true}\n"
+                             "{\"op\":\"wait\"}\n"),
+              0);
+}
