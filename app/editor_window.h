@@ -107,7 +107,7 @@ class EditorApp {
     enum class BrowserIntent { None, Open, SaveAs } browserIntent_ = BrowserIntent::None;
     BrushPanel brushPanel_;
     TimelinePanel timeline_;
-    PresetBrowser presets_{shippedPresetFolder(PresetType::Style)};
+    PresetBrowser presets_{userPresetFolder(PresetType::Style), shippedPresetFolder(PresetType::Style)};
     MaterialPanel materialPanel_;
     void renderMaterialThumbnail(const Material& material, const std::string& path);
     std::map<std::string, gpu::Texture2D> thumbnails_;

@@ -96,10 +96,12 @@ void MaterialPanel::drawPresets(Editor& editor, int index, const MaterialPanelHo
                            : ImGui::Button(e.name.c_str(), ImVec2(cell + 8, cell + 8));
         if (ImGui::IsItemHovered())
             ImGui::SetTooltip(
-                "%s [%s]\nclick: apply to the selection\nright-click: re-render, rename, delete",
-                e.name.c_str(), e.style.c_str());
+                "%s [%s]%s\nclick: apply to the selection\nright-click: re-render, rename, delete",
+                e.name.c_str(), e.style.c_str(), e.readOnly ? " (shipped)" : " (yours)");
         if (clicked) apply(e.id);
         if (ImGui::BeginPopupContextItem("ctx")) {
+            if (e.readOnly) ImGui::TextDisabled("shipped, read-only: save a copy to change it");
+            ImGui::BeginDisabled(e.readOnly);
             if (ImGui::MenuItem("Re-render thumbnail") && hooks.renderThumbnail) {
                 auto loaded = library_.loadMaterial(e.id);
                 if (loaded.preset) {
@@ -125,6 +127,7 @@ void MaterialPanel::drawPresets(Editor& editor, int index, const MaterialPanelHo
                 message_ = r.ok() ? "Deleted " + name : r.message;
                 changed = true;
             }
+            ImGui::EndDisabled();
             ImGui::EndPopup();
             if (changed) {
                 ImGui::PopID();

@@ -22,9 +22,9 @@ struct MaterialPanelHooks {
 
 class MaterialPanel {
   public:
-    MaterialPanel() : library_(shippedPresetFolder(PresetType::Material), PresetType::Material) {
-        library_.refresh();
-    }
+    MaterialPanel()
+        : library_(userPresetFolder(PresetType::Material), PresetType::Material,
+                   shippedPresetFolder(PresetType::Material)) {}
     void drawNoise(Editor& editor, const StyleDecl* style, int material);
     void drawPresets(Editor& editor, int material, const MaterialPanelHooks& hooks);
 

@@ -44,7 +44,7 @@ void PresetBrowser::draw(Editor& editor, const PresetBrowserHooks& hooks) {
                 : ImGui::Button(e.error.empty() ? "(no thumbnail)" : "(refused)", ImVec2(cell, cell));
         if (clicked) selected_ = e.id;
         if (ImGui::IsItemHovered()) {
-            std::string tip = e.name + " [" + e.style + "]";
+            std::string tip = e.name + " [" + e.style + "]" + (e.readOnly ? " (shipped)" : " (yours)");
             if (!e.error.empty())
                 tip += "\n" + e.error;
             else if (e.warnings)
@@ -89,6 +89,11 @@ void PresetBrowser::draw(Editor& editor, const PresetBrowserHooks& hooks) {
                 message_ = err ? *err : "Applied " + sel->name;
             }
         }
+        if (sel->readOnly) {
+            ImGui::SameLine();
+            ImGui::TextDisabled("(shipped, read-only: save a copy to change it)");
+        }
+        ImGui::BeginDisabled(sel->readOnly);
         ImGui::SameLine();
         if (ImGui::Button("Re-render thumbnail") && hooks.renderThumbnail) {
             auto loaded = library_.loadStyle(sel->id);
@@ -123,6 +128,7 @@ void PresetBrowser::draw(Editor& editor, const PresetBrowserHooks& hooks) {
                 if (r.status == PresetStatus::Ok) selected_ = presetIdForName(renameTo_);
             }
         }
+        ImGui::EndDisabled();
     }
     ImGui::Separator();
     ImGui::SetNextItemWidth(160);

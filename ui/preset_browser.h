@@ -20,9 +20,9 @@ struct PresetBrowserHooks {
 
 class PresetBrowser {
   public:
-    explicit PresetBrowser(std::string folder) : library_(std::move(folder), PresetType::Style) {
-        library_.refresh();
-    }
+    // Saves go to `userFolder`; `shippedFolder`'s presets are listed read-only beside them.
+    PresetBrowser(std::string userFolder, std::string shippedFolder)
+        : library_(std::move(userFolder), PresetType::Style, std::move(shippedFolder)) {}
     void draw(Editor& editor, const PresetBrowserHooks& hooks);
     PresetLibrary& library() { return library_; }
 

@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -551,21 +552,39 @@ std::string shippedPresetFolder(PresetType type) {
         .string();
 }
 
-PresetLibrary::PresetLibrary(std::string folder, PresetType type) : folder_(std::move(folder)), type_(type) {
+PresetLibrary::PresetLibrary(std::string folder, PresetType type, std::string readOnlyFolder)
+    : folder_(std::move(folder)), readOnlyFolder_(std::move(readOnlyFolder)), type_(type) {
     refresh();
+}
+
+std::string userPresetFolder(PresetType type) {
+    const char* xdg = std::getenv("XDG_DATA_HOME");
+    const char* home = std::getenv("HOME");
+    fs::path base = xdg && *xdg ? fs::path(xdg) : fs::path(home && *home ? home : "/tmp") / ".local/share";
+    return (base / "easel" / "presets" / (type == PresetType::Style ? "styles" : "materials")).string();
 }
 
 void PresetLibrary::refresh() {
     entries_.clear();
+    if (!readOnlyFolder_.empty() && readOnlyFolder_ != folder_) scan(readOnlyFolder_, true);
+    scan(folder_, false);
+    std::sort(entries_.begin(), entries_.end(), [](const PresetEntry& a, const PresetEntry& b) {
+        std::string la = lower(a.name), lb = lower(b.name);
+        return la != lb ? la < lb : a.id < b.id;
+    });
+}
+
+void PresetLibrary::scan(const std::string& folder, bool readOnly) {
     std::error_code ec;
-    if (!fs::is_directory(folder_, ec)) return;
-    for (const auto& f : fs::directory_iterator(folder_, ec)) {
+    if (!fs::is_directory(folder, ec)) return;
+    for (const auto& f : fs::directory_iterator(folder, ec)) {
         const fs::path& p = f.path();
         if (!f.is_regular_file(ec) || p.extension() != ".json" || p.filename().string().front() == '.')
             continue;
         PresetEntry e;
         e.id = p.stem().string();
         e.path = p.string();
+        e.readOnly = readOnly;
         e.thumbnail = presetThumbnailPath(e.path);
         e.hasThumbnail = fs::is_regular_file(e.thumbnail, ec);
         e.name = e.id;
@@ -586,12 +605,9 @@ void PresetLibrary::refresh() {
             e.error = r.error;
             e.warnings = r.warnings.size();
         }
+        std::erase_if(entries_, [&](const PresetEntry& x) { return x.id == e.id; }); // the user's copy wins
         entries_.push_back(std::move(e));
     }
-    std::sort(entries_.begin(), entries_.end(), [](const PresetEntry& a, const PresetEntry& b) {
-        std::string la = lower(a.name), lb = lower(b.name);
-        return la != lb ? la < lb : a.id < b.id;
-    });
 }
 
 std::vector<PresetEntry> PresetLibrary::filter(const std::string& nameContains,
@@ -617,11 +633,13 @@ std::string PresetLibrary::pathFor(const std::string& id) const {
 }
 
 PresetLoad<StylePreset> PresetLibrary::loadStyle(const std::string& id) const {
-    return loadStylePreset(pathFor(id));
+    const PresetEntry* e = find(id);
+    return loadStylePreset(e ? e->path : pathFor(id));
 }
 
 PresetLoad<MaterialPreset> PresetLibrary::loadMaterial(const std::string& id) const {
-    return loadMaterialPreset(pathFor(id));
+    const PresetEntry* e = find(id);
+    return loadMaterialPreset(e ? e->path : pathFor(id));
 }
 
 namespace {
@@ -639,6 +657,11 @@ PresetResult saveInto(PresetLibrary& lib, const std::string& name, bool overwrit
     if (fs::exists(res.path, ec) && !overwrite) {
         res.status = PresetStatus::Exists;
         res.message = res.path + ": a preset with this name exists; overwrite it?";
+        return res;
+    }
+    if (const PresetEntry* shipped = lib.find(id); shipped && shipped->readOnly && !overwrite) {
+        res.status = PresetStatus::Exists;
+        res.message = shipped->name + " is a shipped preset; save your own version in its place?";
         return res;
     }
     try {
@@ -669,6 +692,9 @@ PresetResult PresetLibrary::save(const MaterialPreset& preset, bool overwrite) {
 }
 
 PresetResult PresetLibrary::rename(const std::string& id, const std::string& newName, bool overwrite) {
+    if (const PresetEntry* e = find(id); e && e->readOnly)
+        return {PresetStatus::ReadOnly, e->path,
+                e->name + " is shipped with Easel and read-only: save a copy under another name"};
     PresetResult res;
     const std::string from = pathFor(id);
     std::error_code ec;
@@ -704,6 +730,8 @@ PresetResult PresetLibrary::rename(const std::string& id, const std::string& new
 }
 
 PresetResult PresetLibrary::remove(const std::string& id) {
+    if (const PresetEntry* e = find(id); e && e->readOnly)
+        return {PresetStatus::ReadOnly, e->path, e->name + " is shipped with Easel and read-only"};
     const std::string path = pathFor(id);
     std::error_code ec;
     if (!fs::is_regular_file(path, ec)) return {PresetStatus::NotFound, path, path + ": no such preset"};

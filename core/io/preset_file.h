@@ -83,8 +83,10 @@ std::string presetIdForName(const std::string& name);
 
 enum class PresetType { Style, Material };
 
-// The shipped presets: <source>/presets/styles or <source>/presets/materials.
+// The shipped presets: <source>/presets/styles or <source>/presets/materials (read-only for the editor).
 std::string shippedPresetFolder(PresetType type);
+// The user's own presets: $XDG_DATA_HOME/easel/presets/styles|materials (default ~/.local/share/...).
+std::string userPresetFolder(PresetType type);
 
 struct PresetEntry {
     std::string id;        // file stem, e.g. "wet-on-wet"
@@ -92,9 +94,10 @@ struct PresetEntry {
     std::string path;      // the JSON file
     std::string thumbnail; // presetThumbnailPath(path), whether or not it exists yet
     bool hasThumbnail = false;
-    std::string style;   // style presets: the style; material presets: "painterly" or "proxy"
-    std::string error;   // non-empty when the file is refused
-    size_t warnings = 0; // number of load warnings
+    std::string style;     // style presets: the style; material presets: "painterly" or "proxy"
+    std::string error;     // non-empty when the file is refused
+    size_t warnings = 0;   // number of load warnings
+    bool readOnly = false; // from the read-only (shipped) folder: apply only, never renamed or deleted
 };
 
 enum class PresetStatus {
@@ -103,6 +106,7 @@ enum class PresetStatus {
     NotFound,    // no preset with that id
     InvalidName, // the name gives an empty id
     Failed,      // an I/O error; `message` says which file and why
+    ReadOnly,    // a shipped preset: it cannot be renamed or deleted (save a copy under another name)
 };
 
 struct PresetResult {
@@ -113,9 +117,12 @@ struct PresetResult {
 };
 
 // A folder of presets of one type: listing, filtering, save with overwrite confirmation, rename, delete.
+// With a `readOnlyFolder` (the shipped presets), its entries are listed too, marked readOnly; the writable
+// `folder` (the user's) receives every save, and a user preset with the same id takes the shipped one's
+// place.
 class PresetLibrary {
   public:
-    PresetLibrary(std::string folder, PresetType type);
+    PresetLibrary(std::string folder, PresetType type, std::string readOnlyFolder = "");
     const std::string& folder() const { return folder_; }
     PresetType type() const { return type_; }
 
@@ -126,7 +133,7 @@ class PresetLibrary {
     // (or kind) equals `style` ("" = any).
     std::vector<PresetEntry> filter(const std::string& nameContains, const std::string& style = "") const;
     const PresetEntry* find(const std::string& id) const;
-    std::string pathFor(const std::string& id) const; // folder/<id>.json
+    std::string pathFor(const std::string& id) const; // folder/<id>.json (where a save of `id` goes)
 
     PresetLoad<StylePreset> loadStyle(const std::string& id) const;
     PresetLoad<MaterialPreset> loadMaterial(const std::string& id) const;
@@ -141,7 +148,8 @@ class PresetLibrary {
     PresetResult remove(const std::string& id);
 
   private:
-    std::string folder_;
+    void scan(const std::string& folder, bool readOnly);
+    std::string folder_, readOnlyFolder_;
     PresetType type_;
     std::vector<PresetEntry> entries_;
 };
