@@ -25,6 +25,7 @@ void EditorApp::replaceScene(Scene scene, const std::string& path) {
     // Nothing of the previous scene's session state carries over: the debug view goes back to the output
     // (a control target of the old scene would leave the viewport black), half-done edits and messages go.
     debug_ = ui::DebugState{};
+    lookThrough_ = -1;
     timeline_ = TimelinePanel{};
     pointerStroke_.reset();
     painting_ = false;
@@ -36,6 +37,47 @@ void EditorApp::replaceScene(Scene scene, const std::string& path) {
     colourBeforeEdit_.reset();
     message_.clear();
     sceneDirty_ = presentDirty_ = true;
+}
+
+ViewCamera EditorApp::viewCamera(int w, int h) const {
+    if (lookThrough_ >= 0 && static_cast<size_t>(lookThrough_) < scene_.nodes.size()) {
+        const Node& n = scene_.nodes[static_cast<size_t>(lookThrough_)];
+        if (n.camera >= 0 && static_cast<size_t>(n.camera) < scene_.cameras.size())
+            return viewFromCamera(scene_.cameras[static_cast<size_t>(n.camera)],
+                                  scene_.worldMatrices()[static_cast<size_t>(lookThrough_)], w, h);
+    }
+    return camera_.view(w, h, sceneRadius(scene_));
+}
+
+void EditorApp::setLookThrough(int node) {
+    lookThrough_ = node;
+    sceneDirty_ = true;
+    if (node >= 0)
+        setMessage("Looking through " + scene_.nodes[static_cast<size_t>(node)].name +
+                   " (navigating returns to the editor camera from here)");
+}
+
+void EditorApp::leaveLookThrough() {
+    if (lookThrough_ < 0) return;
+    if (static_cast<size_t>(lookThrough_) < scene_.nodes.size()) {
+        const glm::mat4 world = scene_.worldMatrices()[static_cast<size_t>(lookThrough_)];
+        const glm::vec3 eye(world[3]);
+        const glm::vec3 forward = glm::normalize(-glm::vec3(world[2]));
+        glm::vec3 centre = eye + forward;
+        float radius = 1.0f;
+        if (auto b = scene_.bounds())
+            centre = (b->min + b->max) * 0.5f, radius = glm::length(b->max - b->min) * 0.5f;
+        if (std::isfinite(forward.x) && std::isfinite(eye.x)) {
+            camera_.distance = std::max(glm::dot(centre - eye, forward), 0.1f * radius);
+            camera_.target = eye + forward * camera_.distance;
+            camera_.pitch = std::asin(std::clamp(forward.y, -1.0f, 1.0f));
+            camera_.yaw = std::atan2(-forward.x, -forward.z);
+            const Node& n = scene_.nodes[static_cast<size_t>(lookThrough_)];
+            if (n.camera >= 0 && static_cast<size_t>(n.camera) < scene_.cameras.size())
+                camera_.yfov = scene_.cameras[static_cast<size_t>(n.camera)].yfov;
+        }
+    }
+    lookThrough_ = -1;
 }
 
 void EditorApp::newScene() {

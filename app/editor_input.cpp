@@ -56,6 +56,7 @@ void EditorApp::handleViewportInput(ImVec2 origin, ImVec2 size) {
     bool hovered = ImGui::IsItemHovered();
     ImVec2 m = io.MousePos;
     glm::vec2 uv((m.x - origin.x) / std::max(size.x, 1.0f), (m.y - origin.y) / std::max(size.y, 1.0f));
+    if (hovered && (io.KeyAlt || io.MouseWheel != 0.0f) && lookThrough_ >= 0) leaveLookThrough();
     if (hovered && io.KeyAlt) {
         if (ImGui::IsMouseDown(ImGuiMouseButton_Left))
             camera_.orbit(-io.MouseDelta.x * 0.01f, -io.MouseDelta.y * 0.01f);

@@ -45,6 +45,20 @@ void EditorApp::drawMenu() {
                 if (auto err = editor_.setParam("renderScale", scale)) setMessage(*err);
         }
         ImGui::TextDisabled("(any value 0.25..2: Style > Framework > Output)");
+        if (ImGui::BeginMenu("Look through")) {
+            if (ImGui::MenuItem("Editor camera", nullptr, lookThrough_ < 0))
+                leaveLookThrough(), sceneDirty_ = true;
+            bool any = false;
+            for (size_t n = 0; n < scene_.nodes.size(); ++n) {
+                if (scene_.nodes[n].camera < 0) continue;
+                any = true;
+                if (ImGui::MenuItem(scene_.nodes[n].name.c_str(), nullptr,
+                                    lookThrough_ == static_cast<int>(n)))
+                    setLookThrough(static_cast<int>(n));
+            }
+            if (!any) ImGui::TextDisabled("(the scene has no cameras)");
+            ImGui::EndMenu();
+        }
         if (ImGui::MenuItem("Orthographic", nullptr, camera_.orthographic))
             camera_.orthographic = !camera_.orthographic, sceneDirty_ = true;
         ImGui::EndMenu();

@@ -90,7 +90,13 @@ class EditorApp {
     void frameNodes(const std::vector<int>& nodes);
     void drawModals();
     void setMessage(std::string m) { message_ = std::move(m); }
-    ViewCamera viewCamera(int w, int h) const { return camera_.view(w, h, sceneRadius(scene_)); }
+    // The view: through a scene camera node when looking through one (as `easel render` sees the scene),
+    // else the editor's orbit camera.
+    ViewCamera viewCamera(int w, int h) const;
+    int lookThrough_ = -1; // node with a glTF camera, or -1
+    void setLookThrough(int node);
+    // Navigation while looking through a scene camera continues from that camera's pose in the orbit camera.
+    void leaveLookThrough();
     ui::RenderReport report() const;
     bool modified() { return editor_.history().revision() != savedRevision_; }
 
