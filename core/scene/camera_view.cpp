@@ -101,17 +101,25 @@ ViewCamera viewFromCamera(const Camera& camera, const glm::mat4& world, int widt
     v.width = std::max(width, 1);
     v.height = std::max(height, 1);
     v.view = glm::inverse(world);
-    float aspect = camera.aspectRatio > 0.0f ? camera.aspectRatio
-                                             : static_cast<float>(v.width) / static_cast<float>(v.height);
+    // Always the viewport's aspect, so nothing is squeezed. Where the file states an aspect and the viewport
+    // is narrower than it, the field of view widens vertically so that the file's horizontal framing stays
+    // in view (fit, no letterbox); where the viewport is wider, the file's vertical field is kept and more
+    // shows at the sides.
+    const float aspect = static_cast<float>(v.width) / static_cast<float>(v.height);
     v.znear = std::max(camera.znear, 1e-6f);
     v.zfar = camera.zfar > v.znear ? camera.zfar : v.znear * 1e6f;
     v.orthographic = camera.orthographic;
     v.yfov = camera.yfov;
     if (camera.orthographic) {
-        v.orthoHeight = 2.0f * camera.ymag;
-        v.projection = glm::ortho(-camera.xmag, camera.xmag, -camera.ymag, camera.ymag, v.znear, v.zfar);
+        float ymag = std::max(std::max(camera.ymag, camera.xmag / aspect), 1e-9f);
+        v.orthoHeight = 2.0f * ymag;
+        v.projection = glm::ortho(-ymag * aspect, ymag * aspect, -ymag, ymag, v.znear, v.zfar);
     } else {
-        v.projection = glm::perspective(camera.yfov, aspect, v.znear, v.zfar);
+        if (camera.aspectRatio > 0.0f && aspect < camera.aspectRatio) {
+            float t = std::tan(0.5f * camera.yfov) * camera.aspectRatio / aspect;
+            v.yfov = 2.0f * std::atan(t);
+        }
+        v.projection = glm::perspective(v.yfov, aspect, v.znear, v.zfar);
     }
     return v;
 }

@@ -52,7 +52,9 @@ struct OrbitCamera {
     ViewCamera view(int width, int height, float sceneRadius) const;
 };
 
-// A viewport camera from a glTF camera placed by a node's world matrix.
+// A viewport camera from a glTF camera placed by a node's world matrix. The projection always has the
+// viewport's aspect (never the file's, which would squeeze the image); a viewport narrower than the file's
+// aspect widens the vertical field so the file's horizontal framing stays in view.
 ViewCamera viewFromCamera(const Camera& camera, const glm::mat4& world, int width, int height);
 
 // The scene's first camera (by node order) as a ViewCamera, if it has one.
