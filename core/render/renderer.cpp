@@ -136,7 +136,11 @@ void Renderer::render(const Scene& scene, const ViewCamera& camera, Extent viewp
 void Renderer::updatePaper() {
     const ParamDecl* decl = frameworkDecl().params.find("substrateTexture");
     std::string file = decl ? paramString(scene_->stylization.params, *decl) : std::string();
-    if (paper_ && file == paperSource_) return;
+    const ParamDecl* kindDecl = frameworkDecl().params.find("substrateKind");
+    std::string kind = kindDecl ? paramEnum(scene_->stylization.params, *kindDecl) : std::string();
+    // The procedural paper of the chosen kind unless a height map is given (or fails to load).
+    std::string source = file.empty() ? "procedural:" + kind : file;
+    if (paper_ && source == paperSource_) return;
     Image img;
     if (!file.empty()) {
         try {
@@ -145,7 +149,7 @@ void Renderer::updatePaper() {
             std::fprintf(stderr, "easel: %s; using the procedural paper\n", e.what());
         }
     }
-    if (img.pixels.empty()) img = makeProceduralPaper();
+    if (img.pixels.empty()) img = makeProceduralPaper(paperKindFromName(kind));
     std::vector<float> rgba(static_cast<size_t>(img.width) * static_cast<size_t>(img.height) * 4, 1.0f);
     for (size_t i = 0, n = static_cast<size_t>(img.width) * static_cast<size_t>(img.height); i < n; ++i)
         for (size_t c = 0; c < 3; ++c) rgba[i * 4 + c] = img.pixels[i * 3 + c];
@@ -153,7 +157,7 @@ void Renderer::updatePaper() {
     paper_.setWrap(GL_REPEAT);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     paper_.upload(rgba.data(), GL_RGBA, GL_FLOAT);
-    paperSource_ = file;
+    paperSource_ = source;
 }
 
 void Renderer::setParameters(const gpu::Program& program) const {

@@ -8,25 +8,98 @@
 namespace easel {
 namespace {
 
-uint32_t hash(uint32_t x, uint32_t y, uint32_t seed) {
-    uint32_t h = x * 374761393u + y * 668265263u + seed * 2246822519u;
-    h = (h ^ (h >> 13)) * 1274126177u;
-    return h ^ (h >> 16);
+// SplitMix64: a small, portable generator (the paper must be the same on every platform).
+struct Rng {
+    uint64_t state;
+    float uniform() {
+        state += 0x9e3779b97f4a7c15ull;
+        uint64_t z = state;
+        z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+        z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+        z ^= z >> 31;
+        return static_cast<float>(static_cast<double>(z >> 40) / 16777216.0);
+    }
+    float gauss() {
+        float u = std::max(uniform(), 1e-7f), v = uniform();
+        return std::sqrt(-2.0f * std::log(u)) * std::cos(6.2831853f * v);
+    }
+};
+
+using Field = std::vector<float>;
+
+size_t index(int x, int y, int n) {
+    return static_cast<size_t>(y) * static_cast<size_t>(n) + static_cast<size_t>(x);
 }
 
-float lattice(int x, int y, int period, uint32_t seed) {
-    auto wrap = [period](int v) { return static_cast<uint32_t>(((v % period) + period) % period); };
-    return static_cast<float>(hash(wrap(x), wrap(y), seed) & 0xffffu) / 65535.0f;
+// Periodic Gaussian blur of an n x n field along x or y (wrap-around: the tile stays seamless).
+void blur(Field& f, int n, float sigma, bool alongX) {
+    if (sigma < 0.3f) return;
+    const int r = static_cast<int>(std::ceil(3.0f * sigma));
+    std::vector<float> k(static_cast<size_t>(2 * r + 1));
+    float sum = 0.0f;
+    for (int i = -r; i <= r; ++i)
+        sum += k[static_cast<size_t>(i + r)] = std::exp(-0.5f * static_cast<float>(i * i) / (sigma * sigma));
+    for (float& v : k) v /= sum;
+    Field out(f.size());
+    for (int y = 0; y < n; ++y)
+        for (int x = 0; x < n; ++x) {
+            float a = 0.0f;
+            for (int i = -r; i <= r; ++i) {
+                int xx = alongX ? ((x + i) % n + n) % n : x, yy = alongX ? y : ((y + i) % n + n) % n;
+                a += k[static_cast<size_t>(i + r)] * f[index(xx, yy, n)];
+            }
+            out[index(x, y, n)] = a;
+        }
+    f.swap(out);
 }
 
-// Tileable value noise with period `period` lattice cells.
-float valueNoise(float x, float y, int period, uint32_t seed) {
-    int xi = static_cast<int>(std::floor(x)), yi = static_cast<int>(std::floor(y));
-    float fx = x - static_cast<float>(xi), fy = y - static_cast<float>(yi);
-    float sx = fx * fx * (3.0f - 2.0f * fx), sy = fy * fy * (3.0f - 2.0f * fy);
-    float a = lattice(xi, yi, period, seed), b = lattice(xi + 1, yi, period, seed);
-    float c = lattice(xi, yi + 1, period, seed), d = lattice(xi + 1, yi + 1, period, seed);
-    return (a + (b - a) * sx) * (1.0f - sy) + (c + (d - c) * sx) * sy;
+// To zero mean and unit standard deviation.
+void standardise(Field& f) {
+    double s = 0.0, s2 = 0.0;
+    for (float v : f) {
+        s += v;
+        s2 += static_cast<double>(v) * v;
+    }
+    double m = s / static_cast<double>(f.size());
+    double sd = std::sqrt(std::max(s2 / static_cast<double>(f.size()) - m * m, 1e-12));
+    for (float& v : f) v = static_cast<float>((v - m) / sd);
+}
+
+struct Octave {
+    float sigmaX, sigmaY, weight; // blur in texels (x = along the fibres), relative weight
+};
+
+// Sum of standardised octaves of blurred white noise.
+Field noiseHeight(const std::vector<Octave>& octaves, int n, Rng& rng) {
+    Field h(static_cast<size_t>(n) * static_cast<size_t>(n), 0.0f);
+    for (const Octave& o : octaves) {
+        Field f(h.size());
+        for (float& v : f) v = rng.gauss();
+        blur(f, n, o.sigmaX, true);
+        blur(f, n, o.sigmaY, false);
+        standardise(f);
+        for (size_t i = 0; i < f.size(); ++i) h[i] += o.weight * f[i];
+    }
+    standardise(h);
+    return h;
+}
+
+// A plain weave: warp (vertical) and weft (horizontal) threads, period 8 texels, alternating over and
+// under; each thread is a rounded ridge that bulges between the crossings.
+Field weave(int n) {
+    const float period = 8.0f, pi = 3.14159265f;
+    Field h(static_cast<size_t>(n) * static_cast<size_t>(n));
+    for (int y = 0; y < n; ++y)
+        for (int x = 0; x < n; ++x) {
+            float u = (static_cast<float>(x) + 0.5f) / period, v = (static_cast<float>(y) + 0.5f) / period;
+            float fu = u - std::floor(u), fv = v - std::floor(v);
+            bool weftOver = ((static_cast<int>(std::floor(u)) + static_cast<int>(std::floor(v))) & 1) == 0;
+            float across = weftOver ? std::sin(pi * fv) : std::sin(pi * fu); // the thread's round profile
+            float along = weftOver ? std::sin(pi * fu) : std::sin(pi * fv);  // its bulge between crossings
+            h[index(x, y, n)] = across * (0.6f + 0.4f * along);
+        }
+    standardise(h);
+    return h;
 }
 
 } // namespace
@@ -66,35 +139,72 @@ Image paperFromHeight(const Image& height) {
     return out;
 }
 
-Image makeProceduralPaper(int size, uint32_t seed) {
-    size = std::clamp(size, 8, 4096);
+const std::vector<std::string>& paperKindNames() {
+    static const std::vector<std::string> names = {"coldPress", "hotPress", "rough", "canvas"};
+    return names;
+}
+
+PaperKind paperKindFromName(const std::string& name) {
+    const auto& names = paperKindNames();
+    for (size_t i = 0; i < names.size(); ++i)
+        if (names[i] == name) return static_cast<PaperKind>(i);
+    return PaperKind::ColdPress;
+}
+
+Image makeProceduralPaper(PaperKind kind, int size, uint32_t seed) {
+    size = (std::clamp(size, 8, 4096) + 7) / 8 * 8; // the weave's period divides the tile
+    Rng rng{0x5eed0000ull + seed};
+    Field h;
+    float heightStd = 0.106f;
+    switch (kind) {
+    case PaperKind::ColdPress: // fitted to a cold-press scan (see the header)
+        h = noiseHeight({{1.0f, 0.7f, 0.28f}, {3.0f, 1.2f, 0.6f}, {10.0f, 6.0f, 0.6f}}, size, rng);
+        break;
+    case PaperKind::HotPress: // pressed smooth: little tooth, faint long fibres, a gentle cockle
+        h = noiseHeight({{1.0f, 0.7f, 0.08f}, {5.0f, 1.5f, 0.35f}, {24.0f, 16.0f, 0.8f}}, size, rng);
+        heightStd = 0.05f;
+        break;
+    case PaperKind::Rough: // deep, rounded tooth a few texels across
+        h = noiseHeight({{1.2f, 1.0f, 0.25f}, {4.0f, 3.0f, 0.8f}, {12.0f, 9.0f, 0.35f}}, size, rng);
+        heightStd = 0.15f;
+        break;
+    case PaperKind::Canvas: {
+        h = weave(size);
+        Field grain = noiseHeight({{1.0f, 1.0f, 0.5f}, {6.0f, 6.0f, 0.5f}}, size, rng);
+        for (size_t i = 0; i < h.size(); ++i) h[i] = 0.85f * h[i] + 0.35f * grain[i];
+        standardise(h);
+        heightStd = 0.07f;
+        break;
+    }
+    }
     Image height;
     height.width = height.height = size;
     height.channels = 1;
-    height.pixels.resize(static_cast<size_t>(size) * static_cast<size_t>(size));
-    for (int y = 0; y < size; ++y)
-        for (int x = 0; x < size; ++x) {
-            float u = static_cast<float>(x) / static_cast<float>(size),
-                  v = static_cast<float>(y) / static_cast<float>(size);
-            // Grain: a few octaves at texel scale; fibres: noise stretched along x, all periodic over the
-            // tile.
-            float grain = 0.0f, amp = 0.5f, norm = 0.0f;
-            for (int o = 0; o < 4; ++o) {
-                int period = std::max(size >> (4 - o), 2); // size/16 .. size/2 lattice cells over the tile
-                auto pf = static_cast<float>(period);
-                grain += amp * valueNoise(u * pf, v * pf, period, seed + static_cast<uint32_t>(o));
-                norm += amp;
-                amp *= 1.25f; // fine grain dominates, as in cold-pressed paper
-            }
-            grain /= norm;
-            int fp = std::max(size / 64, 2);
-            float fibre =
-                valueNoise(u * static_cast<float>(fp), v * static_cast<float>(fp * 8), fp, seed + 17u);
-            float blotch = valueNoise(u * 8.0f, v * 8.0f, 8, seed + 31u);
-            height.pixels[static_cast<size_t>(y) * static_cast<size_t>(size) + static_cast<size_t>(x)] =
-                std::clamp(0.7f * grain + 0.15f * fibre + 0.15f * blotch, 0.0f, 1.0f);
-        }
+    height.pixels.resize(h.size());
+    for (size_t i = 0; i < h.size(); ++i) height.pixels[i] = std::clamp(0.5f + heightStd * h[i], 0.0f, 1.0f);
     return paperFromHeight(height);
+}
+
+PaperStats measurePaper(const Image& p) {
+    PaperStats st;
+    if (p.width < 2 || p.height < 1 || p.channels < 3) return st;
+    double s[3] = {0, 0, 0}, s2[3] = {0, 0, 0}, d = 0.0;
+    for (int y = 0; y < p.height; ++y)
+        for (int x = 0; x < p.width; ++x) {
+            for (int c = 0; c < 3; ++c) {
+                double v = p.at(x, y, c);
+                s[c] += v;
+                s2[c] += v * v;
+            }
+            d += std::abs(p.at((x + 1) % p.width, y, 0) - p.at(x, y, 0));
+        }
+    const double n = static_cast<double>(p.width) * p.height;
+    auto sd = [&](int c) { return std::sqrt(std::max(s2[c] / n - (s[c] / n) * (s[c] / n), 0.0)); };
+    st.slopeStdX = sd(0);
+    st.slopeStdY = sd(1);
+    st.heightStd = sd(2);
+    st.meanDSlopeX = d / n;
+    return st;
 }
 
 } // namespace easel

@@ -56,8 +56,12 @@ void main() {
         float t = clamp((z - u_atmosphereStart) / span, 0.0, 1.0) * u_atmosphereAmount;
         c = mix(c, u_atmosphereTint, t);
     }
+    // Transparent paint can only darken the paper it lies on: after the colour adjustments (and the
+    // atmosphere), no channel is lighter than the paper's.
+    vec3 paperColour = clamp(u_substrateColor, 0.0, 1.0);
+    c = min(c, paperColour);
     // Paper shows where nothing covers it.
-    c = mix(u_substrateColor, c, clamp(colour.a, 0.0, 1.0));
+    c = mix(paperColour, c, clamp(colour.a, 0.0, 1.0));
     o_stylization = finiteOr0(vec4(c, colour.a));
 
     // Substrate: tiled in screen space, one texel per pixel at scale 1.

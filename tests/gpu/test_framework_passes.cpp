@@ -73,6 +73,7 @@ TEST_F(FrameworkPasses, AdjustLoadMatchesCpuReference) {
             rgb = glm::mix(glm::vec3(l), rgb, 0.6f);
             rgb = glm::mix(glm::vec3(0.5f), rgb, 0.5f * 1.3f + 0.5f);
             rgb = glm::clamp(rgb + 0.1f, 0.0f, 1.0f);
+            rgb = glm::min(rgb, glm::vec3(0.95f, 0.9f, 0.8f)); // paint never lighter than the paper
             rgb = glm::mix(glm::vec3(0.95f, 0.9f, 0.8f), rgb, std::clamp(c.a, 0.0f, 1.0f));
             glm::vec3 gpu(pixel(styl, x, y));
             maxErr = std::max(maxErr, static_cast<double>(glm::length(gpu - rgb)));
@@ -166,14 +167,15 @@ TEST_F(FrameworkPasses, SubstrateLightingMatchesCpuReference) {
     ASSERT_EQ(paper.width, lit.width); // scale 1: same sizes
     float th = glm::radians(30.0f);
     glm::vec3 L(std::sin(th), std::cos(th), 40.0f / 89.0f);
-    float flat = 1.0f - std::pow(1.0f - L.z, 2.0f);
     double maxErr = 0.0;
     for (int y = 0; y < lit.height; ++y)
         for (int x = 0; x < lit.width; ++x) {
             glm::vec3 n(-(paper.at(x, y, 0) - 0.5f), -(paper.at(x, y, 1) - 0.5f), 1.0f);
-            float s = 1.0f - std::pow(1.0f - std::clamp(glm::dot(n, L), -1.0f, 2.0f), 2.0f);
-            s = std::clamp(s / flat, 0.0f, 2.0f);
+            // The reference's formula with N.L kept at or below 1: the relief only darkens (s <= 1).
+            float s = 1.0f - std::pow(1.0f - std::clamp(glm::dot(n, L), -1.0f, 1.0f), 2.0f);
+            s = std::clamp(s, 0.0f, 1.0f);
             for (int c = 0; c < 3; ++c) {
+                // Default paper colour (white): the paper clamp leaves the unlit image as it is.
                 float expect = std::clamp(unlit.at(x, y, c) * s, 0.0f, 1.0f);
                 maxErr = std::max(maxErr, static_cast<double>(std::abs(expect - lit.at(x, y, c))));
             }
