@@ -1,5 +1,7 @@
 #include "style/style.h"
 
+#include "style/substrate.h"
+
 namespace easel {
 namespace {
 
@@ -86,14 +88,15 @@ FrameworkDecl makeFramework() {
         number("contrast", "Contrast", 1.0, 0.0, 10.0, 0.0, 2.0, "", false, colourG),
         number("brightness", "Brightness", 1.0, 0.0, 10.0, 0.0, 2.0, "", false, colourG),
         colorParam("substrateColor", "Paper colour", glm::vec3(1.0f, 1.0f, 1.0f), substrateG),
+        enumParam("substrateKind", "Paper kind", paperKindNames(), "coldPress", substrateG),
         stringParam("substrateTexture", "Paper height map", "", substrateG),
         number("substrateScale", "Paper scale", 1.0, 0.01, 100.0, 0.25, 4.0, "", true, substrateG),
         number("substrateRoughness", "Paper roughness", 1.0, 0.0, 10.0, 0.0, 2.0, "", false, substrateG),
-        number("substrateLightDir", "Paper light direction", 0.0, 0.0, 360.0, 0.0, 360.0, "deg", false,
+        number("substrateLightDir", "Paper light direction", 180.0, 0.0, 360.0, 0.0, 360.0, "deg", false,
                substrateG),
         number("substrateLightTilt", "Paper light tilt", 45.0, 0.0, 89.0, 0.0, 89.0, "deg", false,
                substrateG),
-        number("substrateShading", "Paper shading", 1.0, 0.0, 10.0, 0.0, 1.0, "", false, substrateG),
+        number("substrateShading", "Paper shading", 0.5, 0.0, 10.0, 0.0, 1.0, "", false, substrateG),
         colorParam("atmosphereTint", "Atmosphere tint", glm::vec3(1.0f, 1.0f, 1.0f), atmosphereG),
         number("atmosphereStart", "Atmosphere start", 25.0, 0.0, 1e6, 0.0, 100.0, "units", false,
                atmosphereG),
@@ -132,36 +135,46 @@ StyleDecl makeWatercolor() {
              {"HORIZONTAL"}),
         pass("separableV", "Separable V", "watercolor/separable.frag",
              {"bleeding", "edgeBlur", "linearDepth", "edgeCtrl"}, {"bleeding", "edgeBlur"}, {"VERTICAL"}),
-        pass("bleeding", "Bleeding", "watercolor/bleeding.frag", {"stylization", "bleeding"},
+        pass("bleeding", "Bleeding", "watercolor/bleeding.frag", {"stylization", "bleeding", "substrate"},
              {"stylization"}),
         pass("edgeDarkening", "Edge darkening", "watercolor/edge_darkening.frag",
-             {"stylization", "edgeBlur", "edgeCtrl", "bleeding"}, {"stylization"}),
+             {"stylization", "edgeBlur", "edgeCtrl", "bleeding", "linearDepth"}, {"stylization"}),
         pass("gapsOverlaps", "Gaps and overlaps", "watercolor/gaps_overlaps.frag",
              {"stylization", "edgeBlur", "edgeCtrl", "bleeding"}, {"stylization"}),
         pass("pigmentApplication", "Pigment application", "watercolor/pigment_application.frag",
              {"stylization", "substrate", "pigmentCtrl"}, {"stylization"}),
-        pass("substrateDistortion", "Substrate distortion", "watercolor/substrate_distortion.frag",
-             {"stylization", "substrate", "substrateCtrl", "linearDepth"}, {"stylization"}),
+        pass("substrateDistortion", "Substrate distortion and hand tremor",
+             "watercolor/substrate_distortion.frag",
+             {"stylization", "substrate", "substrateCtrl", "abstractionCtrl", "linearDepth"},
+             {"stylization"}),
     };
     const std::string g = "Watercolor";
     s.params = ParamSet({
         number("bleedingThreshold", "Bleeding threshold", 0.0002, 0.0, 1.0, 0.0, 0.003, "", false, g),
+        number("bleedingBloom", "Bleeding bloom", 0.6, 0.0, 1.0, 0.0, 1.0, "", false, g),
         integer("bleedingRadius", "Bleeding radius", 10, 1, 40, "px", true, g),
         number("edgeDarkeningIntensity", "Edge darkening intensity", 1.0, 0.0, 25.0, 0.0, 3.0, "", true, g),
+        number("edgeDarkeningLimit", "Edge darkening limit", 1.0, 0.0, 8.0, 0.0, 3.0, "", false, g),
         number("edgeDarkeningWidth", "Edge darkening width", 3.0, 1.0, 50.0, 1.0, 50.0, "px", true, g),
         number("gapsOverlapsWidth", "Gaps and overlaps width", 3.0, 1.0, 10.0, 1.0, 10.0, "px", true, g),
         number("pigmentDensity", "Pigment density", 5.0, 0.0, 100.0, 0.0, 10.0, "", false, g),
         number("drybrushThreshold", "Dry-brush threshold", 15.0, 0.0, 20.0, 0.0, 20.0, "", false, g),
         number("substrateDistortion", "Substrate distortion", 1.0, 0.0, 100.0, 0.0, 10.0, "px", true, g),
+        number("handTremor", "Hand tremor", 2.5, 0.0, 50.0, 0.0, 10.0, "px", true, g),
+        number("handTremorWavelength", "Hand tremor wavelength", 40.0, 4.0, 400.0, 8.0, 120.0, "px", true, g),
     });
     s.effects = {
-        {"Pigment variation", {ControlMap::Pigment, 0}},
+        {"Pigment variation (hue shift)", {ControlMap::Pigment, 0}},
         {"Dry brush / granulation", {ControlMap::Pigment, 1}},
         {"Pigment density", {ControlMap::Pigment, 2}},
         {"Substrate distortion", {ControlMap::Substrate, 0}},
+        {"Substrate U inclination", {ControlMap::Substrate, 1}, false},
+        {"Substrate V inclination", {ControlMap::Substrate, 2}, false},
         {"Edge darkening", {ControlMap::Edge, 0}},
         {"Edge width", {ControlMap::Edge, 1}},
         {"Gaps and overlaps", {ControlMap::Edge, 2}},
+        {"Abstraction detail", {ControlMap::Abstraction, 0}, false},
+        {"Hand tremor", {ControlMap::Abstraction, 1}},
         {"Bleeding", {ControlMap::Abstraction, 2}},
     };
     return s;
@@ -192,8 +205,14 @@ const ParamDecl* findParam(const StyleDecl& style, const std::string& name) {
 
 std::string effectLabel(const StyleDecl& style, ControlChannel c) {
     for (const auto& e : style.effects)
-        if (e.channel == c) return e.label;
+        if (e.channel == c) return e.used ? e.label : e.label + " (not used by this style)";
     return std::string(controlChannelName(c));
+}
+
+bool effectUsed(const StyleDecl& style, ControlChannel c) {
+    for (const auto& e : style.effects)
+        if (e.channel == c) return e.used;
+    return false;
 }
 
 } // namespace easel

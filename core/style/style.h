@@ -44,6 +44,7 @@ struct PassDecl {
 struct EffectName {
     std::string label;
     ControlChannel channel;
+    bool used = true; // false: the style declares the channel but nothing reads it ("not used by this style")
 };
 
 struct StyleDecl {
@@ -52,7 +53,7 @@ struct StyleDecl {
     std::vector<TargetDecl> targets; // extra targets of the style
     std::vector<PassDecl> passes;    // style passes, run between edge detection and anti-aliasing
     ParamSet params;                 // global parameters of the style
-    std::vector<EffectName> effects; // what the style calls each control channel it uses
+    std::vector<EffectName> effects; // what the style calls each control channel (used or not)
 };
 
 // The framework around every style: its targets, the passes before the style (scene, adjust-load, edge
@@ -74,5 +75,8 @@ const StyleDecl* findStyle(const std::string& name);
 const ParamDecl* findParam(const StyleDecl& style, const std::string& name);
 // The effect label for a channel in this style, or the canonical channel name when the style has none.
 std::string effectLabel(const StyleDecl& style, ControlChannel c);
+// Whether the style reads the channel (declared and used); the panels mark the others "not used by this
+// style".
+bool effectUsed(const StyleDecl& style, ControlChannel c);
 
 } // namespace easel

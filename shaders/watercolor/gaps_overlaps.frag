@@ -2,10 +2,11 @@
 // (edgeBlur.B) > 0.1. g = edge.B control x Rgo (Rgo = gapsOverlapsWidth x render scale); the march follows the
 // normalised 3x3 Sobel gradient of edgeBlur.B (toward the edge).
 //  * overlap (g > 0.1): march o = 1..Rgo-1 while o <= g; at the first sample whose rgba differs by > 0.33:
-//    near the paper (< 0.1) -> stop unchanged; else mix both colours in RYB and stop. If the march runs out,
-//    mix with the pixel one step against the gradient.
-//  * gap (g < -0.1): edge.B > 2/Rgo -> paper; else march while |g| >= o/Rgo and output paper if a sample's
-//    edge.B > 1/Rgo.
+//    near the paper (< 0.1) -> stop unchanged; else mix both colours in RYB and stop. Stopped early by
+//    o > g: unchanged. Only a march that runs its full length mixes with the pixel one step against the
+//    gradient.
+//  * gap (g < -0.1): edge.B > 2/Rgo -> paper; else march o = 1..Rgo-1 while |g| >= o/Rgo and output paper if
+//    a sample's edge.B > 1/Rgo (the reference's loop went one step past the radius).
 // RYB mix: average in RYB, back to RGB, scaled to 0.9 x the inputs' mean luma (overlapping washes darken).
 #include "../common/common.glsl"
 
@@ -102,13 +103,16 @@ void main() {
         if (len < 1e-6) return;
         vec2 dir = grad / len;
         for (int o = 1; o < steps; ++o) {
-            if (float(o) > g) break;
+            // Stopped early by the control (o > g): no overlap reaches this pixel.
+            if (float(o) > g) return;
             vec4 s = finiteOr0(fetchClamped(u_stylization, stepAlong(p, dir, float(o))));
             if (length(s - c) > 0.33) {
                 if (length(s.rgb - paper) >= 0.1) o_stylization = vec4(mixRyb(c.rgb, s.rgb), c.a);
                 return;
             }
         }
+        // The march ran its full length (Rgo - 1 steps) without finding the other wash: mix with the pixel
+        // one step against the gradient.
         vec4 s = finiteOr0(fetchClamped(u_stylization, stepAlong(p, -dir, 1.0)));
         o_stylization = vec4(mixRyb(c.rgb, s.rgb), c.a);
         return;
@@ -121,7 +125,7 @@ void main() {
     }
     if (len < 1e-6) return;
     vec2 dir = grad / len;
-    for (int o = 1; o <= steps; ++o) {
+    for (int o = 1; o < steps; ++o) { // within the radius: o <= Rgo - 1, as the overlap march
         if (abs(g) < float(o) / rgo) break;
         if (tentEdge(stepAlong(p, dir, float(o))) > 1.0 / rgo) {
             o_stylization = vec4(paper, c.a);

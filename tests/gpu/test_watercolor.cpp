@@ -5,8 +5,10 @@
 #include "render_helpers.h"
 #include "scene/primitives.h"
 #include "style/style.h"
+#include "style/substrate.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
@@ -376,7 +378,17 @@ TEST_F(Watercolor, EdgeDarkeningMatchesCpuReference) {
     renderFrame(scene, 80, 48);
     Image out = renderer->readTarget("stylization"), blur = renderer->readTarget("edgeBlur");
     Image ctrl = renderer->readTarget("edgeCtrl"), bleed = renderer->readTarget("bleeding");
+    Image depth = renderer->readTarget("linearDepth");
     const glm::vec3 paper(1.0f);
+    const int r = 3;          // edgeDarkeningWidth (default) x render scale 1
+    const float limit = 1.0f; // edgeDarkeningLimit (default)
+    auto d = [&](int x, int y) {
+        return depth.at(std::clamp(x, 0, depth.width - 1), std::clamp(y, 0, depth.height - 1), 0);
+    };
+    auto smooth = [](float a, float b, float x) {
+        float t = std::clamp((x - a) / (b - a), 0.0f, 1.0f);
+        return t * t * (3.0f - 2.0f * t);
+    };
     double maxErr = 0.0;
     int darkened = 0;
     for (int y = 0; y < out.height; ++y)
@@ -384,10 +396,26 @@ TEST_F(Watercolor, EdgeDarkeningMatchesCpuReference) {
             glm::vec3 c = glm::clamp(glm::vec3(pixel(input, x, y)), 0.0f, 1.0f);
             float k = std::clamp(ctrl.at(x, y, 0), -10.0f, 10.0f);
             if (k > 0.0f) k *= 5.0f;
-            float e = std::max(blur.at(x, y, 1), 0.0f) * 2.0f * (1.0f + k);
+            float e = std::max(std::max(blur.at(x, y, 1), 0.0f) - 0.1f, 0.0f) * 2.0f * (1.0f + k);
             e *= std::clamp(5.0f * glm::length(c - paper), 0.0f, 1.0f);
             e *= std::clamp(1.0f - 3.0f * std::clamp(bleed.at(x, y, 3), 0.0f, 1.0f), 0.0f, 1.0f);
-            float ex = std::clamp(1.0f + e, 0.0f, 64.0f);
+            if (e > 0.0f) {
+                // Depth weighting: outside a nearer surface's silhouette (image rows run top-down here; the
+                // four axes are symmetric in the flip).
+                float outer = 0.0f, dc = d(x, y);
+                const int dirs[4][2] = {{1, 0}, {0, 1}, {1, 1}, {1, -1}};
+                for (const auto& dir : dirs) {
+                    float ja = dc - d(x + dir[0] * r, y + dir[1] * r),
+                          jb = dc - d(x - dir[0] * r, y - dir[1] * r);
+                    outer = std::max(outer, smooth(0.005f, 0.02f, ja) *
+                                                (1.0f - smooth(0.25f, 0.75f, -jb / std::max(ja, 1e-6f))));
+                    outer = std::max(outer, smooth(0.005f, 0.02f, jb) *
+                                                (1.0f - smooth(0.25f, 0.75f, -ja / std::max(jb, 1e-6f))));
+                }
+                e *= 1.0f - outer;
+            }
+            e = limit * (1.0f - std::exp(-std::max(e, 0.0f) / limit));
+            float ex = 1.0f + e;
             for (int ch = 0; ch < 3; ++ch) {
                 float expect = std::pow(std::max(c[ch], 1e-6f), ex);
                 // Relative to the exponent's sensitivity: half-float inputs (edge blur ~1e-3 relative).
@@ -547,6 +575,7 @@ TEST_F(Watercolor, DryBrushShowsPaperWhereApplicationIsNegativeOnRoughPaper) {
     Scene scene;
     auto n = threeSpheres(scene, glm::vec3(0.2f, 0.35f, 0.6f));
     scene.stylization.params["substrateRoughness"] = 2.0;
+    scene.stylization.params["handTremor"] = 0.0; // the tremor would move paper into the outlines
     paint(scene, n[0], ControlMap::Pigment, glm::vec3(0.0f, -0.6f, 0.0f));
     renderFrame(scene, 150, 50);
     Image cov = renderer->readTarget("colour"), styl = renderer->readTarget("stylization");
@@ -571,6 +600,7 @@ TEST_F(Watercolor, DistortionMovesPixelsWhereSubstrateRIsPositiveNotAtMinusPoint
     Scene scene;
     auto n = threeSpheres(scene, glm::vec3(0.8f, 0.4f, 0.2f));
     scene.stylization.params["substrateRoughness"] = 2.0;
+    scene.stylization.params["handTremor"] = 0.0; // the paper's distortion alone
     paint(scene, n[0], ControlMap::Substrate, glm::vec3(0.6f, 0.0f, 0.0f));
     paint(scene, n[2], ControlMap::Substrate, glm::vec3(-0.2f, 0.0f, 0.0f));
     renderFrame(scene, 150, 50);
@@ -701,4 +731,341 @@ TEST_F(Watercolor, ExtremeControlsAndParametersStayFinite) {
     // Controls of +-10 on uniform colour fields: pigment density of +10 drives colours to 0.
     scene.stylization.params["substrateColor"] = glm::vec3(0.0f);
     check("black paper", 1.0f);
+}
+
+// ---- issue 11: watercolor that reads as watercolor ---------------------------------------------------
+
+namespace {
+
+// Luma standard deviation of the paper relief on the painted pixels: lit output minus the unlit output
+// times the flat paper's shade (which the relief modulates around).
+double reliefStd(const Image& lit, const Image& unlit, const Image& cov, float flatShade, bool paint) {
+    double s = 0.0, s2 = 0.0;
+    int n = 0;
+    for (int y = 0; y < lit.height; ++y)
+        for (int x = 0; x < lit.width; ++x) {
+            if ((cov.at(x, y, 3) > 0.5f) != paint) continue;
+            double d =
+                lumaOf(glm::vec3(pixel(lit, x, y))) - flatShade * lumaOf(glm::vec3(pixel(unlit, x, y)));
+            s += d;
+            s2 += d * d;
+            ++n;
+        }
+    if (n == 0) return 0.0;
+    double m = s / n;
+    return std::sqrt(std::max(s2 / n - m * m, 0.0));
+}
+
+} // namespace
+
+TEST_F(Watercolor, SubstrateLightingOnlyDarkensAndTheReliefIsGentleOnTheDefaultDemo) {
+    Scene scene = makeDemoScene(); // every value at its default: shading 0.5, light from 180 deg
+    renderFrame(scene, 200, 112);
+    Image lit = renderer->readTarget("output"), cov = renderer->readTarget("colour");
+    dump(lit, "default_demo");
+    ASSERT_TRUE(renderer->graph().setEnabled("substrateLighting", false));
+    renderFrame(scene, 200, 112);
+    Image unlit = renderer->readTarget("output");
+    renderer->graph().setEnabled("substrateLighting", true);
+    // Never brighter than without the relief.
+    float brighter = 0.0f;
+    for (size_t i = 0; i < lit.pixels.size(); ++i)
+        if (i % 4 != 3) brighter = std::max(brighter, lit.pixels[i] - unlit.pixels[i]);
+    EXPECT_LE(brighter, 1.5f / 255.0f);
+    const float flat = 1.0f - std::pow(1.0f - 45.0f / 89.0f, 2.0f) * 0.5f;
+    double paint = reliefStd(lit, unlit, cov, flat, true), paper = reliefStd(lit, unlit, cov, flat, false);
+    std::printf("default demo: relief std %.4f on paint, %.4f on bare paper\n", paint, paper);
+    EXPECT_LE(paint, 0.035);
+    EXPECT_GT(paint, 0.005); // the paper still shows through the paint
+}
+
+TEST_F(Watercolor, PaintIsNeverLighterThanThePaper) {
+    // Cream paper, brightened and contrasted paint, specular-free: after the colour adjustments the paint is
+    // clamped to the paper, so no pixel of the finished image is lighter than the paper anywhere.
+    Scene scene = makeDemoScene();
+    const glm::vec3 paper(0.96f, 0.93f, 0.86f);
+    scene.stylization.params["substrateColor"] = paper;
+    scene.stylization.params["brightness"] = 1.25;
+    scene.stylization.params["contrast"] = 1.4;
+    scene.stylization.params["saturation"] = 0.2;
+    for (bool wc : {true, false}) {
+        scene.stylization.style = wc ? "watercolor" : "framework";
+        renderFrame(scene, 160, 90);
+        Image out = renderer->readTarget("output"), styl = renderer->readTarget("stylization");
+        float over = 0.0f, overStyl = 0.0f;
+        for (int y = 0; y < out.height; ++y)
+            for (int x = 0; x < out.width; ++x)
+                for (int c = 0; c < 3; ++c) {
+                    over = std::max(over, out.at(x, y, c) - paper[c]);
+                    overStyl = std::max(overStyl, styl.at(x, y, c) - paper[c]);
+                }
+        std::printf("%s: most above the paper: output %.4f, stylization %.4f\n",
+                    scene.stylization.style.c_str(), over, overStyl);
+        EXPECT_LE(over, 1.0f / 255.0f) << scene.stylization.style;
+        EXPECT_LE(overStyl, 0.01f) << scene.stylization.style;
+    }
+}
+
+TEST_F(Watercolor, ProceduralPaperMatchesAColdPressScanAndTiles) {
+    // Real cold-press scan (issue 11): height std 0.106, slope std 0.045 (x) / 0.085 (y), horizontal mean
+    // |dSlope| 0.031. The old procedural paper: 0.092 and 0.062.
+    PaperStats cold = measurePaper(makeProceduralPaper(PaperKind::ColdPress));
+    std::printf("cold press: height std %.4f, slope std %.4f / %.4f, mean |dSlope| x %.4f\n", cold.heightStd,
+                cold.slopeStdX, cold.slopeStdY, cold.meanDSlopeX);
+    EXPECT_NEAR(cold.heightStd, 0.106, 0.01);
+    EXPECT_NEAR(cold.meanDSlopeX, 0.031, 0.005);
+    EXPECT_NEAR(cold.slopeStdX, 0.045, 0.01);
+    EXPECT_NEAR(cold.slopeStdY, 0.085, 0.01);
+    // The kinds differ as real sheets do: hot press smoothest, rough deepest, canvas a regular weave.
+    PaperStats hot = measurePaper(makeProceduralPaper(PaperKind::HotPress));
+    PaperStats rough = measurePaper(makeProceduralPaper(PaperKind::Rough));
+    PaperStats canvas = measurePaper(makeProceduralPaper(PaperKind::Canvas));
+    std::printf("hot press %.4f / %.4f, rough %.4f / %.4f, canvas %.4f / %.4f (height std / mean |dSlope|)\n",
+                hot.heightStd, hot.meanDSlopeX, rough.heightStd, rough.meanDSlopeX, canvas.heightStd,
+                canvas.meanDSlopeX);
+    EXPECT_LT(hot.heightStd, 0.6 * cold.heightStd);
+    EXPECT_LT(hot.meanDSlopeX, 0.5 * cold.meanDSlopeX);
+    EXPECT_GT(rough.heightStd, 1.2 * cold.heightStd);
+    EXPECT_GT(canvas.meanDSlopeX, cold.meanDSlopeX);
+    // Tileable: across the seam the height steps no more than inside the tile.
+    for (PaperKind k : {PaperKind::ColdPress, PaperKind::HotPress, PaperKind::Rough, PaperKind::Canvas}) {
+        Image p = makeProceduralPaper(k, 256);
+        double seam = 0.0, inside = 0.0;
+        for (int y = 0; y < p.height; ++y) {
+            seam += std::abs(p.at(0, y, 2) - p.at(p.width - 1, y, 2));
+            inside += std::abs(p.at(p.width / 2, y, 2) - p.at(p.width / 2 - 1, y, 2));
+        }
+        for (int x = 0; x < p.width; ++x) {
+            seam += std::abs(p.at(x, 0, 2) - p.at(x, p.height - 1, 2));
+            inside += std::abs(p.at(x, p.height / 2, 2) - p.at(x, p.height / 2 - 1, 2));
+        }
+        EXPECT_LT(seam, 1.5 * inside) << static_cast<int>(k);
+    }
+}
+
+TEST_F(Watercolor, DistortionPlusOneFraysOutlinesAtSilhouettes) {
+    // Distortion +1 painted: the paper eats into the outline (paint -> paper at the silhouette); near paint
+    // is never dragged over the paper behind it (the reference's depth test).
+    front = true;
+    Scene scene;
+    auto n = threeSpheres(scene, glm::vec3(0.7f, 0.3f, 0.2f));
+    scene.stylization.params["handTremor"] = 0.0;
+    scene.stylization.params["substrateRoughness"] = 2.0;
+    paint(scene, n[0], ControlMap::Substrate, glm::vec3(1.0f, 0.0f, 0.0f));
+    renderFrame(scene, 240, 80);
+    Image moved = renderer->readTarget("stylization"), cov = renderer->readTarget("colour");
+    renderer->graph().setEnabled("substrateDistortion", false);
+    renderFrame(scene, 240, 80);
+    Image still = renderer->readTarget("stylization");
+    renderer->graph().setEnabled("substrateDistortion", true);
+    auto isPaper = [](const Image& img, int x, int y) {
+        return glm::length(glm::vec3(pixel(img, x, y)) - glm::vec3(1.0f)) < 0.03f;
+    };
+    int toPaper[3] = {0, 0, 0}, toPaint = 0;
+    for (int y = 0; y < cov.height; ++y)
+        for (int x = 0; x < cov.width; ++x) {
+            bool a = isPaper(still, x, y), b = isPaper(moved, x, y);
+            if (!a && b) ++toPaper[std::min(3 * x / cov.width, 2)];
+            if (a && !b && cov.at(x, y, 3) < 0.5f) ++toPaint;
+        }
+    std::printf(
+        "distortion +1: %d outline pixels turn to paper (unpainted twins: %d, %d); paper -> paint %d\n",
+        toPaper[0], toPaper[1], toPaper[2], toPaint);
+    EXPECT_GT(toPaper[0], 30);
+    EXPECT_GT(toPaper[0], 2 * std::max(toPaper[1], 1)); // +1 is five times the global 1 px
+    EXPECT_EQ(toPaint, 0);
+}
+
+TEST_F(Watercolor, HandTremorWobblesOutlinesAndAbstractionShapeScalesIt) {
+    // abstraction.shape (G) = tremor amount: +1 twice the global tremor, -1 none. The warp is smooth, so
+    // flat paint away from edges does not move.
+    front = true;
+    Scene scene;
+    auto n = threeSpheres(scene, glm::vec3(0.3f, 0.5f, 0.8f));
+    scene.stylization.params["substrateDistortion"] = 0.0;
+    scene.stylization.params["handTremor"] = 3.0;
+    paint(scene, n[0], ControlMap::Abstraction, glm::vec3(0.0f, 1.0f, 0.0f));
+    paint(scene, n[2], ControlMap::Abstraction, glm::vec3(0.0f, -1.0f, 0.0f));
+    renderFrame(scene, 240, 80);
+    Image moved = renderer->readTarget("stylization"), cov = renderer->readTarget("colour");
+    dump(moved, "tremor");
+    renderer->graph().setEnabled("substrateDistortion", false);
+    renderFrame(scene, 240, 80);
+    Image still = renderer->readTarget("stylization");
+    renderer->graph().setEnabled("substrateDistortion", true);
+    int changed[3] = {0, 0, 0};
+    for (int y = 0; y < cov.height; ++y)
+        for (int x = 0; x < cov.width; ++x) {
+            // Only pixels of the sphere itself (painted there): the control is read where the pixel lands.
+            if (cov.at(x, y, 3) < 0.5f) continue;
+            changed[std::min(3 * x / cov.width, 2)] +=
+                glm::length(glm::vec3(pixel(moved, x, y)) - glm::vec3(pixel(still, x, y))) > 0.05f;
+        }
+    std::printf("hand tremor: changed sphere pixels %d (+1), %d (0), %d (-1)\n", changed[0], changed[1],
+                changed[2]);
+    EXPECT_GT(changed[1], 10);
+    EXPECT_GT(changed[0], changed[1]);
+    EXPECT_EQ(changed[2], 0);
+}
+
+TEST_F(Watercolor, EdgeDarkeningIsCappedAndStaysInsideTheNearWash) {
+    // A sphere in front of a coloured wall: darkening deepens the sphere's rim, never the wall beside it,
+    // and no pixel goes beyond c^(1 + limit) however high the intensity.
+    front = true;
+    Scene scene;
+    addObject(scene, "Wall", makeBox(glm::vec3(6.0f, 3.0f, 0.2f)), glm::vec3(0.8f, 0.7f, 0.4f),
+              glm::vec3(0.0f, 0.0f, -2.0f));
+    addObject(scene, "Sphere", makeSphere(1.0f, 48, 24), glm::vec3(0.3f, 0.5f, 0.8f), glm::vec3(0.0f));
+    scene.stylization.style = "watercolor";
+    scene.stylization.params["edgeDarkeningIntensity"] = 25.0;
+    enableUpTo("bleeding");
+    renderFrame(scene, 128, 64);
+    Image before = renderer->readTarget("stylization"), depth = renderer->readTarget("linearDepth");
+    enableUpTo("edgeDarkening");
+    renderFrame(scene, 128, 64);
+    Image after = renderer->readTarget("stylization");
+    dump(after, "edge_darkening_capped");
+    float sphereDepth = 1.0f;
+    for (int y = 0; y < depth.height; ++y)
+        for (int x = 0; x < depth.width; ++x) sphereDepth = std::min(sphereDepth, depth.at(x, y, 0));
+    float wallDepth = depth.at(2, depth.height / 2, 0);
+    int wallDarkened = 0, rimDarkened = 0;
+    double worstExponent = 0.0;
+    for (int y = 0; y < depth.height; ++y)
+        for (int x = 0; x < depth.width; ++x) {
+            glm::vec3 b(pixel(before, x, y)), a(pixel(after, x, y));
+            bool wall = std::abs(depth.at(x, y, 0) - wallDepth) < 0.02f;
+            bool darker = lumaOf(a) < lumaOf(b) - 0.02f;
+            if (wall)
+                wallDarkened += darker;
+            else if (depth.at(x, y, 0) < wallDepth - 0.05f)
+                rimDarkened += darker;
+            for (int c = 0; c < 3; ++c)
+                if (b[c] > 0.05f && b[c] < 0.95f && a[c] < b[c] - 1e-3f)
+                    worstExponent = std::max(
+                        worstExponent, static_cast<double>(std::log(std::max(a[c], 1e-6f)) / std::log(b[c])));
+        }
+    std::printf("edge darkening at intensity 25: rim %d pixels darker, wall %d; largest exponent %.3f\n",
+                rimDarkened, wallDarkened, worstExponent);
+    (void)sphereDepth;
+    EXPECT_GT(rimDarkened, 20);
+    EXPECT_LE(wallDarkened, rimDarkened / 10);
+    EXPECT_LE(worstExponent, 2.0 + 0.02); // 1 + edgeDarkeningLimit (1) and half-float rounding
+}
+
+TEST_F(Watercolor, DryBrushCurveShowsPaperOverAUsableSpan) {
+    // Application from 0 to -1 on a sphere: the share of paper rises steadily; 5..95 % (or up to the
+    // share at -1) over at least 0.4 of the range; -1 still leaves paint on the peaks.
+    front = true;
+    Scene scene;
+    auto n = threeSpheres(scene, glm::vec3(0.2f, 0.35f, 0.6f));
+    scene.stylization.params["handTremor"] = 0.0;
+    scene.stylization.params["substrateDistortion"] = 0.0;
+    std::vector<double> share;
+    for (int i = 0; i <= 10; ++i) {
+        float a = -0.1f * static_cast<float>(i);
+        paint(scene, n[1], ControlMap::Pigment, glm::vec3(0.0f, a, 0.0f));
+        renderer->invalidateScene();
+        renderFrame(scene, 150, 50);
+        Image cov = renderer->readTarget("colour"), styl = renderer->readTarget("stylization");
+        if (i == 5) dump(styl, "drybrush_half");
+        share.push_back(meanOverThird(cov, 1, [&](int x, int y) {
+            return glm::length(glm::vec3(pixel(styl, x, y)) - glm::vec3(1.0f)) < 0.05f ? 1.0 : 0.0;
+        }));
+    }
+    std::printf("dry brush: paper share at application 0..-1:");
+    for (double s : share) std::printf(" %.0f%%", 100 * s);
+    std::printf("\n");
+    double first = -1.0, last = -1.0;
+    for (size_t i = 0; i < share.size(); ++i) {
+        if (i > 0) {
+            EXPECT_GE(share[i], share[i - 1] - 0.01) << i;
+        }
+        if (share[i] >= 0.05 && first < 0.0) first = 0.1 * static_cast<double>(i);
+        if (share[i] <= 0.95) last = 0.1 * static_cast<double>(i);
+    }
+    EXPECT_LT(share[1], 0.05);  // -0.1: barely any
+    EXPECT_GT(share[10], 0.6);  // -1: mostly paper ...
+    EXPECT_LT(share[10], 0.99); // ... but not erased
+    ASSERT_GE(first, 0.0);
+    EXPECT_GE(last - first, 0.4);
+}
+
+TEST_F(Watercolor, SceneControlsAreAddedToEveryPainterlyObject) {
+    // A style preset's controls: an offset and a NoiseFX per channel, added to N + M + P on every painterly
+    // object (not on the bare paper).
+    Scene scene = makeDemoScene();
+    const int density = ControlChannel{ControlMap::Pigment, 2}.index();
+    scene.stylization.controls.offset[static_cast<size_t>(density)] = 0.5f;
+    renderFrame(scene, 96, 54);
+    Image ctrl = renderer->readTarget("pigmentCtrl"), cov = renderer->readTarget("colour");
+    for (int y = 0; y < ctrl.height; ++y)
+        for (int x = 0; x < ctrl.width; ++x)
+            EXPECT_NEAR(ctrl.at(x, y, 2), cov.at(x, y, 3) > 0.5f ? 0.5f : 0.0f, 1e-3f) << x << "," << y;
+    NoiseFx& fx = scene.stylization.controls.noise[static_cast<size_t>(density)];
+    fx.enabled = true;
+    fx.space = NoiseSpace::World;
+    fx.scale = 2.0f;
+    fx.intensity = 0.4f;
+    renderFrame(scene, 96, 54);
+    ctrl = renderer->readTarget("pigmentCtrl");
+    float lo = 1e9f, hi = -1e9f;
+    for (int y = 0; y < ctrl.height; ++y)
+        for (int x = 0; x < ctrl.width; ++x)
+            if (cov.at(x, y, 3) > 0.5f) {
+                lo = std::min(lo, ctrl.at(x, y, 2));
+                hi = std::max(hi, ctrl.at(x, y, 2));
+            }
+    std::printf("density offset 0.5 + noise 0.4: %.3f .. %.3f\n", lo, hi);
+    EXPECT_GT(hi - lo, 0.3f);
+    EXPECT_GE(lo, 0.5f - 0.4f - 1e-3f);
+    EXPECT_LE(hi, 0.5f + 0.4f + 1e-3f);
+}
+
+TEST_F(Watercolor, EveryDeclaredChannelChangesTheRenderAndTheUnusedOnesAreListed) {
+    // Two twin spheres in front of a coloured wall; each channel painted +1 and -1 on the left twin.
+    // Bleeding has nothing to take away where nothing bleeds, so its -1 is measured with a scene-wide bleed
+    // offset of 0.5 (a wet-on-wet preset): -1 then keeps the painted twin dry.
+    front = true;
+    Scene scene;
+    addObject(scene, "Wall", makeBox(glm::vec3(6.0f, 3.0f, 0.2f)), glm::vec3(0.8f, 0.7f, 0.4f),
+              glm::vec3(0.0f, 0.0f, -1.5f));
+    const int left = addObject(scene, "Left", makeSphere(0.9f, 48, 24), glm::vec3(0.3f, 0.5f, 0.8f),
+                               glm::vec3(-1.4f, 0.0f, 0.0f));
+    addObject(scene, "Right", makeSphere(0.9f, 48, 24), glm::vec3(0.3f, 0.5f, 0.8f),
+              glm::vec3(1.4f, 0.0f, 0.0f));
+    scene.stylization.style = "watercolor";
+    const StyleDecl* wc = findStyle("watercolor");
+    ASSERT_NE(wc, nullptr);
+    const int bleedIndex = ControlChannel{ControlMap::Abstraction, 2}.index();
+    for (int i = 0; i < kControlChannelCount; ++i) {
+        const ControlChannel ch = ControlChannel::fromIndex(i);
+        const bool used = effectUsed(*wc, ch);
+        if (!used) {
+            EXPECT_NE(effectLabel(*wc, ch).find("not used by this style"), std::string::npos) << i;
+        }
+        for (float v : {1.0f, -1.0f}) {
+            scene.stylization.controls = {};
+            if (i == bleedIndex && v < 0.0f) scene.stylization.controls.offset[static_cast<size_t>(i)] = 0.5f;
+            for (int m = 0; m < kControlMapCount; ++m)
+                paint(scene, left, static_cast<ControlMap>(m), glm::vec3(0.0f));
+            renderer->invalidateScene();
+            renderFrame(scene, 128, 64);
+            Image base = renderer->readTarget("output");
+            glm::vec3 value(0.0f);
+            value[ch.component] = v;
+            paint(scene, left, ch.map, value);
+            renderer->invalidateScene();
+            renderFrame(scene, 128, 64);
+            Image out = renderer->readTarget("output");
+            double diff = 0.0;
+            for (size_t k = 0; k < out.pixels.size(); ++k)
+                diff = std::max(diff, static_cast<double>(std::abs(out.pixels[k] - base.pixels[k])));
+            std::printf("%-40s %+.0f: max change %.3f\n", effectLabel(*wc, ch).c_str(), v, diff);
+            if (used)
+                EXPECT_GT(diff, 0.02) << effectLabel(*wc, ch) << " painted " << v; // 5/255: visible
+            else
+                EXPECT_EQ(diff, 0.0) << effectLabel(*wc, ch) << " painted " << v;
+        }
+    }
 }
