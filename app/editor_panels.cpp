@@ -228,6 +228,7 @@ void EditorApp::drawRightPanel(float top, float height) {
             }
             sectionTitle("Framework");
             edit(frameworkDecl().params, "framework");
+            if (style) ui::drawSceneControls(*style, scene_.stylization.controls);
             ImGui::EndTabItem();
         }
         if (ImGui::BeginTabItem("Presets")) {

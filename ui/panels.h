@@ -61,6 +61,10 @@ struct ParamEdit {
 // One widget per declaration, grouped by ParamDecl::group; `labelFor` lets a style rename nothing here but
 // lets callers add suffixes (units).
 std::vector<ParamEdit> drawParamSet(const ParamSet& set, const ParamValues& values, const char* id);
+// The control channels of a style: for each, its effect name, the scene-wide offset and NoiseFX a style
+// preset set (Stylization::controls, added to every painterly object's N + M + P), or "not used by this
+// style" for a channel the style ignores. Read-only: a style preset sets them.
+void drawSceneControls(const StyleDecl& style, const Stylization::Controls& controls);
 
 // ---- scene ----
 struct OutlinerActions {

@@ -1,6 +1,9 @@
 #include "panels.h"
 
+#include "style/material_decl.h"
+
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <map>
 
@@ -91,6 +94,36 @@ std::vector<ParamEdit> drawParamSet(const ParamSet& set, const ParamValues& valu
     }
     ImGui::PopID();
     return edits;
+}
+
+void drawSceneControls(const StyleDecl& style, const Stylization::Controls& controls) {
+    if (!ImGui::TreeNodeEx("Control channels", ImGuiTreeNodeFlags_NoTreePushOnOpen)) return;
+    for (int i = 0; i < kControlChannelCount; ++i) {
+        const ControlChannel ch = ControlChannel::fromIndex(i);
+        const std::string channel(controlChannelName(ch));
+        const auto k = static_cast<size_t>(i);
+        if (!effectUsed(style, ch)) {
+            ImGui::TextDisabled("%s: not used by this style", channel.c_str());
+            continue;
+        }
+        std::string line = effectLabel(style, ch) + " [" + channel + "]";
+        char buf[160];
+        if (controls.offset[k] != 0.0f) {
+            std::snprintf(buf, sizeof buf, "  offset %+.2f", static_cast<double>(controls.offset[k]));
+            line += buf;
+        }
+        const NoiseFx& n = controls.noise[k];
+        if (n.enabled) {
+            std::snprintf(buf, sizeof buf, "  noise %s x%.2g, %.2g %+.2f", noiseSpaceName(n.space),
+                          static_cast<double>(n.scale), static_cast<double>(n.intensity),
+                          static_cast<double>(n.shift));
+            line += buf;
+        }
+        ImGui::TextUnformatted(line.c_str());
+    }
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip(
+            "Scene-wide offsets and NoiseFX from the style preset, added to every painterly object");
 }
 
 } // namespace easel::ui

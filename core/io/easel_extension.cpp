@@ -253,6 +253,63 @@ json writeNodeExtension(const Node& n) {
     return json{{"visible", false}};
 }
 
+// The stylization's scene-wide controls (since version 2): {"offsets": {"<map>.<channel>": number},
+// "noise": {"<map>.<channel>": {enabled, space, scale, intensity, shift}}}.
+void readSceneControls(const json& c, const std::string& ptr, Stylization::Controls& out) {
+    requireObject(c, ptr);
+    if (c.contains("offsets")) {
+        const json& o = c["offsets"];
+        requireObject(o, ptr + "/offsets");
+        for (auto it = o.begin(); it != o.end(); ++it) {
+            const std::string op = ptr + "/offsets/" + it.key();
+            auto channel = parseControlChannel(it.key());
+            if (!channel) bad(op, "unknown control channel");
+            out.offset[static_cast<size_t>(channel->index())] = numberF(*it, op);
+        }
+    }
+    if (c.contains("noise")) {
+        const json& noise = c["noise"];
+        requireObject(noise, ptr + "/noise");
+        for (auto it = noise.begin(); it != noise.end(); ++it) {
+            const std::string np = ptr + "/noise/" + it.key();
+            auto channel = parseControlChannel(it.key());
+            if (!channel) bad(np, "unknown control channel");
+            requireObject(*it, np);
+            NoiseFx& fx = out.noise[static_cast<size_t>(channel->index())];
+            const json& n = *it;
+            if (n.contains("enabled")) fx.enabled = boolean(n["enabled"], np + "/enabled");
+            if (n.contains("space")) {
+                const std::string sp = string(n["space"], np + "/space");
+                if (!parseNoiseSpace(sp, fx.space))
+                    bad(np + "/space", "unknown noise space '" + sp + "' (uv, object or world)");
+            }
+            if (n.contains("scale")) fx.scale = numberF(n["scale"], np + "/scale");
+            if (n.contains("intensity")) fx.intensity = numberF(n["intensity"], np + "/intensity");
+            if (n.contains("shift")) fx.shift = numberF(n["shift"], np + "/shift");
+        }
+    }
+}
+
+json writeSceneControls(const Stylization::Controls& c) {
+    json offsets = json::object(), noise = json::object();
+    for (int i = 0; i < kControlChannelCount; ++i) {
+        const std::string name(controlChannelName(ControlChannel::fromIndex(i)));
+        const auto k = static_cast<size_t>(i);
+        if (c.offset[k] != 0.0f) offsets[name] = c.offset[k];
+        const NoiseFx& fx = c.noise[k];
+        if (fx != NoiseFx{})
+            noise[name] = {{"enabled", fx.enabled},
+                           {"space", noiseSpaceName(fx.space)},
+                           {"scale", fx.scale},
+                           {"intensity", fx.intensity},
+                           {"shift", fx.shift}};
+    }
+    json j = json::object();
+    if (!offsets.empty()) j["offsets"] = offsets;
+    if (!noise.empty()) j["noise"] = noise;
+    return j;
+}
+
 void readSceneExtension(const json& ext, const std::string& ptr, Scene& s) {
     requireObject(ext, ptr);
     if (ext.contains("version")) {
@@ -264,6 +321,8 @@ void readSceneExtension(const json& ext, const std::string& ptr, Scene& s) {
     }
     if (ext.contains("style")) s.stylization.style = string(ext["style"], ptr + "/style");
     if (ext.contains("params")) s.stylization.params = readParams(ext["params"], ptr + "/params");
+    if (ext.contains("controls"))
+        readSceneControls(ext["controls"], ptr + "/controls", s.stylization.controls);
     if (ext.contains("timeline")) {
         const json& t = ext["timeline"];
         const std::string tp = ptr + "/timeline";
@@ -312,6 +371,7 @@ void readSceneExtension(const json& ext, const std::string& ptr, Scene& s) {
 json writeSceneExtension(const Scene& s) {
     json j = {{"version", kEaselExtensionVersion}, {"style", s.stylization.style}};
     if (!s.stylization.params.empty()) j["params"] = writeParams(s.stylization.params);
+    if (!s.stylization.controls.empty()) j["controls"] = writeSceneControls(s.stylization.controls);
     j["timeline"] = {{"fps", s.timeline.fps},
                      {"firstFrame", s.timeline.firstFrame},
                      {"lastFrame", s.timeline.lastFrame},

@@ -12,7 +12,7 @@
 
 namespace easel {
 
-inline constexpr int kEaselExtensionVersion = 1;
+inline constexpr int kEaselExtensionVersion = 2; // 2: the stylization's scene-wide "controls"
 
 // One painted-value key as it appears in a primitive's extension; its data lives in two accessors
 // (vertices: SCALAR UNSIGNED_INT source-vertex indices; values: VEC3 FLOAT). -1 = the key is empty.

@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -23,7 +24,7 @@ using ojson = nlohmann::ordered_json;
 
 namespace {
 
-constexpr int kFormatVersion = 1;
+constexpr int kFormatVersion = 2; // 2: style presets carry "controls"
 
 // Parsing context: collects warnings and the first error, each prefixed with the file name.
 struct Reader {
@@ -167,6 +168,58 @@ ojson noiseToJson(const NoiseFx& n) {
     return o;
 }
 
+// A style preset's "controls": {"offsets": {"<map>.<channel>": number}, "noise": {"<map>.<channel>":
+// {enabled, space, scale, intensity, shift}}}. Offsets are kept within +-10 (the shaders' range).
+bool readControls(Reader& r, const ojson& j, Stylization::Controls& out) {
+    if (!j.is_object())
+        return r.fail("controls", "expected an object {offsets, noise}, found " + typeName(j));
+    for (const auto& [key, value] : j.items()) {
+        const std::string field = "controls." + key;
+        if (key != "offsets" && key != "noise") {
+            r.warn(field, "unknown key ignored (expected \"offsets\" or \"noise\")");
+            continue;
+        }
+        if (!value.is_object())
+            return r.fail(field, "expected an object keyed by control channel, found " + typeName(value));
+        for (const auto& [name, v] : value.items()) {
+            const std::string f = field + "." + name;
+            auto ch = parseControlChannel(name);
+            if (!ch) {
+                r.warn(f, "unknown control channel ignored (expected names like \"pigment.density\")");
+                continue;
+            }
+            const auto i = static_cast<size_t>(ch->index());
+            if (key == "noise") {
+                if (!readNoiseChannel(r, f, v, out.noise[i])) return false;
+                continue;
+            }
+            if (!v.is_number()) return r.fail(f, "expected a number, found " + typeName(v));
+            double x = v.get<double>();
+            if (!std::isfinite(x)) return r.fail(f, "expected a finite number");
+            if (x < -10.0 || x > 10.0) {
+                r.warn(f, "offset " + v.dump() + " clamped to -10..10");
+                x = std::clamp(x, -10.0, 10.0);
+            }
+            out.offset[i] = static_cast<float>(x);
+        }
+    }
+    return true;
+}
+
+ojson controlsToJson(const Stylization::Controls& c) {
+    ojson o = ojson::object(), offsets = ojson::object(), noise = ojson::object();
+    for (int i = 0; i < kControlChannelCount; ++i) {
+        const std::string name(controlChannelName(ControlChannel::fromIndex(i)));
+        if (c.offset[static_cast<size_t>(i)] != 0.0f)
+            offsets[name] = static_cast<double>(c.offset[static_cast<size_t>(i)]);
+        if (c.noise[static_cast<size_t>(i)] != NoiseFx{})
+            noise[name] = noiseToJson(c.noise[static_cast<size_t>(i)]);
+    }
+    if (!offsets.empty()) o["offsets"] = offsets;
+    if (!noise.empty()) o["noise"] = noise;
+    return o;
+}
+
 std::string lower(std::string s) {
     std::transform(s.begin(), s.end(), s.begin(),
                    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
@@ -209,6 +262,10 @@ PresetLoad<StylePreset> parseStylePreset(const std::string& text, const std::str
 
     for (const auto& [key, value] : root.items()) {
         if (key == "version" || key == "name" || key == "description" || key == "style") continue;
+        if (key == "controls") {
+            if (!readControls(r, value, p.controls)) return refuse();
+            continue;
+        }
         if (std::find(kStyleSections.begin(), kStyleSections.end(), key) == kStyleSections.end()) {
             r.warn(key, "unknown key ignored");
             continue;
@@ -266,6 +323,7 @@ std::string stylePresetToJson(const StylePreset& preset, const std::string& base
             v = relativePath(std::get<std::string>(v), baseDir);
         root[styleSection(*d)][d->name] = ordered(paramToJson(*d, v));
     }
+    if (!preset.controls.empty()) root["controls"] = controlsToJson(preset.controls);
     return root.dump(2) + "\n";
 }
 

@@ -255,6 +255,24 @@ void ScenePass::renderShadowMaps(const Scene& scene, const std::vector<glm::mat4
     glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
 }
 
+void ScenePass::setSceneControls(const gpu::Program& prog) const {
+    const Stylization::Controls& ctl = scene_->stylization.controls;
+    const ParamSet& ns = noiseParams();
+    auto clampTo = [&](float x, const char* name, float def) {
+        const ParamDecl* d = ns.find(name);
+        return std::clamp(finiteOr(x, def), static_cast<float>(d->hardMin), static_cast<float>(d->hardMax));
+    };
+    for (size_t i = 0; i < ctl.offset.size(); ++i) {
+        const std::string k = "[" + std::to_string(i) + "]";
+        prog.set("u_sceneOffset" + k, std::clamp(finiteOr(ctl.offset[i], 0.0), -10.0f, 10.0f));
+        const NoiseFx& n = ctl.noise[i];
+        float space = n.enabled ? 1.0f + static_cast<float>(static_cast<int>(n.space)) : 0.0f;
+        prog.set("u_sceneNoise" + k,
+                 glm::vec4(clampTo(n.scale, "scale", 1.0f), clampTo(n.intensity, "intensity", 1.0f),
+                           clampTo(n.shift, "shift", 0.0f), space));
+    }
+}
+
 const gpu::Program* ScenePass::setupProgram(const DrawItem& item, const ViewCamera& camera, Extent extent,
                                             const std::vector<LightData>& lights) {
     const bool proxy = item.material->kind == MaterialKind::Proxy;
@@ -269,6 +287,7 @@ const gpu::Program* ScenePass::setupProgram(const DrawItem& item, const ViewCame
         prog->set("u_orthographic", camera.orthographic ? 1 : 0);
         prog->set("u_viewport", glm::vec2(extent.width, extent.height));
         if (!proxy) {
+            setSceneControls(*prog);
             prog->set("u_lightCount", static_cast<int>(lights.size()));
             for (size_t i = 0; i < lights.size(); ++i) {
                 std::string k = "[" + std::to_string(i) + "]";

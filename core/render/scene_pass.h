@@ -55,6 +55,8 @@ class ScenePass {
         float viewDepth;
     };
 
+    // The stylization's scene-wide control offsets and NoiseFX (painterly programs).
+    void setSceneControls(const gpu::Program& prog) const;
     const gpu::Texture2D* sceneTexture(int index);
     const gpu::Texture2D& fallbackTexture(int which); // 0 white, 1 flat normal
     std::vector<LightData> collectLights(const Scene& scene, const ViewCamera& camera,

@@ -1,6 +1,7 @@
 #pragma once
 // The scene model: nodes, meshes, materials, textures, cameras, lights and Easel's art-direction state.
 // GL-free and ImGui-free: tested without a context.
+#include "scene/control.h"
 #include "scene/material.h"
 #include "scene/mesh.h"
 #include "scene/param_value.h"
@@ -96,6 +97,14 @@ struct Timeline {
 struct Stylization {
     std::string style = "watercolor";
     ParamValues params;
+    // Scene-wide control values (a style preset's "controls" section), so that a preset alone gives a
+    // look: added to every painterly object's control values (N + M + P) in the scene pass.
+    struct Controls {
+        std::array<float, kControlChannelCount> offset{};  // per channel (ControlChannel::index())
+        std::array<NoiseFx, kControlChannelCount> noise{}; // per channel; `enabled` switches each one on
+        bool empty() const { return *this == Controls{}; }
+        friend bool operator==(const Controls&, const Controls&) = default;
+    } controls;
 };
 
 struct Scene {

@@ -22,6 +22,7 @@ StylePreset stylePresetFromStylization(const Stylization& st, const std::string&
     StylePreset p;
     p.name = name;
     p.style = st.style;
+    p.controls = st.controls;
     for (const ParamDecl* d : stylePresetDecls(*style)) {
         ParamValue v = d->defaultValue;
         if (auto it = st.params.find(d->name); it != st.params.end()) {
@@ -42,6 +43,7 @@ std::vector<std::string> applyStylePreset(const StylePreset& preset, Stylization
     std::vector<std::string> warnings;
     Stylization next;
     next.style = preset.style; // the style first, then its values
+    next.controls = preset.controls;
     for (const ParamDecl* d : stylePresetDecls(*style)) {
         auto it = preset.params.find(d->name);
         ParamValue v = it == preset.params.end() ? d->defaultValue : it->second;

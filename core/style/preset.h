@@ -24,6 +24,9 @@ struct StylePreset {
     // default). A relative substrateTexture is resolved against the preset's folder when loaded and
     // written relative to it when saved (io/preset_file.h); "" = the procedural paper.
     ParamValues params;
+    // Scene-wide control offsets and NoiseFX per channel (file section "controls", format version 2):
+    // applied with the preset, they give its look on an unpainted scene.
+    Stylization::Controls controls;
     friend bool operator==(const StylePreset&, const StylePreset&) = default;
 };
 

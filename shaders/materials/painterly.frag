@@ -226,6 +226,7 @@ void main() {
     o_specular = finite4(vec4(clamp(specular, 0.0, 1000.0), alpha));
     vec3 c[4];
     controlValues(c);
+    applySceneControls(c);
     o_pigment = vec4(safeControl(c[0]), 1.0);
     o_substrate = vec4(safeControl(c[1]), 1.0);
     o_edge = vec4(safeControl(c[2]), 1.0);

@@ -1,7 +1,9 @@
 #include "io/atomic_file.h"
 #include "io/image.h"
-#include "style/material_decl.h"
 #include "io/preset_file.h"
+#include "io/scene_io.h"
+#include "scene/primitives.h"
+#include "style/material_decl.h"
 #include "style/style.h"
 
 #include <gtest/gtest.h>
@@ -619,4 +621,76 @@ TEST_F(PresetFiles, LibraryListsBrokenPresetsWithTheirError) {
     EXPECT_TRUE(lib.find("good")->error.empty());
     EXPECT_EQ(lib.find("good")->style, "proxy");
     EXPECT_NE(lib.find("bad")->error.find("kind"), std::string::npos);
+}
+
+// ---- scene-wide controls (format version 2) -----------------------------------------------------------
+
+TEST_F(PresetFiles, StyleControlsRoundTripAndApply) {
+    Stylization st;
+    st.style = "watercolor";
+    const auto bleed = static_cast<size_t>(ControlChannel{ControlMap::Abstraction, 2}.index());
+    const auto density = static_cast<size_t>(ControlChannel{ControlMap::Pigment, 2}.index());
+    st.controls.offset[bleed] = 0.6f;
+    st.controls.noise[density] = NoiseFx{true, NoiseSpace::World, 1.5f, 0.4f, -0.1f};
+    StylePreset p = stylePresetFromStylization(st, "Wet");
+    EXPECT_EQ(p.controls, st.controls);
+    const fs::path file = dir / "wet.json";
+    saveStylePreset(p, file.string());
+    auto raw = nlohmann::json::parse(readFile(file));
+    EXPECT_EQ(raw["version"], 2);
+    EXPECT_DOUBLE_EQ(raw["controls"]["offsets"]["abstraction.blending"].get<double>(), 0.6f);
+    EXPECT_EQ(raw["controls"]["noise"]["pigment.density"]["space"], "world");
+    EXPECT_EQ(raw["controls"]["offsets"].size(), 1u); // only the channels that differ from 0 / off
+    auto r = loadStylePreset(file.string());
+    ASSERT_TRUE(r.ok()) << r.error;
+    EXPECT_TRUE(r.warnings.empty()) << joined(r.warnings);
+    EXPECT_EQ(r.preset->controls, st.controls);
+    Stylization applied;
+    applyStylePreset(*r.preset, applied);
+    EXPECT_EQ(applied.controls, st.controls);
+    // A preset without controls clears them.
+    StylePreset plain = stylePresetFromStylization(Stylization{}, "Plain");
+    applyStylePreset(plain, applied);
+    EXPECT_TRUE(applied.controls.empty());
+    EXPECT_EQ(nlohmann::json::parse(stylePresetToJson(plain, dir.string())).count("controls"), 0u);
+}
+
+TEST_F(PresetFiles, StyleControlsProblemsNameTheField) {
+    const fs::path p = dir / "c.json";
+    writeFile(p, "{\"style\": \"watercolor\", \"controls\": {\"offsets\": {\"pigment.density\": \"lots\"}}}");
+    auto r = loadStylePreset(p.string());
+    EXPECT_FALSE(r.ok());
+    EXPECT_NE(r.error.find("controls.offsets.pigment.density: expected a number"), std::string::npos)
+        << r.error;
+    writeFile(p, "{\"style\": \"watercolor\", \"controls\": [1]}");
+    r = loadStylePreset(p.string());
+    EXPECT_FALSE(r.ok());
+    EXPECT_NE(r.error.find("controls: expected an object"), std::string::npos) << r.error;
+    // Unknown channels and keys warn; out-of-range offsets are clamped with a warning.
+    writeFile(p, "{\"style\": \"watercolor\", \"controls\": {\"offsets\": {\"pigment.sparkle\": 1, "
+                 "\"edge.intensity\": 40}, \"colour\": {}}}");
+    r = loadStylePreset(p.string());
+    ASSERT_TRUE(r.ok()) << r.error;
+    EXPECT_TRUE(anyContains(r.warnings, "controls.offsets.pigment.sparkle", "unknown control channel"))
+        << joined(r.warnings);
+    EXPECT_TRUE(anyContains(r.warnings, "controls.offsets.edge.intensity", "clamped")) << joined(r.warnings);
+    EXPECT_TRUE(anyContains(r.warnings, "controls.colour", "unknown key")) << joined(r.warnings);
+    EXPECT_FLOAT_EQ(
+        r.preset->controls.offset[static_cast<size_t>(ControlChannel{ControlMap::Edge, 0}.index())], 10.0f);
+}
+
+TEST_F(PresetFiles, SceneControlsSurviveTheGltfExtension) {
+    Scene scene = makeDemoScene();
+    const auto app = static_cast<size_t>(ControlChannel{ControlMap::Pigment, 1}.index());
+    scene.stylization.controls.offset[app] = -0.45f;
+    scene.stylization.controls.noise[app] = NoiseFx{true, NoiseSpace::Object, 3.0f, 0.3f, 0.0f};
+    const fs::path file = dir / "scene.gltf";
+    saveScene(scene, file.string());
+    Scene back = loadScene(file.string());
+    EXPECT_EQ(back.stylization.controls, scene.stylization.controls);
+    // A scene without controls writes none.
+    Scene plain = makeDemoScene();
+    saveScene(plain, file.string());
+    EXPECT_EQ(readFile(file).find("\"controls\""), std::string::npos);
+    EXPECT_TRUE(loadScene(file.string()).stylization.controls.empty());
 }
