@@ -1,10 +1,13 @@
 // Every shipped style preset loads without warnings and renders (no NaN/Inf), and the watercolor presets
 // look different from each other.
 #include "gpu_fixture.h"
+#include "io/preset_file.h"
 #include "render_helpers.h"
 #include "scene/primitives.h"
-#include "io/preset_file.h"
+#include "style/style.h"
 
+#include <algorithm>
+#include <cstdio>
 #include <filesystem>
 
 using namespace easel;
@@ -33,8 +36,8 @@ TEST_F(ShippedPresets, LoadWithoutWarningsRenderAndDiffer) {
         if (scene.stylization.style == "watercolor")
             watercolor.emplace_back(entry.path().stem().string(), out);
     }
-    EXPECT_GE(count, 6);
-    ASSERT_GE(watercolor.size(), 5u);
+    EXPECT_GE(count, 9); // eight watercolor techniques and the framework alone
+    ASSERT_GE(watercolor.size(), 8u);
     for (size_t a = 0; a < watercolor.size(); ++a)
         for (size_t b = a + 1; b < watercolor.size(); ++b) {
             double diff = 0.0;
@@ -44,4 +47,79 @@ TEST_F(ShippedPresets, LoadWithoutWarningsRenderAndDiffer) {
             EXPECT_GT(diff / static_cast<double>(pa.size()), 0.005)
                 << watercolor[a].first << " vs " << watercolor[b].first;
         }
+}
+
+namespace {
+
+// The demo scene with a shipped preset applied (no painted values): its output and a few targets.
+struct PresetFrame {
+    Image output, colour, bleeding, stylization;
+    glm::vec3 paper{1.0f};
+};
+
+PresetFrame renderPreset(render::Renderer& renderer, gpu::ShaderLibrary& shaders, const std::string& id,
+                         int w, int h) {
+    Scene scene = makeDemoScene();
+    PresetApplyResult r =
+        applyStylePresetFile(shippedPresetFolder(PresetType::Style) + "/" + id + ".json", scene.stylization);
+    EXPECT_TRUE(r.ok) << r.error;
+    renderer.invalidateScene();
+    renderer.render(scene, framedView(scene, w, h), {w, h});
+    EXPECT_TRUE(shaders.diagnostics().empty()) << shaders.diagnostics().front().log;
+    PresetFrame f;
+    f.output = renderer.readTarget("output");
+    f.colour = renderer.readTarget("colour");
+    f.bleeding = renderer.readTarget("bleeding");
+    f.stylization = renderer.readTarget("stylization");
+    if (const ParamDecl* d = frameworkDecl().params.find("substrateColor"))
+        f.paper = paramColor(scene.stylization.params, *d);
+    return f;
+}
+
+// Share of the covered pixels (colour alpha > 0.5) whose stylized colour is within 0.05 of the paper.
+double paperShareOnObjects(const PresetFrame& f) {
+    int n = 0, paper = 0;
+    for (int y = 0; y < f.colour.height; ++y)
+        for (int x = 0; x < f.colour.width; ++x) {
+            if (f.colour.at(x, y, 3) <= 0.5f) continue;
+            ++n;
+            paper += glm::length(glm::vec3(pixel(f.stylization, x, y)) - f.paper) < 0.05f;
+        }
+    return n ? static_cast<double>(paper) / n : 0.0;
+}
+
+} // namespace
+
+TEST_F(ShippedPresets, WetOnWetBleedsOnAnUnpaintedScene) {
+    gpu::ShaderLibrary shaders(shaderRoot());
+    render::Renderer renderer(shaders);
+    PresetFrame wet = renderPreset(renderer, shaders, "wet-on-wet", 160, 90);
+    PresetFrame def = renderPreset(renderer, shaders, "watercolor-default", 160, 90);
+    auto bleedStats = [](const PresetFrame& f, float& maxMask) {
+        int n = 0;
+        maxMask = 0.0f;
+        for (int y = 0; y < f.bleeding.height; ++y)
+            for (int x = 0; x < f.bleeding.width; ++x) {
+                maxMask = std::max(maxMask, f.bleeding.at(x, y, 3));
+                n += f.bleeding.at(x, y, 3) > 0.05f;
+            }
+        return n;
+    };
+    float wetMax = 0.0f, defMax = 0.0f;
+    int wetPixels = bleedStats(wet, wetMax), defPixels = bleedStats(def, defMax);
+    std::printf("wet on wet: bleed mask max %.2f over %d pixels; default %.2f over %d\n", wetMax, wetPixels,
+                defMax, defPixels);
+    EXPECT_GT(wetMax, 0.3f);
+    EXPECT_GT(wetPixels, 160 * 90 / 20);
+    EXPECT_EQ(defPixels, 0);
+}
+
+TEST_F(ShippedPresets, DryBrushShowsPaperOnObjects) {
+    gpu::ShaderLibrary shaders(shaderRoot());
+    render::Renderer renderer(shaders);
+    double dry = paperShareOnObjects(renderPreset(renderer, shaders, "dry-brush", 160, 90));
+    double def = paperShareOnObjects(renderPreset(renderer, shaders, "watercolor-default", 160, 90));
+    std::printf("paper on objects: dry brush %.1f%%, default %.1f%%\n", 100 * dry, 100 * def);
+    EXPECT_GT(dry, 0.08);
+    EXPECT_GT(dry, 4.0 * def);
 }
