@@ -262,6 +262,7 @@ void ScenePass::setSceneControls(const gpu::Program& prog) const {
         const ParamDecl* d = ns.find(name);
         return std::clamp(finiteOr(x, def), static_cast<float>(d->hardMin), static_cast<float>(d->hardMax));
     };
+    prog.set("u_sceneNoiseScale", sceneNoiseScale_);
     for (size_t i = 0; i < ctl.offset.size(); ++i) {
         const std::string k = "[" + std::to_string(i) + "]";
         prog.set("u_sceneOffset" + k, std::clamp(finiteOr(ctl.offset[i], 0.0), -10.0f, 10.0f));
@@ -423,6 +424,14 @@ void ScenePass::drawItem(const DrawItem& item, const gpu::Program& prog, const s
 void ScenePass::execute(const Scene& scene, const ViewCamera& camera, Extent extent) {
     scene_ = &scene;
     configured_.clear();
+    // Scene-wide NoiseFX is scaled to the scene: its 3D positions are multiplied by 3 / (bounding radius),
+    // so a preset's noise has the same size on a demo in metres and an engine in millimetres.
+    if (auto b = scene.bounds()) {
+        float radius = 0.5f * glm::length(b->max - b->min);
+        sceneNoiseScale_ = std::isfinite(radius) && radius > 1e-20f ? 3.0f / radius : 1.0f;
+    } else {
+        sceneNoiseScale_ = 1.0f;
+    }
     shadowMapsRendered_ = 0;
     const auto world = scene.worldMatrices();
     const glm::mat4 viewProj = camera.projection * camera.view;

@@ -73,6 +73,7 @@ class ScenePass {
     gpu::ShaderLibrary& shaders_;
     MeshCache& meshes_;
     const Scene* scene_ = nullptr;
+    float sceneNoiseScale_ = 1.0f; // 3 / the scene's bounding radius (scene-wide NoiseFX)
     std::map<int, gpu::Texture2D> textures_;
     std::map<size_t, glm::mat4> previousMvp_;  // per node, for velocity
     std::set<const gpu::Program*> configured_; // programs whose per-frame uniforms are set this frame

@@ -65,9 +65,10 @@ void controlValues(out vec3 c[4]) {
 
 // Scene-wide controls (the style preset's "controls" section), painterly objects only: an offset per
 // channel and a NoiseFX per channel, on or off by uniform (u_sceneNoise[i].w: 0 off, 1 UV, 2 object,
-// 3 world), added to N + M (+ P, which proxies blend on top).
+// 3 world; 3D positions sized to the scene), added to N + M (+ P, which proxies blend on top).
 uniform float u_sceneOffset[12];
-uniform vec4 u_sceneNoise[12]; // scale, intensity, shift, space
+uniform vec4 u_sceneNoise[12];   // scale, intensity, shift, space
+uniform float u_sceneNoiseScale; // 3 / the scene's bounding radius: 3D noise sized to the scene
 
 void applySceneControls(inout vec3 c[4]) {
     for (int i = 0; i < 12; ++i) {
@@ -75,7 +76,7 @@ void applySceneControls(inout vec3 c[4]) {
         vec4 n = u_sceneNoise[i];
         if (n.w > 0.5) {
             float s = n.w < 1.5 ? simplex2(v_texcoord * n.x)
-                                : simplex3((n.w < 2.5 ? v_objectPos : v_worldPos) * 0.25 * n.x);
+                                : simplex3((n.w < 2.5 ? v_objectPos : v_worldPos) * u_sceneNoiseScale * 0.25 * n.x);
             v += s * n.y + n.z;
         }
         c[i / 3][i % 3] += v;
