@@ -55,6 +55,8 @@ class ScenePass {
         float viewDepth;
     };
 
+    // The stylization's scene-wide control offsets and NoiseFX (painterly programs).
+    void setSceneControls(const gpu::Program& prog) const;
     const gpu::Texture2D* sceneTexture(int index);
     const gpu::Texture2D& fallbackTexture(int which); // 0 white, 1 flat normal
     std::vector<LightData> collectLights(const Scene& scene, const ViewCamera& camera,
@@ -71,6 +73,7 @@ class ScenePass {
     gpu::ShaderLibrary& shaders_;
     MeshCache& meshes_;
     const Scene* scene_ = nullptr;
+    float sceneNoiseScale_ = 1.0f; // 3 / the scene's bounding radius (scene-wide NoiseFX)
     std::map<int, gpu::Texture2D> textures_;
     std::map<size_t, glm::mat4> previousMvp_;  // per node, for velocity
     std::set<const gpu::Program*> configured_; // programs whose per-frame uniforms are set this frame
