@@ -1,6 +1,13 @@
-# Our own targets get strict warnings; third-party code never does.
+# Our own targets get strict warnings; third-party code never does. Warnings are errors only when asked
+# (-DEASEL_WERROR=ON, which CI and `bootstrap.sh test` set): a user's build with another compiler or build
+# type must not fail on a new false positive (GCC 12's -Wrestrict inside libstdc++ at -O3, for example).
+option(EASEL_WERROR "Treat compiler warnings in Easel's own code as errors" OFF)
+
 function(easel_target_warnings target)
-  target_compile_options(${target} PRIVATE -Wall -Wextra -Wshadow -Werror)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wshadow)
+  if(EASEL_WERROR)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
   if(EASEL_SANITIZE)
     # GCC 12's -Wmaybe-uninitialized reports false positives inside libstdc++ and OpenMesh templates when
     # ASan instruments them; the normal build keeps the warning as an error.
