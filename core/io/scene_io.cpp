@@ -1,5 +1,6 @@
 #include "io/scene_io.h"
 
+#include "io/files.h"
 #include "io/gltf_export.h"
 #include "io/gltf_import.h"
 #include "io/mesh_import.h"
@@ -33,10 +34,12 @@ bool looksLikeGltf(const std::string& path) {
 } // namespace
 
 Scene loadScene(const std::string& path) {
-    std::error_code ec;
     if (path.empty()) throw std::runtime_error("no file name given");
-    if (!std::filesystem::exists(path, ec)) throw std::runtime_error(path + ": file not found");
     const std::string ext = lowerExtension(path);
+    // A .gltf + .bin save that was killed after it committed is finished first (gltf_export.h).
+    if (ext == ".gltf") recoverInterruptedSave(path);
+    // Regular files only, before anything opens it: a FIFO would block the open, a device never ends.
+    requireRegularFile(path);
     try {
         if (ext == ".gltf" || ext == ".glb") return importGltf(path);
         if (isMeshFormat(path)) return importMeshFile(path);
