@@ -457,6 +457,15 @@ void writeBytes(const std::string& path, const void* data, size_t size, const st
     if (!out) throw std::runtime_error(target + ": write failed (disk full?)");
 }
 
+// ".NAME.pending" beside `path`.
+std::string pendingName(const std::string& path) {
+    const std::filesystem::path p(path);
+    std::string name(".");
+    name.append(p.filename().string());
+    name.append(".pending");
+    return (p.has_parent_path() ? p.parent_path() / name : std::filesystem::path(name)).string();
+}
+
 std::string dumpJson(const json& j, int indent) {
     return j.dump(indent, ' ', false, json::error_handler_t::replace);
 }
@@ -507,20 +516,54 @@ void exportGltf(const Scene& scene, const std::string& path) {
         return;
     }
 
-    // .gltf + .bin: both are staged before either replaces its original (the .bin is renamed first, then
-    // the .gltf, the file that refers to it).
+    // .gltf + .bin: see the header. A kill before the pending .gltf exists leaves the old pair (and an
+    // uncommitted pending .bin that recovery removes); a kill after it is finished by recovery.
     const std::filesystem::path target(path);
     const std::string binName = target.stem().string() + ".bin";
     const std::string binPath = (target.parent_path() / binName).string();
+    recoverInterruptedSave(path);
     if (!bin.empty()) doc["buffers"] = json::array({{{"byteLength", bin.size()}, {"uri", binName}}});
     const std::string text = dumpJson(doc, 1);
-    writeFileAtomically(path, [&](const std::string& tempGltf) {
-        writeBytes(tempGltf, text.data(), text.size(), path);
-        if (!bin.empty())
-            writeFileAtomically(binPath, [&](const std::string& tempBin) {
-                writeBytes(tempBin, bin.data(), bin.size(), binPath);
-            });
-    });
+    if (bin.empty()) {
+        writeFileAtomically(
+            path, [&](const std::string& temp) { writeBytes(temp, text.data(), text.size(), path); });
+        return;
+    }
+    const std::string pendingBin = pendingName(binPath), pendingGltf = pendingName(path);
+    writeFileAtomically(pendingBin,
+                        [&](const std::string& temp) { writeBytes(temp, bin.data(), bin.size(), binPath); });
+    try {
+        writeFileAtomically(
+            pendingGltf, [&](const std::string& temp) { writeBytes(temp, text.data(), text.size(), path); });
+    } catch (...) {
+        std::error_code ec;
+        std::filesystem::remove(pendingBin, ec);
+        throw;
+    }
+    if (!recoverInterruptedSave(path))
+        throw std::runtime_error(path + ": cannot put the saved files in place (folder not writable?)");
+}
+
+bool recoverInterruptedSave(const std::string& gltfPath) {
+    namespace fs = std::filesystem;
+    const fs::path target(gltfPath);
+    const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
+    const std::string binPath = (dir / (target.stem().string() + ".bin")).string();
+    const std::string pendingBin = pendingName(binPath), pendingGltf = pendingName(gltfPath);
+    std::error_code ec;
+    if (fs::exists(pendingGltf, ec)) {
+        if (fs::exists(pendingBin, ec)) {
+            fs::rename(pendingBin, binPath, ec);
+            if (ec) return false;
+            syncDirectory(dir.string());
+        }
+        fs::rename(pendingGltf, gltfPath, ec);
+        if (ec) return false;
+        syncDirectory(dir.string());
+        return true;
+    }
+    if (fs::exists(pendingBin, ec)) fs::remove(pendingBin, ec);
+    return false;
 }
 
 } // namespace easel
