@@ -12,9 +12,21 @@ endif()
 option(EASEL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(EASEL_TESTS "Build the test suite" ON)
 option(EASEL_BENCHMARKS "Build the benchmarks" ON)
+# libFuzzer harnesses (tests/fuzz), with clang only: the model is built with
+# -fsanitize=fuzzer-no-link,address,undefined and the build holds only the model and the harnesses.
+option(EASEL_FUZZ "Build the fuzz harnesses (needs -DCMAKE_CXX_COMPILER=clang++-14)" OFF)
 
 if(EASEL_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(EASEL_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "EASEL_FUZZ needs clang: -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -23,6 +35,10 @@ include(third_party/dependencies.cmake)
 
 set(EASEL_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 add_subdirectory(core)
+if(EASEL_FUZZ)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 add_subdirectory(ui)
 add_subdirectory(app)
 if(EASEL_TESTS)

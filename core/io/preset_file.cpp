@@ -57,11 +57,21 @@ std::string typeName(const ojson& j) {
     return jsonTypeName(json::parse(j.dump()));
 }
 
+// nlohmann's message without its "[json.exception.parse_error.101] " prefix.
+std::string jsonProblem(const ojson::exception& e) {
+    std::string what = e.what();
+    if (!what.empty() && what[0] == '[') {
+        const size_t end = what.find("] ");
+        if (end != std::string::npos) what.erase(0, end + 2);
+    }
+    return what;
+}
+
 bool parseRoot(Reader& r, const std::string& text, ojson& root) {
     try {
         root = ojson::parse(text);
-    } catch (const ojson::parse_error& e) {
-        return r.fail("", std::string("not valid JSON (") + e.what() + ")");
+    } catch (const ojson::exception& e) { // a syntax error, or a number that does not fit (1e999)
+        return r.fail("", "not valid JSON (" + jsonProblem(e) + ")");
     }
     if (!root.is_object())
         return r.fail("", "expected a JSON object at the top level, found " + typeName(root));
@@ -684,8 +694,8 @@ PresetResult PresetLibrary::rename(const std::string& id, const std::string& new
         ojson root;
         try {
             root = ojson::parse(text);
-        } catch (const ojson::parse_error& e) {
-            throw std::runtime_error(from + ": not valid JSON (" + e.what() + "); cannot rename");
+        } catch (const ojson::exception& e) {
+            throw std::runtime_error(from + ": not valid JSON (" + jsonProblem(e) + "); cannot rename");
         }
         if (!root.is_object()) throw std::runtime_error(from + ": not a preset object; cannot rename");
         root["name"] = newName;

@@ -88,8 +88,11 @@ void StrokeRecorder::touch(const Primitive& prim, int mesh, int primitive, Contr
 
 std::vector<PaintDelta> StrokeRecorder::finish(const Scene& scene) {
     std::vector<PaintDelta> out;
-    for (auto& [key, rec] : maps_) {
-        auto [mesh, primitive, map] = key;
+    for (auto& entry : maps_) {
+        // Not a structured binding: the lambda below captures `rec`, which clang 14 (the fuzz build)
+        // does not allow for a binding.
+        auto& rec = entry.second;
+        auto [mesh, primitive, map] = entry.first;
         const Primitive& prim =
             scene.meshes.at(static_cast<size_t>(mesh)).primitives.at(static_cast<size_t>(primitive));
         PaintDelta d;
