@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cstring>
 #include <future>
+#include <iostream>
 #include <sys/stat.h>
 #include <thread>
 
@@ -252,6 +253,8 @@ TEST(MeshHostile, ByteFlipsAndTruncationsAreRefusedCleanly) {
             check(sample.substr(0, i));
         }
     }
+    std::cout << "byte flips and truncations: " << tried << " inputs, " << refused << " refused cleanly, "
+              << tried - refused << " loaded\n";
     EXPECT_GT(tried, 4000u);
     EXPECT_GT(refused, tried / 4); // most flips break something; all were refused cleanly
 }
