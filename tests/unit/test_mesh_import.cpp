@@ -1,5 +1,6 @@
-// OBJ, PLY, OFF and STL through OpenMesh's readers: the assimp samples load, polygons are fanned, no
-// non-manifold triangle is lost, bad files fail with one message.
+// OBJ, PLY, OFF and STL through Easel's own readers (mesh_readers.h): the assimp samples load with the
+// triangle counts OpenMesh's readers gave, polygons are fanned, no non-manifold triangle is lost, bad files
+// fail with one message.
 #include "gltf_test_support.h"
 #include "io/scene_io.h"
 
