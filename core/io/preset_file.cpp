@@ -67,7 +67,31 @@ std::string jsonProblem(const ojson::exception& e) {
     return what;
 }
 
+// Presets are a few levels deep; deeper nesting (100,000 arrays in a value) would overflow the stack in
+// nlohmann's recursive dump and destructor. Counted without recursion, outside strings, before parsing.
+constexpr int kMaxPresetNesting = 64;
+bool nestedTooDeep(const std::string& text) {
+    int depth = 0;
+    bool inString = false, escaped = false;
+    for (char c : text) {
+        if (inString) {
+            if (escaped) escaped = false;
+            else if (c == '\\') escaped = true;
+            else if (c == '"') inString = false;
+        } else if (c == '"') {
+            inString = true;
+        } else if (c == '[' || c == '{') {
+            if (++depth > kMaxPresetNesting) return true;
+        } else if (c == ']' || c == '}') {
+            --depth;
+        }
+    }
+    return false;
+}
+
 bool parseRoot(Reader& r, const std::string& text, ojson& root) {
+    if (nestedTooDeep(text))
+        return r.fail("", "values nested deeper than " + std::to_string(kMaxPresetNesting) + " levels");
     try {
         root = ojson::parse(text);
     } catch (const ojson::exception& e) { // a syntax error, or a number that does not fit (1e999)
