@@ -7,6 +7,12 @@ function(easel_target_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wshadow)
   if(EASEL_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+      # GCC 12 bug 105329: at -O3, libstdc++'s operator+(const char*, std::string&&) inlines into a memcpy
+      # that -Wrestrict reports as overlapping (core/style/param_json.cpp, formerly atomic_file.cpp). It stays
+      # a warning; every other warning is an error.
+      target_compile_options(${target} PRIVATE -Wno-error=restrict)
+    endif()
   endif()
   if(EASEL_SANITIZE)
     # GCC 12's -Wmaybe-uninitialized reports false positives inside libstdc++ and OpenMesh templates when
