@@ -59,11 +59,48 @@ std::string typeName(const ojson& j) {
     return jsonTypeName(json::parse(j.dump()));
 }
 
+// nlohmann's message without its "[json.exception.parse_error.101] " prefix.
+std::string jsonProblem(const ojson::exception& e) {
+    std::string what = e.what();
+    if (!what.empty() && what[0] == '[') {
+        const size_t end = what.find("] ");
+        if (end != std::string::npos) what.erase(0, end + 2);
+    }
+    return what;
+}
+
+// Presets are a few levels deep; deeper nesting (100,000 arrays in a value) would overflow the stack in
+// nlohmann's recursive dump and destructor. Counted without recursion, outside strings, before parsing.
+constexpr int kMaxPresetNesting = 64;
+bool nestedTooDeep(const std::string& text) {
+    int depth = 0;
+    bool inString = false, escaped = false;
+    for (char c : text) {
+        if (inString) {
+            if (escaped)
+                escaped = false;
+            else if (c == '\\')
+                escaped = true;
+            else if (c == '"')
+                inString = false;
+        } else if (c == '"') {
+            inString = true;
+        } else if (c == '[' || c == '{') {
+            if (++depth > kMaxPresetNesting) return true;
+        } else if (c == ']' || c == '}') {
+            --depth;
+        }
+    }
+    return false;
+}
+
 bool parseRoot(Reader& r, const std::string& text, ojson& root) {
+    if (nestedTooDeep(text))
+        return r.fail("", "values nested deeper than " + std::to_string(kMaxPresetNesting) + " levels");
     try {
         root = ojson::parse(text);
-    } catch (const ojson::parse_error& e) {
-        return r.fail("", std::string("not valid JSON (") + e.what() + ")");
+    } catch (const ojson::exception& e) { // a syntax error, or a number that does not fit (1e999)
+        return r.fail("", "not valid JSON (" + jsonProblem(e) + ")");
     }
     if (!root.is_object())
         return r.fail("", "expected a JSON object at the top level, found " + typeName(root));
@@ -768,8 +805,8 @@ PresetResult PresetLibrary::rename(const std::string& id, const std::string& new
         ojson root;
         try {
             root = ojson::parse(text);
-        } catch (const ojson::parse_error& e) {
-            throw std::runtime_error(from + ": not valid JSON (" + e.what() + "); cannot rename");
+        } catch (const ojson::exception& e) {
+            throw std::runtime_error(from + ": not valid JSON (" + jsonProblem(e) + "); cannot rename");
         }
         if (!root.is_object()) throw std::runtime_error(from + ": not a preset object; cannot rename");
         root["name"] = newName;
