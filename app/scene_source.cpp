@@ -37,7 +37,18 @@ void applyOverrides(Scene& scene, const Options& options) {
         }
         scene.stylization.style = options.style;
     }
-    const StyleDecl& style = *findStyle(scene.stylization.style);
+    if (options.params.empty()) return;
+    // A scene may name a style this build does not have (it loads with a warning): --param has no
+    // declarations to check against then.
+    const StyleDecl* found = findStyle(scene.stylization.style);
+    if (!found) {
+        std::string names;
+        for (const auto& s : styleDecls()) names += (names.empty() ? "" : ", ") + s.name;
+        throw std::runtime_error("--param: the scene's style '" + scene.stylization.style +
+                                 "' is not known to this build (known: " + names +
+                                 "); choose one with --style");
+    }
+    const StyleDecl& style = *found;
     for (const auto& [name, text] : options.params) {
         const ParamDecl* decl = findParam(style, name);
         if (!decl)

@@ -1,7 +1,12 @@
 #include "io/easel_extension.h"
 
 #include "style/material_decl.h"
+#include "style/param_json.h"
+#include "style/style.h"
 
+#include <cfloat>
+#include <cmath>
+#include <functional>
 #include <stdexcept>
 
 namespace easel {
@@ -20,11 +25,29 @@ const json& member(const json& obj, const char* key, const std::string& ptr) {
 
 double number(const json& j, const std::string& ptr) {
     if (!j.is_number()) bad(ptr, "expected a number");
-    return j.get<double>();
+    const double x = j.get<double>();
+    if (!std::isfinite(x)) bad(ptr, "not a finite number");
+    return x;
 }
+// A 32-bit float: values beyond its range are refused (the conversion would be undefined behaviour).
 float numberF(const json& j, const std::string& ptr) {
-    return static_cast<float>(number(j, ptr));
+    const double x = number(j, ptr);
+    if (std::fabs(x) > FLT_MAX) bad(ptr, j.dump() + " is out of range for a 32-bit float");
+    return static_cast<float>(x);
 }
+// A whole number in [lo, hi], checked before the conversion to int.
+int wholeNumber(const json& j, const std::string& ptr, double lo, double hi, const char* what) {
+    const double x = number(j, ptr);
+    if (x != std::floor(x) || x < lo || x > hi)
+        bad(ptr, j.dump() + " is not " + what + " (a whole number from " +
+                     std::to_string(static_cast<long long>(lo)) + " to " +
+                     std::to_string(static_cast<long long>(hi)) + ")");
+    return static_cast<int>(x);
+}
+
+// Timeline frames: far inside int, so that frame arithmetic (last - first + 1) cannot overflow.
+constexpr double kMaxFrame = 10'000'000.0;
+constexpr double kMaxFps = 1000.0;
 
 bool boolean(const json& j, const std::string& ptr) {
     if (!j.is_boolean()) bad(ptr, "expected a boolean");
@@ -48,12 +71,48 @@ Interpolation parseInterpolation(const json& j, const std::string& ptr) {
     bad(ptr, "unknown interpolation '" + s + "' (step, linear or smooth)");
 }
 
-ParamValues readParams(const json& j, const std::string& ptr) {
+// ---- validation of declared values ----
+// A declared value is read through its declaration (style/param_json.h paramFromJson, the rule presets
+// and --param follow: type check, clamping and rounding with a warning, an unknown option replaced by the
+// default with a warning); a wrong type is refused. An undeclared one (a style this build does not have, a
+// parameter of a newer Easel) is kept as it is, with a warning, so that saving the file loses nothing.
+using DeclLookup = std::function<const ParamDecl*(const std::string&)>;
+
+ParamValue declaredValue(const json& j, const std::string& ptr, const ParamDecl* decl,
+                         std::vector<std::string>* warnings) {
+    if (!decl) return paramFromJson(j, ptr);
+    ParamReadResult r = paramFromJson(*decl, j);
+    if (r.error) bad(ptr, "parameter '" + decl->name + "': " + *r.error);
+    if (r.warning && warnings) warnings->push_back(ptr + ": parameter '" + decl->name + "': " + *r.warning);
+    return r.value;
+}
+
+// `owner` names the declarations in the warning for an undeclared name ("style 'watercolor'"); empty =
+// no such warning (the caller warned once already).
+ParamValues readParams(const json& j, const std::string& ptr, const DeclLookup& lookup,
+                       const std::string& owner, std::vector<std::string>* warnings) {
     requireObject(j, ptr);
     ParamValues out;
-    for (auto it = j.begin(); it != j.end(); ++it)
-        out[it.key()] = paramFromJson(it.value(), ptr + "/" + it.key());
+    for (auto it = j.begin(); it != j.end(); ++it) {
+        const std::string p = ptr + "/" + it.key();
+        const ParamDecl* decl = lookup(it.key());
+        if (!decl && warnings && !owner.empty())
+            warnings->push_back(p + ": " + owner + " declares no parameter '" + it.key() +
+                                "'; kept unchecked");
+        out[it.key()] = declaredValue(it.value(), p, decl, warnings);
+    }
     return out;
+}
+
+DeclLookup materialLookup(MaterialKind kind) {
+    return [kind](const std::string& name) { return materialParams(kind).find(name); };
+}
+
+// Framework parameters are declared whatever the style; a style this build lacks declares nothing else.
+DeclLookup styleLookup(const StyleDecl* style) {
+    return [style](const std::string& name) {
+        return style ? findParam(*style, name) : frameworkDecl().params.find(name);
+    };
 }
 
 json writeParams(const ParamValues& values) {
@@ -83,7 +142,9 @@ TextureRef readTextureRef(const json& j, const std::string& ptr, size_t textureC
         bad(ptr + "/index",
             "texture " + index.dump() + " does not exist (" + std::to_string(textureCount) + " textures)");
     r.texture = index.get<int>();
-    if (j.contains("texCoord")) r.texCoord = static_cast<int>(number(j["texCoord"], ptr + "/texCoord"));
+    if (j.contains("texCoord"))
+        r.texCoord =
+            wholeNumber(j["texCoord"], ptr + "/texCoord", 0, 2147483647.0, "a texture coordinate set");
     if (j.contains("offset") || j.contains("scale") || j.contains("rotation")) {
         r.hasTransform = true;
         auto vec2 = [&](const char* key, glm::vec2 def) {
@@ -157,8 +218,8 @@ PrimitiveKeyData readPrimitiveExtension(const json& ext, const std::string& ptr)
             if (hasV) {
                 auto accessor = [&](const char* key) {
                     const json& a = k[key];
-                    if (!a.is_number_integer() || a.get<long long>() < 0)
-                        bad(kp + "/" + key, "expected an accessor index");
+                    if (!a.is_number_integer() || a.get<long long>() < 0 || a.get<long long>() > 2147483647)
+                        bad(kp + "/" + key, "expected an accessor index, found " + a.dump());
                     return a.get<int>();
                 };
                 r.verticesAccessor = accessor("vertices");
@@ -183,7 +244,8 @@ json writePrimitiveExtension(const std::vector<PrimitiveKeyRecord>& keys) {
     return json{{"keys", byMap}};
 }
 
-void readMaterialExtension(const json& ext, const std::string& ptr, size_t textureCount, Material& m) {
+void readMaterialExtension(const json& ext, const std::string& ptr, size_t textureCount, Material& m,
+                           std::vector<std::string>* warnings) {
     requireObject(ext, ptr);
     if (ext.contains("kind")) {
         const std::string kind = string(ext["kind"], ptr + "/kind");
@@ -194,7 +256,9 @@ void readMaterialExtension(const json& ext, const std::string& ptr, size_t textu
         else
             bad(ptr + "/kind", "unknown material kind '" + kind + "' (painterly or proxy)");
     }
-    if (ext.contains("params")) m.painterly = readParams(ext["params"], ptr + "/params");
+    if (ext.contains("params"))
+        m.painterly = readParams(ext["params"], ptr + "/params", materialLookup(m.kind),
+                                 std::string("a ") + materialKindName(m.kind) + " material", warnings);
     if (ext.contains("noise")) {
         const json& noise = ext["noise"];
         requireObject(noise, ptr + "/noise");
@@ -253,6 +317,34 @@ json writeNodeExtension(const Node& n) {
     return json{{"visible", false}};
 }
 
+namespace {
+// The declaration a parameter track animates; refuses a target that does not exist ("material:99").
+const ParamDecl* trackDecl(const std::string& target, const std::string& param, const std::string& tp,
+                           Scene& s, const StyleDecl* style) {
+    if (target == "style") {
+        const ParamDecl* d = styleLookup(style)(param);
+        if (!d && style)
+            s.warnings.push_back(tp + "/param: style '" + style->name + "' declares no parameter '" + param +
+                                 "'; the track is kept unchecked");
+        return d;
+    }
+    const std::string prefix = "material:";
+    const std::string digits = target.rfind(prefix, 0) == 0 ? target.substr(prefix.size()) : std::string();
+    if (digits.empty() || digits.size() > 9 || digits.find_first_not_of("0123456789") != std::string::npos)
+        bad(tp + "/target", "unknown target '" + target + "' (style or material:<index>)");
+    const size_t index = std::stoul(digits);
+    if (index >= s.materials.size())
+        bad(tp + "/target",
+            "material " + digits + " does not exist (" + std::to_string(s.materials.size()) + " materials)");
+    const Material& m = s.materials[index];
+    const ParamDecl* d = materialParams(m.kind).find(param);
+    if (!d)
+        s.warnings.push_back(tp + "/param: a " + std::string(materialKindName(m.kind)) +
+                             " material declares no parameter '" + param + "'; the track is kept unchecked");
+    return d;
+}
+} // namespace
+
 void readSceneExtension(const json& ext, const std::string& ptr, Scene& s) {
     requireObject(ext, ptr);
     if (ext.contains("version")) {
@@ -263,18 +355,28 @@ void readSceneExtension(const json& ext, const std::string& ptr, Scene& s) {
                                       ")");
     }
     if (ext.contains("style")) s.stylization.style = string(ext["style"], ptr + "/style");
-    if (ext.contains("params")) s.stylization.params = readParams(ext["params"], ptr + "/params");
+    const StyleDecl* style = findStyle(s.stylization.style);
+    if (!style)
+        s.warnings.push_back(ptr + "/style: style '" + s.stylization.style +
+                             "' is not known to this build; its parameters are kept unchecked");
+    const std::string styleOwner = style ? "style '" + style->name + "'" : std::string();
+    if (ext.contains("params"))
+        s.stylization.params =
+            readParams(ext["params"], ptr + "/params", styleLookup(style), styleOwner, &s.warnings);
     if (ext.contains("timeline")) {
         const json& t = ext["timeline"];
         const std::string tp = ptr + "/timeline";
         requireObject(t, tp);
         if (t.contains("fps")) s.timeline.fps = number(t["fps"], tp + "/fps");
         if (t.contains("firstFrame"))
-            s.timeline.firstFrame = static_cast<int>(number(t["firstFrame"], tp + "/firstFrame"));
+            s.timeline.firstFrame =
+                wholeNumber(t["firstFrame"], tp + "/firstFrame", -kMaxFrame, kMaxFrame, "a frame number");
         if (t.contains("lastFrame"))
-            s.timeline.lastFrame = static_cast<int>(number(t["lastFrame"], tp + "/lastFrame"));
+            s.timeline.lastFrame =
+                wholeNumber(t["lastFrame"], tp + "/lastFrame", -kMaxFrame, kMaxFrame, "a frame number");
         if (t.contains("time")) s.timeline.time = number(t["time"], tp + "/time");
-        if (!(s.timeline.fps > 0.0)) bad(tp + "/fps", "must be positive");
+        if (!(s.timeline.fps > 0.0) || s.timeline.fps > kMaxFps)
+            bad(tp + "/fps", "must be positive and at most " + std::to_string(static_cast<int>(kMaxFps)));
     }
     if (ext.contains("paramTracks")) {
         const json& tracks = ext["paramTracks"];
@@ -286,6 +388,7 @@ void readSceneExtension(const json& ext, const std::string& ptr, Scene& s) {
             ParamTrack track;
             track.target = string(member(t, "target", tp), tp + "/target");
             track.param = string(member(t, "param", tp), tp + "/param");
+            const ParamDecl* decl = trackDecl(track.target, track.param, tp, s, style);
             const json& keys = member(t, "keys", tp);
             if (!keys.is_array()) bad(tp + "/keys", "expected an array");
             for (size_t k = 0; k < keys.size(); ++k) {
@@ -293,7 +396,7 @@ void readSceneExtension(const json& ext, const std::string& ptr, Scene& s) {
                 requireObject(keys[k], kp);
                 ParamKey key;
                 key.time = number(member(keys[k], "time", kp), kp + "/time");
-                key.value = paramFromJson(member(keys[k], "value", kp), kp + "/value");
+                key.value = declaredValue(member(keys[k], "value", kp), kp + "/value", decl, &s.warnings);
                 if (keys[k].contains("interpolation"))
                     key.interpolation = parseInterpolation(keys[k]["interpolation"], kp + "/interpolation");
                 track.keys.push_back(std::move(key));

@@ -32,13 +32,16 @@ struct PrimitiveKeyData {
 PrimitiveKeyData readPrimitiveExtension(const nlohmann::json& ext, const std::string& ptr);
 nlohmann::json writePrimitiveExtension(const std::vector<PrimitiveKeyRecord>& keys);
 
+// Declared parameter values are validated through their declarations (style/param_json.h); values that
+// were clamped, rounded or replaced are reported in `warnings` (by JSON pointer), wrong types refused.
 void readMaterialExtension(const nlohmann::json& ext, const std::string& ptr, size_t textureCount,
-                           Material& m);
+                           Material& m, std::vector<std::string>* warnings = nullptr);
 nlohmann::json writeMaterialExtension(const Material& m);
 
 void readNodeExtension(const nlohmann::json& ext, const std::string& ptr, Node& n);
 nlohmann::json writeNodeExtension(const Node& n); // null when there is nothing to write
 
+// Call after the materials are read (tracks name them); warnings go to s.warnings.
 void readSceneExtension(const nlohmann::json& ext, const std::string& ptr, Scene& s);
 nlohmann::json writeSceneExtension(const Scene& s);
 

@@ -2,6 +2,7 @@
 #include "io/gltf_import.h"
 
 #include "io/easel_extension.h"
+#include "io/files.h"
 #include "io/gltf_schema.h"
 #include "io/image.h"
 #include "io/primitive_builder.h"
@@ -12,9 +13,11 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
+#include <limits>
+#include <optional>
 #include <set>
 #include <stdexcept>
+#include <string_view>
 
 namespace easel {
 
@@ -45,17 +48,12 @@ std::string firstLine(std::string s) {
     return s;
 }
 
-std::vector<unsigned char> readBytes(const std::string& path) {
-    namespace fs = std::filesystem;
-    std::error_code ec;
-    if (!fs::exists(path, ec)) fail("file not found");
-    if (fs::is_directory(path, ec)) fail("is a directory, not a glTF file");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) fail("cannot open the file for reading");
-    std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if (in.bad()) fail("read error");
-    if (bytes.empty()) fail("file is empty");
-    return bytes;
+// JSON library messages without their "[json.exception.type_error.302] " prefix.
+std::string plainJsonMessage(const char* what) {
+    std::string s = what;
+    if (s.rfind("[json.exception.", 0) == 0)
+        if (size_t close = s.find("] "); close != std::string::npos) s = s.substr(close + 2);
+    return s;
 }
 
 uint32_t readU32(const unsigned char* p) {
@@ -64,20 +62,38 @@ uint32_t readU32(const unsigned char* p) {
     return v;
 }
 
-// The JSON chunk of a GLB container, after checking its header.
-std::string glbJson(const std::vector<unsigned char>& bytes) {
-    if (bytes.size() < 20)
-        fail("truncated GLB (" + std::to_string(bytes.size()) + " bytes, shorter than its header)");
-    uint32_t version = readU32(&bytes[4]), length = readU32(&bytes[8]);
+struct GlbChunks {
+    std::string json;
+    std::optional<uint64_t> binSize; // the BIN chunk's length; nullopt without one
+};
+
+// The JSON chunk of a GLB container and the size of its BIN chunk, after checking the header and the
+// chunk headers against the file's size (all sums in 64 bits).
+GlbChunks glbChunks(const std::vector<unsigned char>& bytes) {
+    const uint64_t size = bytes.size();
+    if (size < 20) fail("truncated GLB (" + std::to_string(size) + " bytes, shorter than its header)");
+    const uint32_t version = readU32(&bytes[4]);
+    const uint64_t length = readU32(&bytes[8]);
     if (version != 2) fail("GLB container version " + std::to_string(version) + " is not supported (only 2)");
-    if (length > bytes.size())
+    if (length > size)
         fail("truncated GLB: header says " + std::to_string(length) + " bytes, the file has " +
-             std::to_string(bytes.size()));
-    uint32_t chunkLength = readU32(&bytes[12]), chunkType = readU32(&bytes[16]);
+             std::to_string(size));
+    if (length < 20) fail("GLB header: length " + std::to_string(length) + " is shorter than the header");
+    const uint64_t chunkLength = readU32(&bytes[12]), chunkType = readU32(&bytes[16]);
     if (chunkType != 0x4E4F534Au) fail("GLB: the first chunk is not JSON");
-    if (static_cast<uint64_t>(chunkLength) + 20 > length)
-        fail("truncated GLB: the JSON chunk runs past the end");
-    return std::string(reinterpret_cast<const char*>(&bytes[20]), chunkLength);
+    if (chunkLength == 0) fail("GLB: the JSON chunk is empty");
+    if (chunkLength + 20 > length) fail("truncated GLB: the JSON chunk runs past the end");
+    GlbChunks out;
+    out.json.assign(reinterpret_cast<const char*>(&bytes[20]), static_cast<size_t>(chunkLength));
+    const uint64_t next = 20 + chunkLength;
+    if (next == length) return out;
+    if (next + 8 > length) fail("truncated GLB: the second chunk's header runs past the end");
+    const uint64_t binLength = readU32(&bytes[next]), binType = readU32(&bytes[next + 4]);
+    if (binType != 0x004E4942u) fail("GLB: the second chunk is not BIN");
+    if (next + 8 + binLength > length)
+        fail("truncated GLB: the BIN chunk (" + std::to_string(binLength) + " bytes) runs past the end");
+    out.binSize = binLength;
+    return out;
 }
 
 std::string indexed(const char* collection, size_t i) {
@@ -140,8 +156,22 @@ const char* typeName(int type) {
     }
 }
 
+// a + b and a * b in 64 bits, false when they wrap.
+bool add64(uint64_t a, uint64_t b, uint64_t& out) {
+    return !__builtin_add_overflow(a, b, &out);
+}
+bool mul64(uint64_t a, uint64_t b, uint64_t& out) {
+    return !__builtin_mul_overflow(a, b, &out);
+}
+
+// An accessor without a buffer view is all zeros (before sparse substitution): nothing in the file bounds
+// its size, so this does (4 Gi floats would be 16 GiB).
+constexpr uint64_t kMaxZeroAccessorFloats = uint64_t(1) << 28;
+
 // Reads accessors with every check the data needs before it is trusted: ranges of views and buffers,
-// component types, strides, sparse substitutions.
+// component types, strides, sparse substitutions. Every range is checked in 64-bit arithmetic with
+// overflow tests before any memory is allocated or touched. `what` names the element that uses the
+// accessor (a JSON pointer such as /meshes/0/primitives/1/attributes/POSITION).
 class AccessorReader {
   public:
     explicit AccessorReader(const tinygltf::Model& model) : model_(model) {}
@@ -158,7 +188,7 @@ class AccessorReader {
                               const std::vector<int>& allowed, const std::string& what,
                               int& components) const {
         const auto& a = accessor(index, what);
-        const std::string where = what + " (" + indexed("accessors", static_cast<size_t>(index)) + ")";
+        const std::string where = what + ": accessor " + std::to_string(index);
         components = tinygltf::GetNumComponentsInType(static_cast<uint32_t>(a.type));
         if (std::find(componentCounts.begin(), componentCounts.end(), components) == componentCounts.end())
             fail(where + ": wrong accessor type " + typeName(a.type));
@@ -166,13 +196,14 @@ class AccessorReader {
             fail(where + ": wrong component type " + componentName(a.componentType));
         if (a.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT && !a.normalized)
             fail(where + ": integer components must be normalized");
-        std::vector<float> out(a.count * static_cast<size_t>(components), 0.0f);
+        const size_t count = checkRanges(a, where, components, false);
+        std::vector<float> out(count * static_cast<size_t>(components), 0.0f);
         auto decode = [&](const unsigned char* src, float* dst) {
             for (int c = 0; c < components; ++c)
                 dst[c] =
                     component(src + static_cast<size_t>(c) * componentSize(a.componentType), a.componentType);
         };
-        forEachElement(a, where, components, out.data(), decode);
+        forEachElement(a, components, out.data(), decode);
         for (size_t i = 0; i < out.size(); ++i)
             if (!std::isfinite(out[i]))
                 fail(where + ": element " + std::to_string(i / static_cast<size_t>(components)) +
@@ -180,16 +211,19 @@ class AccessorReader {
         return out;
     }
 
-    std::vector<uint32_t> indices(int index, const std::string& what) const {
+    // `primitiveIndices`: the indices of a primitive, whose buffer view must not have a byteStride.
+    std::vector<uint32_t> indices(int index, const std::string& what, bool primitiveIndices) const {
         const auto& a = accessor(index, what);
-        const std::string where = what + " (" + indexed("accessors", static_cast<size_t>(index)) + ")";
+        const std::string where = what + ": accessor " + std::to_string(index);
         if (a.type != TINYGLTF_TYPE_SCALAR)
             fail(where + ": wrong accessor type " + typeName(a.type) + " (indices must be SCALAR)");
         if (a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
             a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
             a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
             fail(where + ": wrong component type " + componentName(a.componentType) + " for indices");
-        std::vector<uint32_t> out(a.count, 0);
+        if (a.normalized) fail(where + ": indices cannot be normalized");
+        const size_t count = checkRanges(a, where, 1, primitiveIndices);
+        std::vector<uint32_t> out(count, 0);
         auto decode = [&](const unsigned char* src, uint32_t* dst) {
             switch (a.componentType) {
             case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
@@ -205,7 +239,7 @@ class AccessorReader {
                 std::memcpy(dst, src, 4);
             }
         };
-        forEachElement(a, where, 1, out.data(), decode);
+        forEachElement(a, 1, out.data(), decode);
         return out;
     }
 
@@ -219,13 +253,13 @@ class AccessorReader {
         }
         case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
             return static_cast<float>(*p) / 255.0f;
-        case TINYGLTF_COMPONENT_TYPE_BYTE:
-            return std::max(static_cast<float>(static_cast<int8_t>(*p)) / 127.0f, -1.0f);
         case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
             uint16_t v;
             std::memcpy(&v, p, 2);
             return static_cast<float>(v) / 65535.0f;
         }
+        case TINYGLTF_COMPONENT_TYPE_BYTE:
+            return std::max(static_cast<float>(static_cast<int8_t>(*p)) / 127.0f, -1.0f);
         case TINYGLTF_COMPONENT_TYPE_SHORT: {
             int16_t v;
             std::memcpy(&v, p, 2);
@@ -236,77 +270,141 @@ class AccessorReader {
         }
     }
 
-    // The bytes of a buffer view, checked against its buffer.
-    const unsigned char* view(int index, const std::string& where, size_t& length, size_t& stride) const {
+    // A buffer view, checked against its buffer (the bytes tinygltf actually holds).
+    const tinygltf::BufferView& view(int index, const std::string& where) const {
         if (index < 0 || static_cast<size_t>(index) >= model_.bufferViews.size())
             fail(where + ": buffer view " + std::to_string(index) + " does not exist");
         const auto& v = model_.bufferViews[static_cast<size_t>(index)];
-        const std::string vw = indexed("bufferViews", static_cast<size_t>(index));
         if (v.buffer < 0 || static_cast<size_t>(v.buffer) >= model_.buffers.size())
-            fail(vw + ": buffer " + std::to_string(v.buffer) + " does not exist");
-        const auto& b = model_.buffers[static_cast<size_t>(v.buffer)];
-        if (v.byteOffset + v.byteLength > b.data.size())
-            fail(vw + ": bytes " + std::to_string(v.byteOffset) + ".." +
-                 std::to_string(v.byteOffset + v.byteLength) + " lie outside buffer " +
-                 std::to_string(v.buffer) + " (" + std::to_string(b.data.size()) +
-                 " bytes; missing or truncated buffer?)");
-        length = v.byteLength;
-        stride = v.byteStride;
-        return b.data.data() + v.byteOffset;
+            fail(where + ": buffer view " + std::to_string(index) + " refers to buffer " +
+                 std::to_string(v.buffer) + ", which does not exist");
+        const uint64_t size = model_.buffers[static_cast<size_t>(v.buffer)].data.size();
+        if (v.byteOffset > size || v.byteLength > size - v.byteOffset)
+            fail(where + " reads past the end of buffer " + std::to_string(v.buffer) + ": buffer view " +
+                 std::to_string(index) + " covers bytes " + std::to_string(v.byteOffset) + " + " +
+                 std::to_string(v.byteLength) + ", the buffer has " + std::to_string(size) +
+                 " (missing or truncated buffer?)");
+        return v;
     }
 
-    template <typename T, typename Decode>
-    void forEachElement(const tinygltf::Accessor& a, const std::string& where, int components, T* out,
-                        Decode decode) const {
-        const size_t elemSize = componentSize(a.componentType) * static_cast<size_t>(components);
+    const unsigned char* viewBytes(const tinygltf::BufferView& v) const {
+        return model_.buffers[static_cast<size_t>(v.buffer)].data.data() + v.byteOffset;
+    }
+
+    static uint32_t readIndex(const unsigned char* p, size_t size) {
+        if (size == 1) return *p;
+        if (size == 2) {
+            uint16_t v;
+            std::memcpy(&v, p, 2);
+            return v;
+        }
+        uint32_t v;
+        std::memcpy(&v, p, 4);
+        return v;
+    }
+
+    // Every range the accessor reads, before anything is allocated; returns the element count.
+    size_t checkRanges(const tinygltf::Accessor& a, const std::string& where, int components,
+                       bool noStride) const {
+        const uint64_t elemSize = componentSize(a.componentType) * static_cast<uint64_t>(components);
         if (elemSize == 0) fail(where + ": unknown component type " + std::to_string(a.componentType));
+        const uint64_t count = a.count;
+        if (count == 0) fail(where + ": count is 0 (an accessor has at least one element)");
+        uint64_t floats = 0;
+        if (!mul64(count, static_cast<uint64_t>(components), floats) ||
+            floats > std::numeric_limits<uint32_t>::max())
+            fail(where + ": " + std::to_string(count) + " elements are too many");
         if (a.bufferView >= 0) {
-            size_t length = 0, stride = 0;
-            const unsigned char* base = view(a.bufferView, where, length, stride);
-            if (stride == 0) stride = elemSize;
+            const auto& v = view(a.bufferView, where);
+            const std::string vw = "buffer view " + std::to_string(a.bufferView);
+            if (noStride && v.byteStride != 0)
+                fail(where + ": " + vw + " of primitive indices must not have a byteStride");
+            const uint64_t stride = v.byteStride ? v.byteStride : elemSize;
             if (stride < elemSize)
-                fail(where + ": byteStride " + std::to_string(stride) + " is smaller than an element");
-            if (a.count > 0 && a.byteOffset + stride * (a.count - 1) + elemSize > length)
-                fail(where + ": " + std::to_string(a.count) + " elements do not fit in buffer view " +
-                     std::to_string(a.bufferView) + " (" + std::to_string(length) + " bytes)");
-            if (a.count > 0 && stride == elemSize && std::is_same_v<T, float> &&
+                fail(where + ": byteStride " + std::to_string(stride) + " of " + vw +
+                     " is smaller than an element (" + std::to_string(elemSize) + " bytes)");
+            // byteOffset + stride * (count - 1) + elemSize <= view length.
+            uint64_t span = 0, end = 0;
+            const bool fits = mul64(stride, count - 1, span) && add64(span, elemSize, span) &&
+                              add64(span, a.byteOffset, end) && end <= v.byteLength;
+            if (!fits)
+                fail(where + " reads past the end of " + vw + ": " + std::to_string(count) +
+                     " elements do not fit in buffer view " + std::to_string(a.bufferView) + " (byteOffset " +
+                     std::to_string(a.byteOffset) + ", stride " + std::to_string(stride) + ", the view has " +
+                     std::to_string(v.byteLength) + " bytes)");
+        } else if (floats > kMaxZeroAccessorFloats) {
+            fail(where + ": " + std::to_string(count) +
+                 " elements without a buffer view are more than this build accepts");
+        }
+        if (a.sparse.isSparse) {
+            const std::string sp = where + " sparse";
+            if (a.sparse.count <= 0 || static_cast<uint64_t>(a.sparse.count) > count)
+                fail(sp + " count " + std::to_string(a.sparse.count) + " is out of range (1 to " +
+                     std::to_string(count) + ")");
+            if (a.sparse.indices.byteOffset < 0 || a.sparse.values.byteOffset < 0)
+                fail(sp + ": negative byteOffset");
+            const uint64_t n = static_cast<uint64_t>(a.sparse.count);
+            const uint64_t isz = componentSize(a.sparse.indices.componentType);
+            if (isz == 0 || a.sparse.indices.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT ||
+                a.sparse.indices.componentType == TINYGLTF_COMPONENT_TYPE_BYTE ||
+                a.sparse.indices.componentType == TINYGLTF_COMPONENT_TYPE_SHORT)
+                fail(sp + " indices have a wrong component type " +
+                     componentName(a.sparse.indices.componentType));
+            const auto& iv = view(a.sparse.indices.bufferView, sp + " indices");
+            const auto& vv = view(a.sparse.values.bufferView, sp + " values");
+            uint64_t ibytes = 0, vbytes = 0, iend = 0, vend = 0;
+            if (!mul64(n, isz, ibytes) ||
+                !add64(ibytes, static_cast<uint64_t>(a.sparse.indices.byteOffset), iend) ||
+                iend > iv.byteLength)
+                fail(sp + " indices read past the end of buffer view " +
+                     std::to_string(a.sparse.indices.bufferView));
+            if (!mul64(n, elemSize, vbytes) ||
+                !add64(vbytes, static_cast<uint64_t>(a.sparse.values.byteOffset), vend) ||
+                vend > vv.byteLength)
+                fail(sp + " values read past the end of buffer view " +
+                     std::to_string(a.sparse.values.bufferView));
+            const unsigned char* ib = viewBytes(iv) + a.sparse.indices.byteOffset;
+            for (uint64_t k = 0; k < n; ++k) {
+                const uint32_t target = readIndex(ib + k * isz, isz);
+                if (target >= count)
+                    fail(sp + " index " + std::to_string(target) + " is out of range (" +
+                         std::to_string(count) + " elements)");
+                if (k > 0 && target <= readIndex(ib + (k - 1) * isz, isz))
+                    fail(sp + " indices are not strictly increasing (at substitution " + std::to_string(k) +
+                         ")");
+            }
+        }
+        return static_cast<size_t>(count);
+    }
+
+    // Decodes every element into `out` (sized count * components); the ranges were checked.
+    template <typename T, typename Decode>
+    void forEachElement(const tinygltf::Accessor& a, int components, T* out, Decode decode) const {
+        const size_t elemSize = componentSize(a.componentType) * static_cast<size_t>(components);
+        if (a.bufferView >= 0) {
+            const auto& v = model_.bufferViews[static_cast<size_t>(a.bufferView)];
+            const unsigned char* base = viewBytes(v) + a.byteOffset;
+            const size_t stride = v.byteStride ? v.byteStride : elemSize;
+            if (stride == elemSize && std::is_same_v<T, float> &&
                 a.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT) {
-                std::memcpy(out, base + a.byteOffset, a.count * elemSize);
+                std::memcpy(out, base, a.count * elemSize);
             } else {
                 for (size_t i = 0; i < a.count; ++i)
-                    decode(base + a.byteOffset + i * stride, out + i * static_cast<size_t>(components));
+                    decode(base + i * stride, out + i * static_cast<size_t>(components));
             }
         }
         if (a.sparse.isSparse) {
             const size_t n = static_cast<size_t>(a.sparse.count);
-            size_t ilen = 0, istride = 0, vlen = 0, vstride = 0;
-            const unsigned char* ib =
-                view(a.sparse.indices.bufferView, where + " sparse indices", ilen, istride);
-            const unsigned char* vb =
-                view(a.sparse.values.bufferView, where + " sparse values", vlen, vstride);
             const size_t isz = componentSize(a.sparse.indices.componentType);
-            if (isz == 0 || a.sparse.indices.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT)
-                fail(where + ": sparse indices have a wrong component type");
-            if (static_cast<size_t>(a.sparse.indices.byteOffset) + n * isz > ilen ||
-                static_cast<size_t>(a.sparse.values.byteOffset) + n * elemSize > vlen)
-                fail(where + ": sparse data does not fit in its buffer views");
-            for (size_t k = 0; k < n; ++k) {
-                const unsigned char* ip = ib + a.sparse.indices.byteOffset + k * isz;
-                uint32_t target = 0;
-                if (isz == 1)
-                    target = *ip;
-                else if (isz == 2) {
-                    uint16_t v;
-                    std::memcpy(&v, ip, 2);
-                    target = v;
-                } else
-                    std::memcpy(&target, ip, 4);
-                if (target >= a.count)
-                    fail(where + ": sparse index " + std::to_string(target) + " is out of range (" +
-                         std::to_string(a.count) + " elements)");
-                decode(vb + a.sparse.values.byteOffset + k * elemSize,
-                       out + static_cast<size_t>(target) * static_cast<size_t>(components));
-            }
+            const unsigned char* ib =
+                viewBytes(model_.bufferViews[static_cast<size_t>(a.sparse.indices.bufferView)]) +
+                a.sparse.indices.byteOffset;
+            const unsigned char* vb =
+                viewBytes(model_.bufferViews[static_cast<size_t>(a.sparse.values.bufferView)]) +
+                a.sparse.values.byteOffset;
+            for (size_t k = 0; k < n; ++k)
+                decode(vb + k * elemSize, out + static_cast<size_t>(readIndex(ib + k * isz, isz)) *
+                                                    static_cast<size_t>(components));
         }
     }
 
@@ -498,7 +596,7 @@ class GltfImporter {
             mat.doubleSided = m.value("doubleSided", false);
             if (auto ext = m.find("extensions"); ext != m.end() && ext->contains(kEaselExtension))
                 readMaterialExtension((*ext)[kEaselExtension], ptr + "/extensions/" + kEaselExtension,
-                                      scene_.textures.size(), mat);
+                                      scene_.textures.size(), mat, &scene_.warnings);
             else
                 painterlyFromGltf(mat); // a plain glTF PBR material becomes a painterly one (alpha, sides)
             scene_.materials.push_back(std::move(mat));
@@ -565,21 +663,22 @@ class GltfImporter {
                 SourceGeometry g;
                 int comps = 0;
                 g.positions = toVectors<glm::vec3>(
-                    reader_.floats(pos->second, {3}, floatOnly, what + " POSITION", comps), 3);
+                    reader_.floats(pos->second, {3}, floatOnly, ptr + "/attributes/POSITION", comps), 3);
                 const size_t n = g.positions.size();
                 auto optional = [&](const char* name, std::vector<int> counts, const std::vector<int>& types,
                                     auto& dst) {
                     auto it = gp.attributes.find(name);
                     if (it == gp.attributes.end()) return;
                     int c = 0;
-                    auto flat = reader_.floats(it->second, counts, types, what + " " + name, c);
+                    const std::string ap = ptr + "/attributes/" + name;
+                    auto flat = reader_.floats(it->second, counts, types, ap, c);
                     using V = typename std::decay_t<decltype(dst)>::value_type;
                     dst = toVectors<V>(flat, c);
                     if (c == 3 && V::length() == 4)
                         for (auto& v : dst) v[3] = 1.0f; // RGB colour: opaque
                     if (dst.size() != n)
-                        fail(what + " " + name + ": " + std::to_string(dst.size()) +
-                             " elements, POSITION has " + std::to_string(n));
+                        fail(ap + ": accessor " + std::to_string(it->second) + " has " +
+                             std::to_string(dst.size()) + " elements, POSITION has " + std::to_string(n));
                 };
                 optional("NORMAL", {3}, floatOnly, g.normals);
                 optional("TEXCOORD_0", {2}, floatOrNorm, g.texcoords);
@@ -591,12 +690,12 @@ class GltfImporter {
 
                 std::vector<uint32_t> idx;
                 if (gp.indices >= 0) {
-                    idx = reader_.indices(gp.indices, what + " indices");
+                    idx = reader_.indices(gp.indices, ptr + "/indices", true);
                 } else {
                     idx.resize(n);
                     for (size_t i = 0; i < n; ++i) idx[i] = static_cast<uint32_t>(i);
                 }
-                g.triangles = assemble(gp.mode, idx, n, what + " indices");
+                g.triangles = assemble(gp.mode, idx, n, ptr + "/indices");
                 Primitive& prim = mesh.primitives.emplace_back();
                 buildPrimitive(std::move(g), stats, prim);
                 if (gp.material >= 0)
@@ -636,7 +735,7 @@ class GltfImporter {
             std::vector<uint32_t> verts;
             std::vector<glm::vec3> vals;
             if (k.verticesAccessor >= 0) {
-                verts = reader_.indices(k.verticesAccessor, kp + "/vertices");
+                verts = reader_.indices(k.verticesAccessor, kp + "/vertices", false);
                 int c = 0;
                 vals = toVectors<glm::vec3>(
                     reader_.floats(k.valuesAccessor, {3}, {TINYGLTF_COMPONENT_TYPE_FLOAT}, kp + "/values", c),
@@ -865,31 +964,108 @@ void checkExtensionsRequired(const json& doc) {
             fail("/extensionsRequired: requires the unsupported extension " + e.get<std::string>());
 }
 
+// tinygltf's file access, confined to the scene's folder: tinygltf joins each URI to the folder, and
+// then to "." (the working directory) as a fallback; only names under the folder that resolve (symbolic
+// links and ".." included) to a regular file inside it are read, through readFileBytes.
+struct SceneFolder {
+    std::filesystem::path root; // canonical
+    std::string prefix;         // root with a trailing separator, as tinygltf joins it
+    std::string refusal;        // why a file was not read, for the error message
+};
+
+bool insideFolder(const std::string& candidate, SceneFolder& f, bool record) {
+    namespace fs = std::filesystem;
+    if (candidate.rfind(f.prefix, 0) != 0) return false; // tinygltf's working-directory fallback
+    std::error_code ec;
+    const fs::path resolved = fs::weakly_canonical(fs::path(candidate), ec);
+    if (ec) return false;
+    const fs::path rel = resolved.lexically_relative(f.root);
+    const std::string shown = candidate.substr(f.prefix.size());
+    if (rel.empty() || *rel.begin() == "..") {
+        if (record)
+            f.refusal = "'" + shown + "' resolves to " + resolved.string() +
+                        ", outside the scene's folder; it is not read";
+        return false;
+    }
+    const fs::file_status st = fs::status(resolved, ec);
+    if (ec || !fs::exists(st)) return false;
+    if (!fs::is_regular_file(st)) {
+        if (record)
+            f.refusal = "'" + shown + "' is not a regular file (a device, FIFO or folder is never read)";
+        return false;
+    }
+    return true;
+}
+
+bool folderFileExists(const std::string& path, void* user) {
+    return insideFolder(path, *static_cast<SceneFolder*>(user), true);
+}
+
+std::string folderExpandPath(const std::string& path, void*) {
+    return path; // no ~ or $VAR expansion
+}
+
+bool folderReadFile(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* user) {
+    if (!insideFolder(path, *static_cast<SceneFolder*>(user), true)) {
+        if (err) *err += path + ": not read (outside the scene's folder or not a regular file)\n";
+        return false;
+    }
+    try {
+        *out = readFileBytes(path, std::numeric_limits<uint32_t>::max());
+        return true;
+    } catch (const std::exception& e) {
+        if (err) *err += std::string(e.what()) + "\n";
+        return false;
+    }
+}
+
+bool refuseWrite(std::string* err, const std::string& path, const std::vector<unsigned char>&, void*) {
+    if (err) *err += path + ": the importer writes no file\n";
+    return false;
+}
+
 Scene importFromBytes(const std::string& path, const std::vector<unsigned char>& bytes) {
+    if (bytes.empty()) fail("file is empty");
     const bool binary = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
+    GlbChunks glb;
+    if (binary) glb = glbChunks(bytes);
+    const std::string_view text =
+        binary ? std::string_view(glb.json)
+               : std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+    if (auto e = checkJsonDepth(text)) fail(*e);
     json doc;
     try {
-        if (binary)
-            doc = json::parse(glbJson(bytes));
-        else
-            doc = json::parse(bytes.begin(), bytes.end());
-    } catch (const json::parse_error& e) {
-        fail(std::string("not a glTF file (invalid JSON: ") + e.what() + ")");
+        doc = json::parse(text.begin(), text.end());
+    } catch (const json::exception& e) { // parse_error, or out_of_range for a number like 1e99999
+        fail("not a glTF file (invalid JSON: " + plainJsonMessage(e.what()) + ")");
     }
     if (auto e = checkGltfTypes(doc)) fail(*e);
     checkExtensionsRequired(doc);
+    if (auto e =
+            checkGltfRanges(doc, binary ? std::optional<uint64_t>(glb.binSize.value_or(0)) : std::nullopt))
+        fail(*e);
+    if (auto e = checkGltfUris(doc)) fail(*e);
+
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    SceneFolder folder;
+    folder.root = fs::weakly_canonical(fs::absolute(fs::path(path)).parent_path(), ec);
+    if (ec) fail("cannot resolve the scene's folder");
+    folder.prefix = folder.root.string();
+    if (folder.prefix.empty() || folder.prefix.back() != '/') folder.prefix += '/';
 
     tinygltf::TinyGLTF loader;
     loader.SetImageLoader(&keepEncodedImage, nullptr);
     loader.SetStoreOriginalJSONForExtrasAndExtensions(false);
+    loader.SetFsCallbacks({&folderFileExists, &folderExpandPath, &folderReadFile, &refuseWrite, &folder});
     tinygltf::Model model;
     std::string err, warn;
-    const std::string base = std::filesystem::path(path).parent_path().string();
-    bool ok =
-        binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, bytes.data(),
-                                             static_cast<unsigned>(bytes.size()), base)
-               : loader.LoadASCIIFromString(&model, &err, &warn, reinterpret_cast<const char*>(bytes.data()),
-                                            static_cast<unsigned>(bytes.size()), base);
+    const std::string base = folder.root.string();
+    bool ok = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, bytes.data(),
+                                                   static_cast<unsigned>(bytes.size()), base)
+                     : loader.LoadASCIIFromString(&model, &err, &warn, text.data(),
+                                                  static_cast<unsigned>(text.size()), base);
+    if (!folder.refusal.empty()) fail(folder.refusal);
     if (!ok) fail("cannot read the glTF data: " + firstLine(err.empty() ? warn : err));
     Scene scene = GltfImporter(model, doc).run();
     return scene;
@@ -898,12 +1074,17 @@ Scene importFromBytes(const std::string& path, const std::vector<unsigned char>&
 } // namespace
 
 Scene importGltf(const std::string& path) {
+    // A glTF file (and tinygltf's sizes) are 32-bit; readFileBytes refuses anything but a regular file.
+    const std::vector<unsigned char> bytes = readFileBytes(path, std::numeric_limits<uint32_t>::max());
     try {
-        return importFromBytes(path, readBytes(path));
+        return importFromBytes(path, bytes);
     } catch (const std::bad_alloc&) {
         throw std::runtime_error(path + ": out of memory while reading (file too large or corrupt)");
+    } catch (const std::length_error&) {
+        throw std::runtime_error(path +
+                                 ": a size in the file is too large to hold in memory (corrupt file?)");
     } catch (const json::exception& e) {
-        throw std::runtime_error(path + ": malformed glTF (" + std::string(e.what()) + ")");
+        throw std::runtime_error(path + ": malformed glTF (" + plainJsonMessage(e.what()) + ")");
     } catch (const std::exception& e) {
         throw std::runtime_error(path + ": " + e.what());
     }

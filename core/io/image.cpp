@@ -7,21 +7,44 @@
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <stdexcept>
 
 namespace easel {
 namespace {
+
+// Decoded images are limited to 64 Mpixel by default (a 16384x16384 texture would need 4 GiB as floats);
+// the environment variable EASEL_MAX_IMAGE_PIXELS (a positive whole number of pixels) overrides it.
+constexpr uint64_t kDefaultMaxImagePixels = uint64_t(64) << 20;
+constexpr const char* kMaxImagePixelsVariable = "EASEL_MAX_IMAGE_PIXELS";
+
+uint64_t maxImagePixels() {
+    const char* env = std::getenv(kMaxImagePixelsVariable);
+    if (!env || !*env) return kDefaultMaxImagePixels;
+    char* end = nullptr;
+    errno = 0;
+    const unsigned long long v = std::strtoull(env, &end, 10);
+    if (errno != 0 || !end || *end != '\0' || v == 0 || env[0] == '-') return kDefaultMaxImagePixels;
+    return v;
+}
 
 Image readFrom(std::unique_ptr<OIIO::ImageInput> in, const std::string& name) {
     if (!in) throw std::runtime_error(name + ": cannot read image (" + OIIO::geterror() + ")");
     const OIIO::ImageSpec& spec = in->spec();
     if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
         throw std::runtime_error(name + ": image has no pixels");
-    if (static_cast<long long>(spec.width) * spec.height > (1LL << 28))
+    // The size comes from the header (ImageInput::open reads only that): refuse before decoding.
+    const uint64_t pixels = static_cast<uint64_t>(spec.width) * static_cast<uint64_t>(spec.height);
+    const uint64_t limit = maxImagePixels();
+    if (pixels > limit || spec.nchannels > 16)
         throw std::runtime_error(name + ": image is too large (" + std::to_string(spec.width) + "x" +
-                                 std::to_string(spec.height) + ")");
+                                 std::to_string(spec.height) + ", " + std::to_string(spec.nchannels) +
+                                 " channels; the limit is " + std::to_string(limit) + " pixels, set " +
+                                 kMaxImagePixelsVariable + " to change it)");
     Image img;
     img.width = spec.width;
     img.height = spec.height;
