@@ -434,6 +434,9 @@ const char* modeName(int mode) {
     }
 }
 
+// Deepest node hierarchy accepted (the editor's outliner and other tree walks stay far from any limit).
+constexpr size_t kMaxNodeDepth = 1024;
+
 class GltfImporter {
   public:
     GltfImporter(const tinygltf::Model& model, const json& doc) : model_(model), doc_(doc), reader_(model) {}
@@ -902,11 +905,29 @@ class GltfImporter {
             scene_.nodes.push_back(std::move(node));
         }
         // With at most one parent each, a loop is a chain of parents that comes back to where it started.
+        // Linear time (a chain of 100,000 nodes must not take 10^10 steps): each node's depth is found once,
+        // walking up only to the first node whose depth is known.
+        constexpr size_t kUnknown = std::numeric_limits<size_t>::max(), kOnPath = kUnknown - 1;
+        std::vector<size_t> depth(count, kUnknown);
+        std::vector<size_t> path;
         for (size_t i = 0; i < count; ++i) {
-            size_t steps = 0;
-            for (int p = parent[i]; p >= 0; p = parent[static_cast<size_t>(p)])
-                if (static_cast<size_t>(p) == i || ++steps > count)
-                    fail(indexed("nodes", i) + ": node loop (the node is its own ancestor; recursive nodes)");
+            if (depth[i] != kUnknown) continue;
+            path.clear();
+            size_t n = i;
+            while (true) { // up to a root, or to a node whose depth is known
+                if (depth[n] == kOnPath)
+                    fail(indexed("nodes", n) + ": node loop (the node is its own ancestor; recursive nodes)");
+                if (depth[n] != kUnknown) break;
+                depth[n] = kOnPath;
+                path.push_back(n);
+                if (parent[n] < 0) break;
+                n = static_cast<size_t>(parent[n]);
+            }
+            size_t d = depth[n] == kOnPath ? 0 : depth[n] + 1; // kOnPath: n is the root that ended the walk
+            for (size_t k = path.size(); k-- > 0;) depth[path[k]] = d++;
+            if (depth[i] > kMaxNodeDepth)
+                fail(indexed("nodes", i) + ": the node hierarchy is deeper than " +
+                     std::to_string(kMaxNodeDepth) + " levels");
         }
         parent_ = std::move(parent);
     }

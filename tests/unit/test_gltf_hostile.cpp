@@ -331,6 +331,26 @@ TEST_F(GltfHostile, DeepNestingIsRefusedBeforeAnyParser) {
         EXPECT_EQ(gerr.rfind(glbPath + ": JSON nested deeper than 64 levels", 0), 0u) << gerr;
     }
 
+    // A node hierarchy is walked in linear time and limited in depth: a chain of 100,000 nodes is refused at
+    // once (it used to take ~10^10 steps), a chain of 1,000 loads, a loop is still found.
+    auto chain = [&](size_t n, bool loop) {
+        GltfBuilder c;
+        triangle(c);
+        c.doc["nodes"] = json::array();
+        for (size_t i = 0; i < n; ++i)
+            c.doc["nodes"].push_back(i + 1 < n ? json{{"children", {i + 1}}} : json{{"mesh", 0}});
+        if (loop) c.doc["nodes"][n - 1]["children"] = {0};
+        return c.write(dir + "/chain" + std::to_string(n) + (loop ? "loop" : "") + ".gltf");
+    };
+    const std::string longChain = chain(100000, false);
+    EXPECT_EQ(loadError(longChain),
+              longChain + ": /nodes/1025: the node hierarchy is deeper than 1024 levels");
+    Scene thousand = loadScene(chain(1000, false));
+    EXPECT_EQ(thousand.nodes.size(), 1000u);
+    const std::string looped = chain(500, true);
+    EXPECT_EQ(loadError(looped),
+              looped + ": /nodes/0: node loop (the node is its own ancestor; recursive nodes)");
+
     // Brackets inside strings do not count; nesting within the limit loads.
     GltfBuilder ok;
     triangle(ok);
