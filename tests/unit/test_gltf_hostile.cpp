@@ -10,6 +10,7 @@
 
 #include <sys/stat.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <functional>
 #include <limits>
@@ -850,4 +851,72 @@ TEST_F(GltfHostile, RefusalsAreReadableAndValidFilesLoadBitIdentically) {
     saveScene(s, dir + "/valid.glb");
     Scene again = loadScene(dir + "/valid.glb");
     expectSameScene(s, again);
+}
+
+// ---- every class at once: each byte of a small GLB flipped, and every truncation ----
+
+TEST_F(GltfHostile, EveryByteFlipAndTruncationOfAGlbIsHandled) {
+    // A GLB that uses most of the reader: indices, a sparse accessor, a texture from a buffer view, painted
+    // keys and stylization values.
+    Image img;
+    img.width = img.height = 2;
+    img.channels = 3;
+    img.pixels.assign(12, 0.25f);
+    writeImage(dir + "/t.png", img);
+    const std::vector<unsigned char> png = fileBytes(dir + "/t.png");
+    GltfBuilder b;
+    triangle(b);
+    const int imageView = b.view(png.data(), png.size());
+    b.doc["images"] = json::array({{{"bufferView", imageView}, {"mimeType", "image/png"}}});
+    b.doc["textures"] = json::array({{{"source", 0}}});
+    b.doc["materials"] = json::array({{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}});
+    b.doc["meshes"][0]["primitives"][0]["material"] = 0;
+    std::vector<uint8_t> sparseIdx = {1, 3};
+    std::vector<glm::vec3> sparseVal = {{0, 0, 1}, {0, 0, 2}};
+    const int si = b.view(sparseIdx.data(), 2), sv = b.view(sparseVal.data(), 24);
+    b.doc["accessors"][0]["sparse"] = {{"count", 2},
+                                       {"indices", {{"bufferView", si}, {"componentType", 5121}}},
+                                       {"values", {{"bufferView", sv}}}};
+    b.doc["accessors"][0].erase("min");
+    b.doc["accessors"][0].erase("max");
+    std::vector<uint32_t> keyVerts = {0, 2};
+    const int kv = b.indices32(keyVerts), kval = b.vec3s({{0.5f, 0, 0}, {1, 0, 0}});
+    b.doc["meshes"][0]["primitives"][0]["extensions"]["EASEL_stylization"]["keys"]["pigment"] =
+        json::array({{{"time", 0.5}, {"vertices", kv}, {"values", kval}}});
+    b.doc["extensions"]["EASEL_stylization"] = {
+        {"style", "watercolor"},
+        {"params", {{"bleedingRadius", 12}}},
+        {"timeline", {{"fps", 24}, {"firstFrame", 1}, {"lastFrame", 48}}}};
+    json d = b.doc;
+    d["buffers"] = json::array({{{"byteLength", b.bin.size()}}});
+    const std::vector<unsigned char> good = glb(d.dump(), b.bin);
+    const std::string path = dir + "/mutant.glb";
+    writeBytes(path, good);
+    ASSERT_NO_THROW(loadScene(path));
+
+    size_t loaded = 0, refused = 0;
+    auto attempt = [&](const std::vector<unsigned char>& bytes, const std::string& what) {
+        writeBytes(path, bytes);
+        const std::string err = loadError(path);
+        if (err.empty()) {
+            ++loaded;
+            return;
+        }
+        ++refused;
+        SCOPED_TRACE(what);
+        expectReadable(path, err);
+    };
+    for (size_t i = 0; i < good.size(); ++i)
+        for (unsigned char v : {0x00, 0xFF, 0x7B /* { */, 0x22 /* " */}) {
+            if (good[i] == v) continue;
+            std::vector<unsigned char> m = good;
+            m[i] = v;
+            attempt(m, "byte " + std::to_string(i) + " = " + std::to_string(v));
+        }
+    for (size_t keep = 0; keep < good.size(); keep += 7)
+        attempt(std::vector<unsigned char>(good.begin(), good.begin() + static_cast<std::ptrdiff_t>(keep)),
+                "first " + std::to_string(keep) + " bytes");
+    std::printf("%zu-byte GLB: %zu mutants loaded, %zu refused readably\n", good.size(), loaded, refused);
+    EXPECT_GT(refused, good.size()); // most mutations break the file ...
+    EXPECT_GT(loaded, 0u);           // ... some (in names, padding, values) do not
 }
