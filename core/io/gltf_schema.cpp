@@ -496,6 +496,35 @@ std::optional<std::string> checkGltfRanges(const json& doc, std::optional<uint64
             if (!s["indices"].contains("componentType")) return sp + "/indices/componentType: missing";
         }
     }
+    // Primitive references that tinygltf follows itself (with messages that would not name the element).
+    const json& meshes = arrayOf(doc, "meshes");
+    for (size_t m = 0; m < meshes.size(); ++m) {
+        const json& prims = arrayOf(meshes[m], "primitives");
+        for (size_t k = 0; k < prims.size(); ++k) {
+            const json& pr = prims[k];
+            const std::string p = ptrOf("meshes", m) + "/primitives/" + std::to_string(k);
+            auto accessorRef = [&](const json& j, const std::string& where) -> std::optional<std::string> {
+                if (j.get<uint64_t>() >= accessors.size())
+                    return where + ": accessor " + j.dump() + " does not exist (" +
+                           std::to_string(accessors.size()) + " accessors)";
+                return std::nullopt;
+            };
+            if (pr.contains("indices")) {
+                if (auto e = accessorRef(pr["indices"], p + "/indices")) return e;
+                if (!accessors[pr["indices"].get<size_t>()].contains("bufferView"))
+                    return p + "/indices: accessor " + pr["indices"].dump() +
+                           " has no buffer view (indices need one)";
+            }
+            if (!pr.contains("attributes")) return p + "/attributes: missing";
+            for (auto it = pr["attributes"].begin(); it != pr["attributes"].end(); ++it)
+                if (auto e = accessorRef(*it, p + "/attributes/" + it.key())) return e;
+            const json& targets = arrayOf(pr, "targets");
+            for (size_t t = 0; t < targets.size(); ++t)
+                for (auto it = targets[t].begin(); it != targets[t].end(); ++it)
+                    if (auto e = accessorRef(*it, p + "/targets/" + std::to_string(t) + "/" + it.key()))
+                        return e;
+        }
+    }
     const json& images = arrayOf(doc, "images");
     for (size_t i = 0; i < images.size(); ++i) {
         const json& im = images[i];

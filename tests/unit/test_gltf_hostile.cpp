@@ -266,6 +266,22 @@ TEST_F(GltfHostile, AccessorAndBufferViewBoundsAreCheckedIn64Bits) {
              b.doc["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", 40}, {"byteLength", 100000}});
              b.doc["images"] = json::array({{{"bufferView", 2}, {"mimeType", "image/png"}}});
          }},
+        {"missing-accessor", "/meshes/0/primitives/0/indices: accessor 9 does not exist (2 accessors)",
+         [](GltfBuilder& b) {
+             triangle(b);
+             b.doc["meshes"][0]["primitives"][0]["indices"] = 9;
+         }},
+        {"indices-without-view",
+         "/meshes/0/primitives/0/indices: accessor 1 has no buffer view (indices need one)",
+         [](GltfBuilder& b) {
+             triangle(b);
+             b.doc["accessors"][1].erase("bufferView");
+         }},
+        {"missing-target-accessor", "/meshes/0/primitives/0/targets/0/POSITION: accessor 5 does not exist",
+         [](GltfBuilder& b) {
+             triangle(b);
+             b.doc["meshes"][0]["primitives"][0]["targets"] = json::array({{{"POSITION", 5}}});
+         }},
         {"view-of-missing-buffer", "/bufferViews/0/buffer: buffer 3 does not exist (1)",
          [](GltfBuilder& b) {
              triangle(b);
