@@ -187,7 +187,7 @@ ParamValue paramFromJson(const json& j, const std::string& ptr) {
     if (j.is_number()) return j.get<double>();
     if (j.is_string()) return j.get<std::string>();
     if (j.is_array() && j.size() == 3 && j[0].is_number() && j[1].is_number() && j[2].is_number())
-        return glm::vec3(j[0].get<float>(), j[1].get<float>(), j[2].get<float>());
+        return glm::vec3(numberF(j[0], ptr + "/0"), numberF(j[1], ptr + "/1"), numberF(j[2], ptr + "/2"));
     bad(ptr, "expected a number, boolean, string or colour [r, g, b]");
 }
 
