@@ -2,6 +2,7 @@
 
 #include "io/atomic_file.h"
 #include "io/easel_extension.h"
+#include "io/gltf_animation.h"
 #include "io/gltf_import.h"
 #include "io/primitive_builder.h"
 
@@ -59,6 +60,7 @@ class GltfWriter {
         writeCameras();
         writeLights();
         writeNodes();
+        writeAnimations();
         json root = {{"nodes", roots()}};
         if (!scene_.name.empty()) root["name"] = scene_.name;
         doc_["scenes"] = json::array({root});
@@ -103,6 +105,15 @@ class GltfWriter {
         }
         accessors_.push_back(a);
         return static_cast<int>(accessors_.size() - 1);
+    }
+
+    // Node animations: io/gltf_animation.h.
+    void writeAnimations() {
+        json a = exportAnimations(scene_, [&](const std::vector<float>& d, int n, bool minMax) {
+            const char* type = n == 1 ? "SCALAR" : n == 3 ? "VEC3" : "VEC4";
+            return addAccessor(d.data(), d.size() / static_cast<size_t>(n), kFloat, type, n, 0, minMax);
+        });
+        if (!a.empty()) doc_["animations"] = a;
     }
 
     json textureInfo(const TextureRef& r, const char* strengthKey = nullptr) {

@@ -2,6 +2,7 @@
 #include "io/gltf_import.h"
 
 #include "io/easel_extension.h"
+#include "io/gltf_animation.h"
 #include "io/gltf_schema.h"
 #include "io/image.h"
 #include "io/primitive_builder.h"
@@ -367,9 +368,6 @@ class GltfImporter {
             if (!known.count(e.get<std::string>()))
                 scene_.warnings.push_back("extension " + e.get<std::string>() +
                                           " is not supported and was ignored");
-        if (!model_.animations.empty())
-            scene_.warnings.push_back(std::to_string(model_.animations.size()) +
-                                      " animation(s) not imported (rest pose used)");
         if (!model_.skins.empty())
             scene_.warnings.push_back(std::to_string(model_.skins.size()) +
                                       " skin(s) not imported: meshes are in their bind pose");
@@ -892,6 +890,7 @@ Scene importFromBytes(const std::string& path, const std::vector<unsigned char>&
                                             static_cast<unsigned>(bytes.size()), base);
     if (!ok) fail("cannot read the glTF data: " + firstLine(err.empty() ? warn : err));
     Scene scene = GltfImporter(model, doc).run();
+    importAnimations(model, scene); // node TRS animations: io/gltf_animation.h
     return scene;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // The scene model: nodes, meshes, materials, textures, cameras, lights and Easel's art-direction state.
 // GL-free and ImGui-free: tested without a context.
+#include "scene/animation.h"
 #include "scene/material.h"
 #include "scene/mesh.h"
 #include "scene/param_value.h"
@@ -111,6 +112,7 @@ struct Scene {
     Stylization stylization;
     std::vector<ParamTrack> paramTracks;
     Timeline timeline;
+    std::vector<Animation> animations; // glTF node animations (scene/animation.h)
 
     std::vector<std::string> warnings; // import warnings, for `easel info` and the editor's log
 

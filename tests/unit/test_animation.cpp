@@ -1,0 +1,196 @@
+// Node animations (scene/animation.h) and their glTF import/export (io/gltf_animation.h), against values
+// computed by hand.
+#include "gltf_test_support.h"
+#include "io/scene_io.h"
+#include "scene/animation.h"
+#include "scene/primitives.h"
+#include "scene/scene.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace easel;
+using easel::test::json;
+
+namespace {
+
+AnimationSampler sampler(std::vector<float> in, std::vector<float> out, AnimationInterpolation i) {
+    AnimationSampler s;
+    s.input = std::move(in);
+    s.output = std::move(out);
+    s.interpolation = i;
+    return s;
+}
+
+void expectVec(glm::vec4 got, glm::vec4 want, float eps = 1e-6f) {
+    for (int c = 0; c < 4; ++c) EXPECT_NEAR(got[c], want[c], eps) << "component " << c;
+}
+
+} // namespace
+
+TEST(Animation, LinearTranslationInterpolatesAndClamps) {
+    auto s = sampler({0.0f, 2.0f}, {0, 0, 0, 4, 2, -2}, AnimationInterpolation::Linear);
+    ASSERT_FALSE(checkAnimationSampler(s, AnimationPath::Translation));
+    // s = 0.25 at t = 0.5: a quarter of the way.
+    expectVec(sampleAnimation(s, AnimationPath::Translation, 0.5), {1.0f, 0.5f, -0.5f, 0.0f});
+    expectVec(sampleAnimation(s, AnimationPath::Translation, 1.5), {3.0f, 1.5f, -1.5f, 0.0f});
+    // Before the first key and after the last the end keys hold; a key's time gives the key exactly.
+    expectVec(sampleAnimation(s, AnimationPath::Translation, -1.0), {0, 0, 0, 0}, 0.0f);
+    expectVec(sampleAnimation(s, AnimationPath::Translation, 2.0), {4, 2, -2, 0}, 0.0f);
+    expectVec(sampleAnimation(s, AnimationPath::Translation, 9.0), {4, 2, -2, 0}, 0.0f);
+}
+
+TEST(Animation, StepHoldsUntilTheNextKey) {
+    auto s = sampler({0.0f, 1.0f, 3.0f}, {1, 1, 1, 2, 2, 2, 5, 5, 5}, AnimationInterpolation::Step);
+    expectVec(sampleAnimation(s, AnimationPath::Scale, 0.999), {1, 1, 1, 0}, 0.0f);
+    expectVec(sampleAnimation(s, AnimationPath::Scale, 1.0), {2, 2, 2, 0}, 0.0f);
+    expectVec(sampleAnimation(s, AnimationPath::Scale, 2.9), {2, 2, 2, 0}, 0.0f);
+    expectVec(sampleAnimation(s, AnimationPath::Scale, 3.0), {5, 5, 5, 0}, 0.0f);
+}
+
+TEST(Animation, LinearRotationIsSlerpOnTheShortArc) {
+    const float h = std::sqrt(0.5f);
+    // Identity to 90 degrees about Z: halfway is 45 degrees, (0, 0, sin 22.5, cos 22.5).
+    auto s = sampler({0.0f, 1.0f}, {0, 0, 0, 1, 0, 0, h, h}, AnimationInterpolation::Linear);
+    expectVec(sampleAnimation(s, AnimationPath::Rotation, 0.5), {0, 0, 0.3826834f, 0.9238795f});
+    // A quarter: 22.5 degrees, (0, 0, sin 11.25, cos 11.25).
+    expectVec(sampleAnimation(s, AnimationPath::Rotation, 0.25), {0, 0, 0.1950903f, 0.9807853f});
+    // The same rotation written with the opposite sign goes the short way too.
+    auto n = sampler({0.0f, 1.0f}, {0, 0, 0, 1, 0, 0, -h, -h}, AnimationInterpolation::Linear);
+    expectVec(sampleAnimation(n, AnimationPath::Rotation, 0.5), {0, 0, 0.3826834f, 0.9238795f});
+}
+
+TEST(Animation, CubicSplineIsHermiteWithTangentsScaledByTheInterval) {
+    // x from 0 to 1 over [0, 1], zero tangents: smoothstep, 3 s^2 - 2 s^3; at s = 0.25: 0.15625.
+    // Elements per key: in-tangent, value, out-tangent.
+    auto flat = sampler({0.0f, 1.0f}, {0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 0},
+                        AnimationInterpolation::CubicSpline);
+    ASSERT_FALSE(checkAnimationSampler(flat, AnimationPath::Translation));
+    EXPECT_NEAR(sampleAnimation(flat, AnimationPath::Translation, 0.25).x, 0.15625f, 1e-6f);
+    EXPECT_NEAR(sampleAnimation(flat, AnimationPath::Translation, 0.5).x, 0.5f, 1e-6f);
+    // Over [0, 2] with slope 1 at both ends: d = 2, s = 0.25 at t = 0.5:
+    //   2 (s^3 - 2 s^2 + s) + (3 s^2 - 2 s^3) + 2 (s^3 - s^2) = 0.28125 + 0.15625 - 0.09375 = 0.34375.
+    auto sloped = sampler({0.0f, 2.0f}, {1, 0, 0, 0, 0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0},
+                          AnimationInterpolation::CubicSpline);
+    EXPECT_NEAR(sampleAnimation(sloped, AnimationPath::Translation, 0.5).x, 0.34375f, 1e-6f);
+    // Keys hold their values exactly; outside the keys the end values hold.
+    EXPECT_EQ(sampleAnimation(sloped, AnimationPath::Translation, 2.0).x, 1.0f);
+    EXPECT_EQ(sampleAnimation(sloped, AnimationPath::Translation, -3.0).x, 0.0f);
+}
+
+TEST(Animation, SamplerChecksNameTheProblem) {
+    auto bad = sampler({0.0f, 0.0f}, {0, 0, 0, 1, 1, 1}, AnimationInterpolation::Linear);
+    auto e = checkAnimationSampler(bad, AnimationPath::Translation);
+    ASSERT_TRUE(e);
+    EXPECT_NE(e->find("increase"), std::string::npos) << *e;
+    auto shortOut = sampler({0.0f, 1.0f}, {0, 0, 0, 1}, AnimationInterpolation::Linear);
+    e = checkAnimationSampler(shortOut, AnimationPath::Rotation);
+    ASSERT_TRUE(e);
+    EXPECT_NE(e->find("need 8"), std::string::npos) << *e;
+    auto cubic = sampler({0.0f, 1.0f}, {0, 0, 0, 1, 1, 1}, AnimationInterpolation::CubicSpline);
+    e = checkAnimationSampler(cubic, AnimationPath::Scale);
+    ASSERT_TRUE(e);
+    EXPECT_NE(e->find("CUBICSPLINE"), std::string::npos) << *e;
+}
+
+TEST(Animation, ApplyWritesNodeTransformsAndSkipsMatrixNodes) {
+    Scene s;
+    s.nodes.resize(2);
+    s.nodes[1].transform.useMatrix = true;
+    Animation a;
+    a.samplers.push_back(sampler({0.0f, 1.0f}, {0, 0, 0, 2, 0, 0}, AnimationInterpolation::Linear));
+    a.channels.push_back({0, 0, AnimationPath::Translation});
+    a.channels.push_back({0, 1, AnimationPath::Translation});
+    a.channels.push_back({0, 7, AnimationPath::Translation}); // no such node: skipped
+    s.animations.push_back(a);
+    EXPECT_TRUE(applyAnimations(s, 0.5));
+    EXPECT_EQ(s.nodes[0].transform.translation, glm::vec3(1, 0, 0));
+    EXPECT_EQ(s.nodes[1].transform.translation, glm::vec3(0));
+    EXPECT_FALSE(applyAnimations(s, 0.5)); // nothing changes the second time
+    auto range = animationTimeRange(s.animations);
+    ASSERT_TRUE(range);
+    EXPECT_EQ(range->first, 0.0);
+    EXPECT_EQ(range->second, 1.0);
+}
+
+namespace {
+
+Scene animatedDemo() {
+    Scene s = makeDemoScene();
+    const float h = std::sqrt(0.5f);
+    Animation a;
+    a.name = "spin";
+    a.samplers.push_back(
+        sampler({0.0f, 1.0f, 2.0f}, {0, 0, 0, 0, 1, 0, 0, 0, 0}, AnimationInterpolation::Linear));
+    a.samplers.push_back(sampler({0.0f, 1.0f}, {0, 0, 0, 1, 0, h, 0, h}, AnimationInterpolation::Step));
+    a.samplers.push_back(sampler({0.0f, 1.5f}, {0, 0, 0, 1, 1, 1, 0.5f, 0, 0, 0, 0, 0, 2, 2, 2, 0, 0, 0},
+                                 AnimationInterpolation::CubicSpline));
+    a.channels.push_back({0, 1, AnimationPath::Translation});
+    a.channels.push_back({1, 2, AnimationPath::Rotation});
+    a.channels.push_back({2, 3, AnimationPath::Scale});
+    s.animations.push_back(a);
+    return s;
+}
+
+} // namespace
+
+TEST(GltfAnimation, RoundTripsThroughGltfAndGlb) {
+    const Scene s = animatedDemo();
+    const std::string dir = test::tempDir("animation");
+    for (const char* name : {"/anim.gltf", "/anim.glb"}) {
+        SCOPED_TRACE(name);
+        const std::string path = dir + name;
+        saveScene(s, path);
+        Scene back = loadScene(path);
+        ASSERT_EQ(back.animations.size(), 1u);
+        EXPECT_EQ(back.animations, s.animations); // bit for bit: float accessors
+        for (const auto& w : back.warnings) EXPECT_EQ(w.find("animation"), std::string::npos) << w;
+        if (auto r = test::validate(path)) {
+            EXPECT_EQ(r->errors, 0) << r->codes;
+        }
+    }
+}
+
+TEST(GltfAnimation, ImportErrorsNameTheField) {
+    const std::string dir = test::tempDir("animation_bad");
+    const std::string good = dir + "/good.gltf";
+    saveScene(animatedDemo(), good);
+    json doc = json::parse(std::ifstream(good));
+    auto variant = [&](const std::string& name, auto edit) {
+        json d = doc;
+        edit(d);
+        const std::string p = dir + "/" + name + ".gltf";
+        std::ofstream(p) << d.dump();
+        // The .bin beside the original is shared by every variant.
+        return p;
+    };
+    auto expectError = [&](const std::string& path, const std::string& fragment) {
+        try {
+            loadScene(path);
+            ADD_FAILURE() << path << " loaded";
+        } catch (const std::exception& e) {
+            EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+            EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+        }
+    };
+    expectError(variant("node", [](json& d) { d["animations"][0]["channels"][0]["target"]["node"] = 99; }),
+                "/animations/0/channels/0/target/node: node 99 does not exist");
+    expectError(variant("sampler", [](json& d) { d["animations"][0]["channels"][1]["sampler"] = 5; }),
+                "/animations/0/channels/1/sampler: sampler 5 does not exist");
+    expectError(
+        variant("interp", [](json& d) { d["animations"][0]["samplers"][0]["interpolation"] = "BOUNCE"; }),
+        "/animations/0/samplers/0/interpolation: unknown interpolation 'BOUNCE'");
+    // Rotation output read as translation: the accessor is VEC4, a translation needs VEC3.
+    expectError(
+        variant("type", [](json& d) { d["animations"][0]["channels"][1]["target"]["path"] = "translation"; }),
+        "/animations/0/samplers/1/output");
+    // Morph-target weights are skipped with a warning, not an error.
+    Scene w = loadScene(
+        variant("weights", [](json& d) { d["animations"][0]["channels"][2]["target"]["path"] = "weights"; }));
+    ASSERT_EQ(w.animations.size(), 1u);
+    EXPECT_EQ(w.animations[0].channels.size(), 2u);
+    bool warned = false;
+    for (const auto& m : w.warnings) warned |= m.find("morph-target weights") != std::string::npos;
+    EXPECT_TRUE(warned);
+}
