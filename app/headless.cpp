@@ -5,6 +5,7 @@
 #include "io/scene_io.h"
 #include "render/renderer.h"
 #include "scene_source.h"
+#include "sequence.h"
 
 #include <nlohmann/json.hpp>
 
@@ -21,6 +22,20 @@ std::string shaderRoot() {
     return std::string(EASEL_SOURCE_DIR) + "/shaders";
 }
 
+double median(std::vector<double> v) {
+    if (v.empty()) return 0.0;
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+}
+
+} // namespace
+
+Headless::Headless(const Options& o)
+    : scene(openScene(o.scene)), context(gpu::createHeadlessContext()), shaders(shaderRoot()),
+      renderer(shaders) {
+    applyOverrides(scene, o);
+}
+
 ViewCamera cameraFor(const Scene& scene, int w, int h) {
     if (auto c = firstSceneCamera(scene, w, h)) return *c;
     OrbitCamera orbit = framedCamera(scene);
@@ -29,60 +44,43 @@ ViewCamera cameraFor(const Scene& scene, int w, int h) {
     return orbit.view(w, h, radius);
 }
 
-bool displayTarget(const render::PassGraph& graph, const std::string& name) {
+bool isDisplayTarget(const render::PassGraph& graph, const std::string& name) {
     for (const auto& t : graph.targets())
         if (t.name == name) return t.format == TargetFormat::RGBA8;
     return false;
 }
 
-double median(std::vector<double> v) {
-    if (v.empty()) return 0.0;
-    std::sort(v.begin(), v.end());
-    return v[v.size() / 2];
+void checkShaders(const gpu::ShaderLibrary& shaders) {
+    for (const auto& d : shaders.diagnostics())
+        std::fprintf(stderr, "easel: shader %s failed:\n%s", d.variant.c_str(), d.log.c_str());
+    if (!shaders.diagnostics().empty()) throw std::runtime_error("shaders failed to compile (see above)");
 }
 
-// What `render` and `bench` share: the scene with its overrides, a headless context, a renderer, a camera.
-struct Headless {
-    explicit Headless(const Options& o)
-        : scene(loaded(o)), context(gpu::createHeadlessContext()), shaders(shaderRoot()), renderer(shaders),
-          cam(cameraFor(scene, o.width, o.height)) {}
-    static Scene loaded(const Options& o) {
-        Scene s = openScene(o.scene);
-        applyOverrides(s, o);
-        return s;
-    }
-    Scene scene;
-    std::unique_ptr<gpu::Context> context;
-    gpu::ShaderLibrary shaders;
-    render::Renderer renderer;
-    ViewCamera cam;
-};
-
-} // namespace
+void checkTarget(const render::Renderer& renderer, const std::string& name) {
+    if (renderer.graph().target(name)) return;
+    std::string names;
+    for (const auto& t : renderer.graph().targets()) names += (names.empty() ? "" : ", ") + t.name;
+    throw std::runtime_error("--target: no target '" + name + "' (available: " + names + ")");
+}
 
 int runRender(const Options& o) {
+    if (!o.frameSpec.empty() || hasFramePattern(o.output) || !o.aovs.empty()) return runSequence(o);
     Headless h(o);
     Scene& scene = h.scene;
     gpu::ShaderLibrary& shaders = h.shaders;
     render::Renderer& renderer = h.renderer;
-    const ViewCamera& cam = h.cam;
+    const ViewCamera cam = cameraFor(scene, o.width, o.height);
     // Two frames: the second has a valid previous-frame depth and velocity.
     renderer.render(scene, cam, {o.width, o.height}, o.scale);
     renderer.render(scene, cam, {o.width, o.height}, o.scale);
-    for (const auto& d : shaders.diagnostics())
-        std::fprintf(stderr, "easel: shader %s failed:\n%s", d.variant.c_str(), d.log.c_str());
-    if (!shaders.diagnostics().empty()) throw std::runtime_error("shaders failed to compile (see above)");
-    if (!renderer.graph().target(o.target)) {
-        std::string names;
-        for (const auto& t : renderer.graph().targets()) names += (names.empty() ? "" : ", ") + t.name;
-        throw std::runtime_error("--target: no target '" + o.target + "' (available: " + names + ")");
-    }
+    checkShaders(shaders);
+    checkTarget(renderer, o.target);
     std::string ext = o.output.size() >= 4 ? o.output.substr(o.output.size() - 4) : "";
     std::transform(ext.begin(), ext.end(), ext.begin(),
                    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
     bool exr = ext == ".exr";
     if (!exr && ext != ".png") throw std::runtime_error("--output: use a .png or .exr file name");
-    if (!exr && !displayTarget(renderer.graph(), o.target))
+    if (!exr && !isDisplayTarget(renderer.graph(), o.target))
         std::fprintf(
             stderr,
             "easel: warning: '%s' is a float target; PNG clamps it to 0..1 (use .exr to keep values)\n",
@@ -98,7 +96,7 @@ int runBench(const Options& o) {
     auto& context = h.context;
     gpu::ShaderLibrary& shaders = h.shaders;
     render::Renderer& renderer = h.renderer;
-    const ViewCamera& cam = h.cam;
+    const ViewCamera cam = cameraFor(scene, o.width, o.height);
     const int warmup = 3;
     std::map<std::string, std::vector<double>> gpuMs, cpuMs;
     std::vector<double> frameMs;

@@ -1,7 +1,30 @@
 #pragma once
+#include "gpu/context.h"
 #include "options.h"
+#include "render/renderer.h"
+#include "scene/scene.h"
+
+#include <memory>
 
 namespace easel::app {
+
+// What `render`, sequences and `bench` share: the scene with its overrides, a headless context, a renderer.
+struct Headless {
+    explicit Headless(const Options& o);
+    Scene scene;
+    std::unique_ptr<gpu::Context> context;
+    gpu::ShaderLibrary shaders;
+    render::Renderer renderer;
+};
+
+// The scene's first camera, or else one framing the whole scene.
+ViewCamera cameraFor(const Scene& scene, int w, int h);
+// Throws (after printing the compiler logs) when a shader failed to compile.
+void checkShaders(const gpu::ShaderLibrary& shaders);
+// Throws listing the available targets when the graph has no target `name`.
+void checkTarget(const render::Renderer& renderer, const std::string& name);
+bool isDisplayTarget(const render::PassGraph& graph, const std::string& name);
+
 // `easel render`: one frame, headless, written to PNG or EXR. Returns the exit code.
 int runRender(const Options& options);
 // `easel bench`: per-pass GPU/CPU medians and counts as JSON on stdout. Returns the exit code.

@@ -1,5 +1,6 @@
 // easel: the editor, headless rendering, benchmarks, scene info and conversion in one executable.
 #include "editor_app.h"
+#include "farm.h"
 #include "headless.h"
 #include "options.h"
 
@@ -22,6 +23,8 @@ int main(int argc, char** argv) {
             return runInfo(o);
         case Command::Convert:
             return runConvert(o);
+        case Command::Farm:
+            return runFarm(o);
         case Command::Edit:
             return runEditor(o);
         }

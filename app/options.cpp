@@ -42,10 +42,19 @@ std::string usage() {
            "  easel render [SCENE] --output PATH [--size WxH] [--scale S] [--target NAME]\n"
            "               [--preset FILE] [--material-preset FILE] [--style NAME] [--param NAME=VALUE]...\n"
            "      render headless; PNG for display targets, EXR for float targets (negative values kept)\n"
+           "  easel render [SCENE] --frames A-B[:STEP] --output shot.####.png|.exr [--fps F] [--resume]\n"
+           "               [--progress bar|lines|json|none] [--aov NAME[,NAME...]|all] [render options]\n"
+           "      render a sequence (#### = the frame number, zero padded); keys and glTF animations are\n"
+           "      evaluated per frame; without --frames an output with #### renders the scene's frame range\n"
            "  easel bench [SCENE] [--size WxH] [--style NAME] [--frames N] [--scale S]\n"
            "      time every pass; prints JSON\n"
            "  easel info SCENE       print the scene's contents as JSON\n"
            "  easel convert IN OUT   convert any supported format to glTF/GLB\n"
+           "  easel farm submit [SCENE] --frames A-B --chunk N --output PATTERN [--job-dir DIR]\n"
+           "             [--partition P] [--sbatch-arg ARG]... [render options]\n"
+           "      submit a Slurm job array (sbatch --array), one task per chunk of frames\n"
+           "  easel farm status [DIR]              the job's tasks and the frames on disk\n"
+           "  easel farm collect [DIR] [--resubmit] check every frame; list (and resubmit) missing ones\n"
            "  easel --help\n";
 }
 
@@ -63,14 +72,31 @@ Options parseOptions(int argc, char** argv) {
             o.command = Command::Info, i = 1;
         else if (c == "convert")
             o.command = Command::Convert, i = 1;
+        else if (c == "farm") {
+            o.command = Command::Farm, i = 2;
+            if (args.size() < 2 || (args[1] != "submit" && args[1] != "status" && args[1] != "collect")) {
+                if (args.size() >= 2 && (args[1] == "--help" || args[1] == "-h")) {
+                    o.command = Command::Help;
+                    return o;
+                }
+                throw std::runtime_error("farm: expected submit, status or collect");
+            }
+            o.farmAction = args[1];
+        }
     }
     std::vector<std::string> positional;
     auto value = [&](const std::string& flag) -> std::string {
         if (i + 1 >= args.size()) throw std::runtime_error(flag + ": missing value");
         return args[++i];
     };
+    // Options a farm task passes on to `easel render` as they were given.
+    auto passOn = [&](size_t from) {
+        if (o.command == Command::Farm)
+            for (size_t k = from; k <= i; ++k) o.renderArgs.push_back(args[k]);
+    };
     for (; i < args.size(); ++i) {
         const std::string& a = args[i];
+        const size_t start = i;
         if (a == "--help" || a == "-h") {
             o.command = Command::Help;
             return o;
@@ -78,24 +104,74 @@ Options parseOptions(int argc, char** argv) {
             o.output = value(a);
         } else if (a == "--size") {
             parseSize(value(a), o.width, o.height);
+            passOn(start);
         } else if (a == "--scale") {
             o.scale = parseFloat(a, value(a), 0.25f, 2.0f);
+            passOn(start);
         } else if (a == "--target") {
             o.target = value(a);
+            passOn(start);
         } else if (a == "--material-preset") {
             o.materialPreset = value(a);
+            passOn(start);
         } else if (a == "--preset") {
             o.preset = value(a);
+            passOn(start);
         } else if (a == "--style") {
             o.style = value(a);
+            passOn(start);
         } else if (a == "--param") {
             std::string p = value(a);
             auto eq = p.find('=');
             if (eq == std::string::npos || eq == 0)
                 throw std::runtime_error("--param: expected NAME=VALUE, got '" + p + "'");
             o.params.emplace_back(p.substr(0, eq), p.substr(eq + 1));
+            passOn(start);
         } else if (a == "--frames") {
-            o.frames = parseInt(a, value(a), 1, 1000000);
+            if (o.command == Command::Render || o.command == Command::Farm)
+                o.frameSpec = value(a); // checked by parseFrameRange
+            else
+                o.frames = parseInt(a, value(a), 1, 1000000);
+        } else if (a == "--fps") {
+            o.fps = parseFloat(a, value(a), 0.001f, 1000.0f);
+            passOn(start);
+        } else if (a == "--resume") {
+            o.resume = true;
+        } else if (a == "--progress") {
+            std::string p = value(a);
+            if (p == "bar")
+                o.progress = Progress::Bar;
+            else if (p == "lines")
+                o.progress = Progress::Lines;
+            else if (p == "json")
+                o.progress = Progress::Json;
+            else if (p == "none")
+                o.progress = Progress::None;
+            else
+                throw std::runtime_error("--progress: expected bar, lines, json or none, got '" + p + "'");
+        } else if (a == "--aov") {
+            std::string list = value(a);
+            size_t from = 0;
+            while (from <= list.size()) {
+                size_t comma = list.find(',', from);
+                std::string name =
+                    list.substr(from, comma == std::string::npos ? std::string::npos : comma - from);
+                if (name.empty()) throw std::runtime_error("--aov: empty target name in '" + list + "'");
+                o.aovs.push_back(name);
+                if (comma == std::string::npos) break;
+                from = comma + 1;
+            }
+            passOn(start);
+        } else if (a == "--chunk") {
+            o.chunk = parseInt(a, value(a), 1, 1000000);
+        } else if (a == "--resubmit") {
+            o.resubmit = true;
+        } else if (a == "--job-dir") {
+            o.jobDir = value(a);
+        } else if (a == "--partition") {
+            o.partition = value(a);
+        } else if (a == "--sbatch-arg") {
+            o.sbatchArgs.push_back(value(a));
         } else if (a == "--screenshot") {
             o.screenshot = value(a);
         } else if (a == "--script") {
@@ -117,6 +193,20 @@ Options parseOptions(int argc, char** argv) {
     case Command::Info:
         if (positional.size() != 1) throw std::runtime_error("info: expected one SCENE");
         o.scene = positional[0];
+        break;
+    case Command::Farm:
+        if (o.farmAction == "submit") {
+            if (positional.size() > 1)
+                throw std::runtime_error("unexpected argument '" + positional[1] + "'");
+            if (!positional.empty()) o.scene = positional[0]; // none = the bundled demo
+            if (o.output.empty()) throw std::runtime_error("farm submit: --output PATTERN is required");
+            if (o.frameSpec.empty()) throw std::runtime_error("farm submit: --frames A-B is required");
+        } else {
+            if (positional.size() > 1)
+                throw std::runtime_error("unexpected argument '" + positional[1] + "'");
+            if (!positional.empty()) o.jobDir = positional[0];
+            if (o.jobDir.empty()) o.jobDir = ".";
+        }
         break;
     default:
         if (positional.size() > 1) throw std::runtime_error("unexpected argument '" + positional[1] + "'");

@@ -7,7 +7,9 @@
 
 namespace easel::app {
 
-enum class Command { Edit, Render, Bench, Info, Convert, Help };
+enum class Command { Edit, Render, Bench, Info, Convert, Farm, Help };
+
+enum class Progress { Auto, Bar, Lines, Json, None };
 
 struct Options {
     Command command = Command::Edit;
@@ -24,6 +26,23 @@ struct Options {
     std::string screenshot; // edit: save the window image after the frames
     std::string script;     // edit: run a JSON-lines script
     bool hidden = false;    // edit: do not show the window (tests)
+
+    // render: a sequence. `frameSpec` is --frames' text ("A-B[:STEP]" or "N"; empty = a still, or the
+    // scene's own range when `output` holds a #### frame pattern).
+    std::string frameSpec;
+    double fps = 0.0;                   // 0 = the scene's timeline fps
+    bool resume = false;                // skip frames already on disk and valid
+    Progress progress = Progress::Auto; // Auto: a bar on a terminal, plain lines otherwise
+    std::vector<std::string> aovs;      // --aov NAME[,NAME...] ("all" = every target)
+
+    // farm: submit | status | collect
+    std::string farmAction;
+    int chunk = 10;        // frames per array task
+    bool resubmit = false; // collect: resubmit the missing frames
+    std::string jobDir;    // farm: where the job script, logs and manifest live (default OUTPUT's folder)
+    std::string partition; // farm submit: sbatch --partition
+    std::vector<std::string> sbatchArgs; // farm submit: extra sbatch arguments (--sbatch-arg ARG)
+    std::vector<std::string> renderArgs; // farm submit: the render options passed on to each task
 };
 
 // Parses argv. Throws std::runtime_error with a one-line reason on bad input.

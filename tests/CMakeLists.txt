@@ -41,7 +41,7 @@ endif()
 
 # Editor smoke tests and command-line tests: they run the easel executable (a display is needed).
 easel_add_test_dir(ui ui easel_model)
-foreach(t test_editor_smoke)
+foreach(t test_editor_smoke test_cli_sequence)
   if(TARGET ${t})
     add_dependencies(${t} easel)
   endif()
@@ -62,3 +62,8 @@ endif()
 add_executable(easel_make_bench_scene ${CMAKE_CURRENT_SOURCE_DIR}/bench/make_bench_scene.cpp)
 target_link_libraries(easel_make_bench_scene PRIVATE easel_model)
 easel_target_warnings(easel_make_bench_scene)
+
+# The render farm on a throwaway loopback Slurm cluster (tests/farm/): skipped (exit 77) without Slurm or
+# munge, or when not run as root.
+add_test(NAME farm_loopback COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/farm/test_farm.sh ${CMAKE_BINARY_DIR}/app/easel)
+set_tests_properties(farm_loopback PROPERTIES LABELS farm SKIP_RETURN_CODE 77 TIMEOUT 900)

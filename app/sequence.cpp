@@ -1,0 +1,366 @@
+#include "sequence.h"
+
+#include "aov.h"
+#include "edit/editor.h"
+#include "headless.h"
+#include "io/image.h"
+#include "scene/animation.h"
+#include "style/style.h"
+
+#include <OpenImageIO/imageio.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <stdexcept>
+#include <unistd.h>
+
+namespace easel::app {
+namespace {
+
+volatile std::sig_atomic_t g_stop = 0;
+extern "C" void onStopSignal(int) {
+    g_stop = 1;
+}
+
+// Installs SIGINT/SIGTERM handlers for the lifetime of the object, restoring the previous ones after.
+struct StopSignals {
+    StopSignals() {
+        g_stop = 0;
+        previousInt_ = std::signal(SIGINT, onStopSignal);
+        previousTerm_ = std::signal(SIGTERM, onStopSignal);
+    }
+    ~StopSignals() {
+        std::signal(SIGINT, previousInt_);
+        std::signal(SIGTERM, previousTerm_);
+    }
+    StopSignals(const StopSignals&) = delete;
+    StopSignals& operator=(const StopSignals&) = delete;
+
+  private:
+    void (*previousInt_)(int) = SIG_DFL;
+    void (*previousTerm_)(int) = SIG_DFL;
+};
+
+int parseFrame(const std::string& text, const std::string& whole) {
+    char* end = nullptr;
+    long v = std::strtol(text.c_str(), &end, 10);
+    if (text.empty() || *end != '\0' || v < -1000000 || v > 10000000)
+        throw std::runtime_error("--frames: expected A-B[:STEP] or N (whole frame numbers), got '" + whole +
+                                 "'");
+    return static_cast<int>(v);
+}
+
+std::string lowerExtension(const std::string& path) {
+    auto dot = path.rfind('.');
+    auto slash = path.rfind('/');
+    if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
+    std::string e = path.substr(dot);
+    std::transform(e.begin(), e.end(), e.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    return e;
+}
+
+std::string clockText(double seconds) {
+    if (!std::isfinite(seconds) || seconds < 0) return "--:--";
+    long s = std::lround(seconds);
+    char buf[32];
+    if (s >= 3600)
+        std::snprintf(buf, sizeof buf, "%ld:%02ld:%02ld", s / 3600, (s / 60) % 60, s % 60);
+    else
+        std::snprintf(buf, sizeof buf, "%02ld:%02ld", s / 60, s % 60);
+    return buf;
+}
+
+// Progress on stderr (a bar on a terminal, plain lines otherwise) or JSON lines on stdout.
+class Reporter {
+  public:
+    Reporter(Progress mode, size_t count) : count_(count) {
+        mode_ = mode == Progress::Auto ? (isatty(STDERR_FILENO) ? Progress::Bar : Progress::Lines) : mode;
+        start_ = std::chrono::steady_clock::now();
+    }
+
+    void frame(int frame, size_t index, const std::string& path, bool skipped) {
+        if (skipped)
+            ++skipped_;
+        else
+            ++rendered_;
+        const double elapsed =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+        const double fps = rendered_ > 0 && elapsed > 0 ? static_cast<double>(rendered_) / elapsed : 0.0;
+        const size_t done = index + 1;
+        const double eta = fps > 0 ? static_cast<double>(count_ - done) / fps : NAN;
+        switch (mode_) {
+        case Progress::Json: {
+            nlohmann::json j = {{"event", skipped ? "skipped" : "frame"},
+                                {"frame", frame},
+                                {"index", done},
+                                {"count", count_},
+                                {"path", path},
+                                {"fps", fps},
+                                {"elapsed", elapsed}};
+            j["eta"] = std::isfinite(eta) ? nlohmann::json(eta) : nlohmann::json(nullptr);
+            std::cout << j.dump() << std::endl;
+            break;
+        }
+        case Progress::Lines:
+            std::fprintf(stderr, "easel: frame %d (%zu of %zu) %s %s  %.2f frames/s  ETA %s\n", frame, done,
+                         count_, skipped ? "already valid:" : "written:", path.c_str(), fps,
+                         clockText(eta).c_str());
+            break;
+        case Progress::Bar: {
+            const int width = 30;
+            int filled = static_cast<int>(static_cast<double>(width) * static_cast<double>(done) /
+                                          static_cast<double>(std::max<size_t>(count_, 1)));
+            std::string bar(static_cast<size_t>(filled), '#');
+            bar.resize(static_cast<size_t>(width), '.');
+            std::fprintf(stderr, "\r[%s] frame %zu of %zu (%d)  %.2f frames/s  ETA %s   ", bar.c_str(), done,
+                         count_, frame, fps, clockText(eta).c_str());
+            if (done == count_) std::fputc('\n', stderr);
+            std::fflush(stderr);
+            break;
+        }
+        default:
+            break;
+        }
+    }
+
+    void finish(bool interrupted, int lastFrame) {
+        const double elapsed =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+        if (mode_ == Progress::Json) {
+            std::cout << nlohmann::json({{"event", interrupted ? "interrupted" : "done"},
+                                         {"rendered", rendered_},
+                                         {"skipped", skipped_},
+                                         {"count", count_},
+                                         {"elapsed", elapsed}})
+                             .dump()
+                      << std::endl;
+            return;
+        }
+        if (mode_ == Progress::Bar && interrupted) std::fputc('\n', stderr);
+        if (interrupted)
+            std::fprintf(stderr,
+                         "easel: interrupted after frame %d: %zu frames written, %zu already valid; every "
+                         "written frame is complete (rerun with --resume to finish)\n",
+                         lastFrame, rendered_, skipped_);
+        else if (mode_ != Progress::None)
+            std::fprintf(stderr, "easel: %zu frames written, %zu already valid, in %.1f s\n", rendered_,
+                         skipped_, elapsed);
+    }
+
+  private:
+    Progress mode_;
+    size_t count_, rendered_ = 0, skipped_ = 0;
+    std::chrono::steady_clock::time_point start_;
+};
+
+} // namespace
+
+std::vector<int> FrameRange::frames() const {
+    std::vector<int> out;
+    for (long f = first; f <= last; f += step) out.push_back(static_cast<int>(f));
+    return out;
+}
+
+FrameRange parseFrameRange(const std::string& text) {
+    FrameRange r;
+    std::string body = text;
+    auto colon = body.find(':');
+    if (colon != std::string::npos) {
+        r.step = parseFrame(body.substr(colon + 1), text);
+        if (r.step < 1) throw std::runtime_error("--frames: STEP must be at least 1, got '" + text + "'");
+        body = body.substr(0, colon);
+    }
+    // The separating '-' is the first one after the first character (A may be negative).
+    auto dash = body.find('-', 1);
+    if (dash == std::string::npos) {
+        r.first = r.last = parseFrame(body, text);
+    } else {
+        r.first = parseFrame(body.substr(0, dash), text);
+        r.last = parseFrame(body.substr(dash + 1), text);
+    }
+    if (r.last < r.first)
+        throw std::runtime_error("--frames: the last frame comes before the first in '" + text + "'");
+    if (static_cast<long>(r.last) - r.first > 1000000)
+        throw std::runtime_error("--frames: more than a million frames in '" + text + "'");
+    return r;
+}
+
+bool hasFramePattern(const std::string& pattern) {
+    auto slash = pattern.rfind('/');
+    return pattern.find('#', slash == std::string::npos ? 0 : slash + 1) != std::string::npos;
+}
+
+std::string framePath(const std::string& pattern, int frame) {
+    auto slash = pattern.rfind('/');
+    const size_t nameStart = slash == std::string::npos ? 0 : slash + 1;
+    auto end = pattern.rfind('#');
+    if (end == std::string::npos || end < nameStart) return pattern;
+    size_t begin = end;
+    while (begin > nameStart && pattern[begin - 1] == '#') --begin;
+    const int width = static_cast<int>(end - begin + 1);
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%0*d", width, frame);
+    return pattern.substr(0, begin) + buf + pattern.substr(end + 1);
+}
+
+bool frameFileValid(const std::string& path, int width, int height) {
+    auto in = OIIO::ImageInput::open(path);
+    if (!in) {
+        (void)OIIO::geterror(); // clear OIIO's message: a missing frame is not an error here
+        return false;
+    }
+    const OIIO::ImageSpec spec = in->spec();
+    if (spec.width != width || spec.height != height || spec.nchannels <= 0) return false;
+    std::vector<float> px(static_cast<size_t>(spec.width) * static_cast<size_t>(spec.height) *
+                          static_cast<size_t>(spec.nchannels));
+    bool ok = in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, px.data());
+    // A multi-part file is valid when every part reads.
+    for (int s = 1; ok && in->seek_subimage(s, 0); ++s) {
+        const OIIO::ImageSpec& p = in->spec();
+        std::vector<float> part(static_cast<size_t>(p.width) * static_cast<size_t>(p.height) *
+                                static_cast<size_t>(p.nchannels));
+        ok = in->read_image(s, 0, 0, p.nchannels, OIIO::TypeDesc::FLOAT, part.data());
+    }
+    (void)in->geterror();
+    in->close();
+    return ok;
+}
+
+std::vector<std::pair<int, int>> frameSizes(const Scene& scene, const Options& o) {
+    const ParamDecl* decl = frameworkDecl().params.find("renderScale");
+    float scale = o.scale > 0.0f ? o.scale
+                  : decl         ? static_cast<float>(paramNumber(scene.stylization.params, *decl))
+                                 : 1.0f;
+    scale = std::clamp(std::isfinite(scale) ? scale : 1.0f, 0.25f, 2.0f);
+    std::vector<std::pair<int, int>> sizes{{o.width, o.height}};
+    std::pair<int, int> scaled{std::max(1, static_cast<int>(std::lround(o.width * scale))),
+                               std::max(1, static_cast<int>(std::lround(o.height * scale)))};
+    if (scaled != sizes.front()) sizes.push_back(scaled);
+    return sizes;
+}
+
+bool frameFileValid(const std::string& path, const std::vector<std::pair<int, int>>& sizes) {
+    for (const auto& [w, h] : sizes)
+        if (frameFileValid(path, w, h)) return true;
+    return false;
+}
+
+FrameRange sequenceRange(const Options& o, int sceneFirst, int sceneLast) {
+    if (!o.frameSpec.empty()) return parseFrameRange(o.frameSpec);
+    if (sceneLast < sceneFirst)
+        throw std::runtime_error("the scene's frame range " + std::to_string(sceneFirst) + ".." +
+                                 std::to_string(sceneLast) + " is empty; give --frames A-B");
+    return {sceneFirst, sceneLast, 1};
+}
+
+void evaluateFrame(Editor& editor, render::Renderer& renderer, int frame) {
+    editor.setFrame(frame); // painted and parameter keys: the editor timeline's own evaluation
+    Scene& scene = editor.scene();
+    applyAnimations(scene, scene.timeline.time);
+    SceneChanges& ch = editor.changes();
+    for (const VertexRange& r : ch.painted) {
+        if (r.mesh < 0 || static_cast<size_t>(r.mesh) >= scene.meshes.size()) continue;
+        const auto& prims = scene.meshes[static_cast<size_t>(r.mesh)].primitives;
+        if (r.primitive < 0 || static_cast<size_t>(r.primitive) >= prims.size()) continue;
+        renderer.meshes().updateControls(prims[static_cast<size_t>(r.primitive)], r.map, r.first,
+                                         r.last - r.first + 1);
+    }
+    ch.clear();
+}
+
+int runSequence(const Options& o) {
+    const std::string ext = lowerExtension(o.output);
+    const bool exr = ext == ".exr";
+    if (!exr && ext != ".png") throw std::runtime_error("--output: use a .png or .exr file name");
+    if (!o.aovs.empty() && !exr)
+        throw std::runtime_error("--aov: the output must be an .exr file (multi-part)");
+
+    Headless h(o);
+    Scene& scene = h.scene;
+    render::Renderer& renderer = h.renderer;
+    if (o.fps > 0.0) scene.timeline.fps = o.fps;
+    const FrameRange range = sequenceRange(o, scene.timeline.firstFrame, scene.timeline.lastFrame);
+    const std::vector<int> frames = range.frames();
+    if (frames.size() > 1 && !hasFramePattern(o.output))
+        throw std::runtime_error("--output: " + std::to_string(frames.size()) +
+                                 " frames need a frame-number pattern in the name, e.g. shot.####.png");
+
+    // The scene's camera may be animated: it is evaluated per frame. Without one, the camera framing the
+    // scene as loaded serves every frame (it must not follow animated bounds, or frames would not agree).
+    const bool sceneCamera = firstSceneCamera(scene, o.width, o.height).has_value();
+    const ViewCamera framed = cameraFor(scene, o.width, o.height);
+    auto camera = [&] { return sceneCamera ? cameraFor(scene, o.width, o.height) : framed; };
+
+    const auto sizes = frameSizes(scene, o);
+    auto valid = [&](const std::string& path) { return frameFileValid(path, sizes); };
+
+    Editor editor(scene);
+    const render::Extent size{o.width, o.height};
+    std::optional<int> previous; // the frame the renderer's history (velocity, previous depth) holds
+    auto renderAt = [&](int frame) {
+        evaluateFrame(editor, renderer, frame);
+        renderer.render(scene, camera(), size, o.scale);
+        previous = frame;
+    };
+
+    // The output folder is made when missing (a farm's shot folder, for example).
+    const std::filesystem::path parent = std::filesystem::path(o.output).parent_path();
+    if (!parent.empty()) {
+        std::error_code ec;
+        std::filesystem::create_directories(parent, ec);
+        if (ec)
+            throw std::runtime_error("--output: cannot create the folder '" + parent.string() + "' (" +
+                                     ec.message() + ")");
+    }
+
+    StopSignals signals;
+    Reporter report(o.progress, frames.size());
+    std::vector<std::string> targets;
+    bool checked = false, interrupted = false;
+    int last = frames.empty() ? 0 : frames.front();
+    for (size_t i = 0; i < frames.size(); ++i) {
+        const int f = frames[i];
+        const std::string path = framePath(o.output, f);
+        if (o.resume && valid(path)) {
+            report.frame(f, i, path, true);
+        } else {
+            // One warm-up frame: the renderer's history is always that of the frame before, so a frame
+            // comes out the same alone, in a sequence, in a chunk or after a skip.
+            if (previous != f - 1) renderAt(f - 1);
+            renderAt(f);
+            if (!checked) {
+                checkShaders(h.shaders);
+                checkTarget(renderer, o.target);
+                if (!exr && !isDisplayTarget(renderer.graph(), o.target))
+                    std::fprintf(stderr,
+                                 "easel: warning: '%s' is a float target; PNG clamps it to 0..1 (use .exr to "
+                                 "keep values)\n",
+                                 o.target.c_str());
+                if (!o.aovs.empty()) targets = aovTargets(renderer.graph(), o.target, o.aovs);
+                checked = true;
+            }
+            if (targets.empty())
+                writeImage(path, renderer.readTarget(o.target));
+            else
+                writeAovExr(path, renderer, targets);
+            report.frame(f, i, path, false);
+        }
+        last = f;
+        if (g_stop && i + 1 < frames.size()) {
+            interrupted = true;
+            break;
+        }
+    }
+    report.finish(interrupted, last);
+    return interrupted ? 130 : 0;
+}
+
+} // namespace easel::app
