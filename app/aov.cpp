@@ -54,20 +54,29 @@ std::vector<std::string> aovTargets(const render::PassGraph& graph, const std::s
     return out;
 }
 
-void writeAovExr(const std::string& path, const render::Renderer& renderer,
-                 const std::vector<std::string>& targets) {
-    if (targets.empty()) throw std::runtime_error(path + ": no targets to write");
-    const render::PassGraph& graph = renderer.graph();
+std::vector<AovLayer> readAovLayers(const render::Renderer& renderer,
+                                    const std::vector<std::string>& targets) {
+    std::vector<AovLayer> layers;
+    for (const auto& name : targets) {
+        const render::TargetInfo* t = info(renderer.graph(), name);
+        if (!t) throw std::runtime_error("no render target '" + name + "'");
+        layers.push_back({name, t->format, renderer.readTarget(name)});
+    }
+    return layers;
+}
+
+void writeAovExr(const std::string& path, const std::vector<AovLayer>& layers) {
+    if (layers.empty()) throw std::runtime_error(path + ": no targets to write");
     std::vector<OIIO::ImageSpec> specs;
     std::vector<std::vector<float>> data;
     int fullW = 0, fullH = 0;
-    for (const auto& name : targets) {
-        const render::TargetInfo* t = info(graph, name);
-        if (!t) throw std::runtime_error(path + ": no render target '" + name + "'");
-        Image img = renderer.readTarget(name);
-        const int n = channelCount(t->format);
+    for (const AovLayer& layer : layers) {
+        const std::string& name = layer.name;
+        const Image& img = layer.image;
+        const int n = channelCount(layer.format);
         OIIO::ImageSpec spec(img.width, img.height, n,
-                             t->format == TargetFormat::RGBA8 ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::FLOAT);
+                             layer.format == TargetFormat::RGBA8 ? OIIO::TypeDesc::HALF
+                                                                 : OIIO::TypeDesc::FLOAT);
         static const char* suffix[4] = {"R", "G", "B", "A"};
         spec.channelnames.clear();
         for (int c = 0; c < n; ++c) spec.channelnames.push_back(name + "." + suffix[c]);

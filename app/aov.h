@@ -14,8 +14,17 @@ namespace easel::app {
 std::vector<std::string> aovTargets(const render::PassGraph& graph, const std::string& first,
                                     const std::vector<std::string>& requested);
 
-// Writes the targets atomically to `path` (.exr). Throws std::runtime_error naming the file and problem.
-void writeAovExr(const std::string& path, const render::Renderer& renderer,
-                 const std::vector<std::string>& targets);
+struct AovLayer {
+    std::string name;
+    TargetFormat format = TargetFormat::RGBA8;
+    Image image; // read back as float RGBA
+};
+// Reads the targets back (on the thread that owns the GL context).
+std::vector<AovLayer> readAovLayers(const render::Renderer& renderer,
+                                    const std::vector<std::string>& targets);
+
+// Writes the layers atomically to `path` (.exr); no GL. Throws std::runtime_error naming the file and
+// problem.
+void writeAovExr(const std::string& path, const std::vector<AovLayer>& layers);
 
 } // namespace easel::app

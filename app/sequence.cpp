@@ -17,6 +17,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
+#include <future>
 #include <iostream>
 #include <stdexcept>
 #include <unistd.h>
@@ -326,10 +328,29 @@ int runSequence(const Options& o) {
     std::vector<std::string> targets;
     bool checked = false, interrupted = false;
     int last = frames.empty() ? 0 : frames.front();
+
+    // Frames are encoded and written on a second thread while the next one renders (reading the targets
+    // back stays on this thread, which owns the GL context). One write in flight at most; its failure is
+    // rethrown here, and it always completes before easel exits.
+    std::future<void> writing;
+    struct InFlight {
+        int frame;
+        size_t index;
+        std::string path;
+    };
+    std::optional<InFlight> inFlight;
+    auto settle = [&] {
+        if (!writing.valid()) return;
+        writing.get();
+        report.frame(inFlight->frame, inFlight->index, inFlight->path, false);
+        inFlight.reset();
+    };
+
     for (size_t i = 0; i < frames.size(); ++i) {
         const int f = frames[i];
         const std::string path = framePath(o.output, f);
         if (o.resume && valid(path)) {
+            settle();
             report.frame(f, i, path, true);
         } else {
             // One warm-up frame: the renderer's history is always that of the frame before, so a frame
@@ -347,11 +368,14 @@ int runSequence(const Options& o) {
                 if (!o.aovs.empty()) targets = aovTargets(renderer.graph(), o.target, o.aovs);
                 checked = true;
             }
+            std::function<void()> write;
             if (targets.empty())
-                writeImage(path, renderer.readTarget(o.target));
+                write = [path, img = renderer.readTarget(o.target)] { writeImage(path, img); };
             else
-                writeAovExr(path, renderer, targets);
-            report.frame(f, i, path, false);
+                write = [path, layers = readAovLayers(renderer, targets)] { writeAovExr(path, layers); };
+            settle();
+            writing = std::async(std::launch::async, std::move(write));
+            inFlight = InFlight{f, i, path};
         }
         last = f;
         if (g_stop && i + 1 < frames.size()) {
@@ -359,6 +383,7 @@ int runSequence(const Options& o) {
             break;
         }
     }
+    settle();
     report.finish(interrupted, last);
     return interrupted ? 130 : 0;
 }
