@@ -176,12 +176,14 @@ size_t AddNodeCommand::bytes() const {
 void NodeTreeCommand::apply(Scene& scene, SceneChanges& changes) {
     scene.nodes = after_.nodes;
     scene.roots = after_.roots;
+    scene.animations = after_.animations;
     changes.markStructure();
 }
 
 void NodeTreeCommand::revert(Scene& scene, SceneChanges& changes) {
     scene.nodes = before_.nodes;
     scene.roots = before_.roots;
+    scene.animations = before_.animations;
     changes.markStructure();
 }
 

@@ -134,13 +134,15 @@ class AddNodeCommand : public Command {
     std::optional<Material> material_;
 };
 
-// The node hierarchy (nodes and roots) as a whole: deleting nodes, which renumbers the ones after them.
-// Meshes, materials and everything else stay, so undo restores the exact scene.
+// The node hierarchy (nodes, roots and the animations that target nodes) as a whole: deleting nodes, which
+// renumbers the ones after them. Meshes, materials and everything else stay, so undo restores the exact
+// scene.
 class NodeTreeCommand : public Command {
   public:
     struct Tree {
         std::vector<Node> nodes;
         std::vector<int> roots;
+        std::vector<Animation> animations; // channels name nodes by index: renumbered with them
     };
     NodeTreeCommand(std::string label, Tree before, Tree after)
         : label_(std::move(label)), before_(std::move(before)), after_(std::move(after)) {}

@@ -344,13 +344,23 @@ EditError Editor::deleteNodes(const std::vector<int>& nodes) {
     for (auto& n : after.nodes) keep(n.children);
     after.roots = scene_.roots;
     keep(after.roots);
+    // Animation channels follow their nodes; those of deleted nodes go (their samplers stay, unused).
+    after.animations = scene_.animations;
+    for (auto& a : after.animations) {
+        std::erase_if(a.channels, [&](const AnimationChannel& c) {
+            return c.node < 0 || static_cast<size_t>(c.node) >= count ||
+                   remap[static_cast<size_t>(c.node)] < 0;
+        });
+        for (auto& c : a.channels) c.node = remap[static_cast<size_t>(c.node)];
+    }
     const size_t removed = count - after.nodes.size();
     std::string label = removed == 1 ? "Delete " + scene_.nodes[static_cast<size_t>(nodes.front())].name
                                      : "Delete " + std::to_string(removed) + " nodes";
     selection_.clear();
-    history_.execute(std::make_unique<NodeTreeCommand>(
-                         label, NodeTreeCommand::Tree{scene_.nodes, scene_.roots}, std::move(after)),
-                     scene_, changes_);
+    history_.execute(
+        std::make_unique<NodeTreeCommand>(
+            label, NodeTreeCommand::Tree{scene_.nodes, scene_.roots, scene_.animations}, std::move(after)),
+        scene_, changes_);
     return std::nullopt;
 }
 

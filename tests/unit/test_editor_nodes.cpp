@@ -49,6 +49,22 @@ TEST(EditorNodes, DeleteRemovesTheSubtreeRenumbersAndUndoesExactly) {
     EXPECT_EQ(s.nodes[0].children, std::vector<int>{1});
     EXPECT_EQ(s.roots, std::vector<int>{0});
     EXPECT_TRUE(ed.deleteNodes({7}).has_value());
+}
+
+TEST(EditorNodes, DeleteRenumbersAnimationChannelsAndDropsThoseOfDeletedNodes) {
+    Scene s = threeNodes();
+    Animation anim;
+    anim.samplers.push_back({{0.0f, 1.0f}, {0, 0, 0, 1, 1, 1}, AnimationInterpolation::Linear});
+    anim.channels.push_back({0, 0, AnimationPath::Translation}); // a
+    anim.channels.push_back({0, 2, AnimationPath::Scale});       // c
+    s.animations.push_back(anim);
+    Editor ed(s);
+    ASSERT_FALSE(ed.deleteNodes({0})); // a goes: c becomes node 1
+    ASSERT_EQ(s.animations[0].channels.size(), 1u);
+    EXPECT_EQ(s.animations[0].channels[0].node, 1);
+    EXPECT_EQ(s.nodes[1].name, "c");
+    ASSERT_TRUE(ed.undo());
+    EXPECT_EQ(s.animations[0], anim);
     EXPECT_TRUE(ed.deleteNodes({}).has_value());
 }
 
