@@ -121,6 +121,10 @@ class AppScriptHost : public ScriptHost {
         if (!app_.brushPanel_.active())
             app_.brushPanel_.toggle(); // pointer events paint with the brush tool (B)
         // The cursor goes where the first event is, so the viewport is hovered as under a real mouse.
+        // The window takes the input focus first (another window on the same display may hold it), as a
+        // window does when the artist clicks into it.
+        glfwFocusWindow(app_.window_.window());
+        glfwPollEvents();
         glfwSetCursorPos(app_.window_.window(), events.front().x, events.front().y);
         glfwPollEvents();
         app_.pointerQueue_.clear();

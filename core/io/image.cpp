@@ -1,6 +1,7 @@
 #include "io/image.h"
 
 #include "io/atomic_file.h"
+#include "io/files.h"
 #include "style/substrate.h"
 
 #include <OpenImageIO/filesystem.h>
@@ -62,7 +63,7 @@ Image readFrom(std::unique_ptr<OIIO::ImageInput> in, const std::string& name) {
 } // namespace
 
 Image readImage(const std::string& path) {
-    if (!OIIO::Filesystem::exists(path)) throw std::runtime_error(path + ": file not found");
+    requireRegularFile(path); // a paper or texture path naming /dev/zero or a FIFO never hangs a load
     return readFrom(OIIO::ImageInput::open(path), path);
 }
 

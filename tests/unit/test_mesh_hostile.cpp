@@ -3,6 +3,7 @@
 // of small files of each format (ASCII and binary) never crashes, hangs or throws anything but a clean
 // refusal.
 #include "gltf_test_support.h"
+#include "io/image.h"
 #include "io/mesh_import.h"
 #include "io/scene_io.h"
 
@@ -108,6 +109,27 @@ TEST(MeshHostile, SpecialFilesAreRefusedAtOnce) {
     EXPECT_NE(loadErrorWithin(dir, std::chrono::seconds(5)).find("is a directory"), std::string::npos);
     // importMeshFile on its own refuses them too.
     EXPECT_THROW(importMeshFile(dir + "/random.stl"), std::runtime_error);
+    // Image files (paper height maps, textures, thumbnails) too: a substrateTexture of /dev/zero or a FIFO.
+    auto imageError = [](const std::string& path) {
+        auto f = std::async(std::launch::async, [path]() -> std::string {
+            try {
+                readImage(path);
+            } catch (const std::exception& e) {
+                return e.what();
+            }
+            return "";
+        });
+        if (f.wait_for(std::chrono::seconds(5)) != std::future_status::ready) {
+            ADD_FAILURE() << path << ": readImage hangs";
+            std::abort(); // the worker cannot be joined: stop rather than hang the suite
+        }
+        return f.get();
+    };
+    EXPECT_NE(imageError("/dev/zero").find("not a regular file"), std::string::npos);
+    const std::string fifoPng = dir + "/pipe.png";
+    ASSERT_EQ(::mkfifo(fifoPng.c_str(), 0600), 0);
+    EXPECT_NE(imageError(fifoPng).find("not a regular file"), std::string::npos);
+    EXPECT_NE(imageError(dir + "/missing.png").find("file not found"), std::string::npos);
     fs::remove_all(dir);
 }
 
