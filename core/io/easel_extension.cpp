@@ -63,6 +63,29 @@ void requireObject(const json& j, const std::string& ptr) {
     if (!j.is_object()) bad(ptr, "expected an object");
 }
 
+// NoiseFX per control channel: {"<map>.<channel>": {enabled, space, scale, intensity, shift}} (materials
+// and the stylization's scene-wide controls share the format).
+void readNoiseChannels(const json& noise, const std::string& ptr, std::array<NoiseFx, 12>& out) {
+    requireObject(noise, ptr);
+    for (auto it = noise.begin(); it != noise.end(); ++it) {
+        const std::string np = ptr + "/" + it.key();
+        auto channel = parseControlChannel(it.key());
+        if (!channel) bad(np, "unknown control channel");
+        requireObject(*it, np);
+        NoiseFx& fx = out[static_cast<size_t>(channel->index())];
+        const json& n = *it;
+        if (n.contains("enabled")) fx.enabled = boolean(n["enabled"], np + "/enabled");
+        if (n.contains("space")) {
+            const std::string sp = string(n["space"], np + "/space");
+            if (!parseNoiseSpace(sp, fx.space))
+                bad(np + "/space", "unknown noise space '" + sp + "' (uv, object or world)");
+        }
+        if (n.contains("scale")) fx.scale = numberF(n["scale"], np + "/scale");
+        if (n.contains("intensity")) fx.intensity = numberF(n["intensity"], np + "/intensity");
+        if (n.contains("shift")) fx.shift = numberF(n["shift"], np + "/shift");
+    }
+}
+
 Interpolation parseInterpolation(const json& j, const std::string& ptr) {
     const std::string s = string(j, ptr);
     if (s == "step") return Interpolation::Step;
@@ -259,27 +282,7 @@ void readMaterialExtension(const json& ext, const std::string& ptr, size_t textu
     if (ext.contains("params"))
         m.painterly = readParams(ext["params"], ptr + "/params", materialLookup(m.kind),
                                  std::string("a ") + materialKindName(m.kind) + " material", warnings);
-    if (ext.contains("noise")) {
-        const json& noise = ext["noise"];
-        requireObject(noise, ptr + "/noise");
-        for (auto it = noise.begin(); it != noise.end(); ++it) {
-            const std::string np = ptr + "/noise/" + it.key();
-            auto channel = parseControlChannel(it.key());
-            if (!channel) bad(np, "unknown control channel");
-            requireObject(*it, np);
-            NoiseFx& fx = m.noise[static_cast<size_t>(channel->index())];
-            const json& n = *it;
-            if (n.contains("enabled")) fx.enabled = boolean(n["enabled"], np + "/enabled");
-            if (n.contains("space")) {
-                const std::string s = string(n["space"], np + "/space");
-                if (!parseNoiseSpace(s, fx.space))
-                    bad(np + "/space", "unknown noise space '" + s + "' (uv, object or world)");
-            }
-            if (n.contains("scale")) fx.scale = numberF(n["scale"], np + "/scale");
-            if (n.contains("intensity")) fx.intensity = numberF(n["intensity"], np + "/intensity");
-            if (n.contains("shift")) fx.shift = numberF(n["shift"], np + "/shift");
-        }
-    }
+    if (ext.contains("noise")) readNoiseChannels(ext["noise"], ptr + "/noise", m.noise);
     if (ext.contains("specularTexture"))
         m.specularTexture = readTextureRef(ext["specularTexture"], ptr + "/specularTexture", textureCount);
     if (ext.contains("cookieTexture"))
@@ -331,27 +334,7 @@ void readSceneControls(const json& c, const std::string& ptr, Stylization::Contr
             out.offset[static_cast<size_t>(channel->index())] = numberF(*it, op);
         }
     }
-    if (c.contains("noise")) {
-        const json& noise = c["noise"];
-        requireObject(noise, ptr + "/noise");
-        for (auto it = noise.begin(); it != noise.end(); ++it) {
-            const std::string np = ptr + "/noise/" + it.key();
-            auto channel = parseControlChannel(it.key());
-            if (!channel) bad(np, "unknown control channel");
-            requireObject(*it, np);
-            NoiseFx& fx = out.noise[static_cast<size_t>(channel->index())];
-            const json& n = *it;
-            if (n.contains("enabled")) fx.enabled = boolean(n["enabled"], np + "/enabled");
-            if (n.contains("space")) {
-                const std::string sp = string(n["space"], np + "/space");
-                if (!parseNoiseSpace(sp, fx.space))
-                    bad(np + "/space", "unknown noise space '" + sp + "' (uv, object or world)");
-            }
-            if (n.contains("scale")) fx.scale = numberF(n["scale"], np + "/scale");
-            if (n.contains("intensity")) fx.intensity = numberF(n["intensity"], np + "/intensity");
-            if (n.contains("shift")) fx.shift = numberF(n["shift"], np + "/shift");
-        }
-    }
+    if (c.contains("noise")) readNoiseChannels(c["noise"], ptr + "/noise", out.noise);
 }
 
 json writeSceneControls(const Stylization::Controls& c) {
