@@ -1,41 +1,14 @@
 #include "style/style.h"
 
+#include "style/builtin_styles.h"
+#include "style/decl_builders.h"
 #include "style/substrate.h"
 
 namespace easel {
 namespace {
 
-ParamDecl number(std::string name, std::string label, double def, double hardMin, double hardMax,
-                 double softMin, double softMax, std::string unit = "", bool scales = false,
-                 std::string group = "") {
-    ParamDecl d = floatParam(std::move(name), std::move(label), def, hardMin, hardMax, softMin, softMax,
-                             std::move(unit), std::move(group));
-    d.scalesWithRenderScale = scales;
-    return d;
-}
-
-ParamDecl integer(std::string name, std::string label, double def, double lo, double hi,
-                  std::string unit = "", bool scales = false, std::string group = "") {
-    ParamDecl d = number(std::move(name), std::move(label), def, lo, hi, lo, hi, std::move(unit), scales,
-                         std::move(group));
-    d.type = ParamType::Int;
-    return d;
-}
-
-PassDecl pass(std::string name, std::string label, std::string shader, std::vector<std::string> inputs,
-              std::vector<std::string> outputs, std::vector<std::string> defines = {},
-              std::string enabledBy = "") {
-    PassDecl p;
-    p.name = std::move(name);
-    p.label = std::move(label);
-    p.kind = PassKind::Fullscreen;
-    p.shader = std::move(shader);
-    p.inputs = std::move(inputs);
-    p.outputs = std::move(outputs);
-    p.defines = std::move(defines);
-    p.enabledBy = std::move(enabledBy);
-    return p;
-}
+using decl::number;
+using decl::pass;
 
 FrameworkDecl makeFramework() {
     FrameworkDecl f;
@@ -116,70 +89,6 @@ StyleDecl makeFrameworkOnly() {
     return s;
 }
 
-StyleDecl makeWatercolor() {
-    StyleDecl s;
-    s.name = "watercolor";
-    s.label = "Watercolor";
-    using F = TargetFormat;
-    s.targets = {
-        {"bleeding", F::RGBA16F, TargetSize::Scaled, "bled colour; alpha = bleed mask"},
-        {"edgeBlur", F::RGBA16F, TargetSize::Scaled,
-         "R: Sobel, G: edge-darkening width blur, B: gaps/overlaps tent, A: bleed mask"},
-    };
-    const std::vector<std::string> sepIn = {"stylization", "edges", "linearDepth", "edgeCtrl",
-                                            "abstractionCtrl"};
-    s.passes = {
-        pass("pigmentDensity", "Pigment density", "watercolor/pigment_density.frag",
-             {"stylization", "pigmentCtrl"}, {"stylization"}),
-        pass("separableH", "Separable H", "watercolor/separable.frag", sepIn, {"bleeding", "edgeBlur"},
-             {"HORIZONTAL"}),
-        pass("separableV", "Separable V", "watercolor/separable.frag",
-             {"bleeding", "edgeBlur", "linearDepth", "edgeCtrl"}, {"bleeding", "edgeBlur"}, {"VERTICAL"}),
-        pass("bleeding", "Bleeding", "watercolor/bleeding.frag", {"stylization", "bleeding", "substrate"},
-             {"stylization"}),
-        pass("edgeDarkening", "Edge darkening", "watercolor/edge_darkening.frag",
-             {"stylization", "edgeBlur", "edgeCtrl", "bleeding", "linearDepth"}, {"stylization"}),
-        pass("gapsOverlaps", "Gaps and overlaps", "watercolor/gaps_overlaps.frag",
-             {"stylization", "edgeBlur", "edgeCtrl", "bleeding"}, {"stylization"}),
-        pass("pigmentApplication", "Pigment application", "watercolor/pigment_application.frag",
-             {"stylization", "substrate", "pigmentCtrl"}, {"stylization"}),
-        pass("substrateDistortion", "Substrate distortion and hand tremor",
-             "watercolor/substrate_distortion.frag",
-             {"stylization", "substrate", "substrateCtrl", "abstractionCtrl", "linearDepth"},
-             {"stylization"}),
-    };
-    const std::string g = "Watercolor";
-    s.params = ParamSet({
-        number("bleedingThreshold", "Bleeding threshold", 0.0002, 0.0, 1.0, 0.0, 0.003, "", false, g),
-        number("bleedingBloom", "Bleeding bloom", 0.6, 0.0, 1.0, 0.0, 1.0, "", false, g),
-        integer("bleedingRadius", "Bleeding radius", 10, 1, 40, "px", true, g),
-        number("edgeDarkeningIntensity", "Edge darkening intensity", 1.0, 0.0, 25.0, 0.0, 3.0, "", true, g),
-        number("edgeDarkeningLimit", "Edge darkening limit", 1.0, 0.0, 8.0, 0.0, 3.0, "", false, g),
-        number("edgeDarkeningWidth", "Edge darkening width", 3.0, 1.0, 50.0, 1.0, 50.0, "px", true, g),
-        number("gapsOverlapsWidth", "Gaps and overlaps width", 3.0, 1.0, 10.0, 1.0, 10.0, "px", true, g),
-        number("pigmentDensity", "Pigment density", 5.0, 0.0, 100.0, 0.0, 10.0, "", false, g),
-        number("drybrushThreshold", "Dry-brush threshold", 15.0, 0.0, 20.0, 0.0, 20.0, "", false, g),
-        number("substrateDistortion", "Substrate distortion", 1.0, 0.0, 100.0, 0.0, 10.0, "px", true, g),
-        number("handTremor", "Hand tremor", 2.5, 0.0, 50.0, 0.0, 10.0, "px", true, g),
-        number("handTremorWavelength", "Hand tremor wavelength", 40.0, 4.0, 400.0, 8.0, 120.0, "px", true, g),
-    });
-    s.effects = {
-        {"Pigment variation (hue shift)", {ControlMap::Pigment, 0}},
-        {"Dry brush / granulation", {ControlMap::Pigment, 1}},
-        {"Pigment density", {ControlMap::Pigment, 2}},
-        {"Substrate distortion", {ControlMap::Substrate, 0}},
-        {"Substrate U inclination", {ControlMap::Substrate, 1}, false},
-        {"Substrate V inclination", {ControlMap::Substrate, 2}, false},
-        {"Edge darkening", {ControlMap::Edge, 0}},
-        {"Edge width", {ControlMap::Edge, 1}},
-        {"Gaps and overlaps", {ControlMap::Edge, 2}},
-        {"Abstraction detail", {ControlMap::Abstraction, 0}, false},
-        {"Hand tremor", {ControlMap::Abstraction, 1}},
-        {"Bleeding", {ControlMap::Abstraction, 2}},
-    };
-    return s;
-}
-
 } // namespace
 
 const FrameworkDecl& frameworkDecl() {
@@ -188,7 +97,7 @@ const FrameworkDecl& frameworkDecl() {
 }
 
 const std::vector<StyleDecl>& styleDecls() {
-    static const std::vector<StyleDecl> styles = {makeFrameworkOnly(), makeWatercolor()};
+    static const std::vector<StyleDecl> styles = {makeFrameworkOnly(), makeWatercolorStyle()};
     return styles;
 }
 

@@ -1,0 +1,23 @@
+#pragma once
+// Short builders for style declarations (style.cpp and one file per style: watercolor.cpp, ...).
+#include "style/style.h"
+
+#include <string>
+#include <vector>
+
+namespace easel::decl {
+
+// A Float parameter; `scales`: a pixel length that is multiplied by the render scale before it reaches the
+// shaders.
+ParamDecl number(std::string name, std::string label, double def, double hardMin, double hardMax,
+                 double softMin, double softMax, std::string unit = "", bool scales = false,
+                 std::string group = "");
+// An Int parameter with equal hard and soft ranges.
+ParamDecl integer(std::string name, std::string label, double def, double lo, double hi,
+                  std::string unit = "", bool scales = false, std::string group = "");
+// A full-screen pass.
+PassDecl pass(std::string name, std::string label, std::string shader, std::vector<std::string> inputs,
+              std::vector<std::string> outputs, std::vector<std::string> defines = {},
+              std::string enabledBy = "");
+
+} // namespace easel::decl
