@@ -28,6 +28,8 @@ void EditorApp::replaceScene(Scene scene, const std::string& path) {
     lookThrough_ = -1;
     timeline_ = TimelinePanel{};
     pointerStroke_.reset();
+    gizmo_.reset();
+    gizmoHover_ = GizmoHandle::None;
     painting_ = false;
     lastParam_.clear();
     lastParamTarget_ = "style";

@@ -87,6 +87,18 @@ void EditorApp::handleViewportInput(ImVec2 origin, ImVec2 size) {
         }
         return;
     }
+    gizmoHover_ = GizmoHandle::None;
+    if (gizmo_.mode != GizmoMode::Select) {
+        // The handles take a press on them (and the drag that follows) before selection does; the same
+        // queued events as the brush, so a slow frame ends the drag at the release point.
+        const bool used = gizmo_.feed(editor_, cam, viewportPointerEvents(), hovered);
+        if (used) sceneDirty_ = true;
+        if (gizmo_.dragging())
+            gizmoHover_ = gizmo_.activeHandle();
+        else if (hovered)
+            gizmoHover_ = gizmo_.hit(scene_, gizmo_.targetNode(editor_), cam, uv);
+        if (used || gizmo_.dragging()) return;
+    }
     if (hovered && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
         // Click selects the object under the cursor (empty space clears the selection).
         std::vector<int> none;
@@ -99,6 +111,13 @@ void EditorApp::handleViewportInput(ImVec2 origin, ImVec2 size) {
             editor_.setSelection(sel);
         }
     }
+}
+
+void EditorApp::setTool(GizmoMode mode) {
+    if (gizmo_.dragging()) gizmo_.cancel(editor_);
+    gizmo_.mode = mode;
+    if (mode != GizmoMode::Select && brushPanel_.active()) brushPanel_.toggle(); // one tool at a time
+    presentDirty_ = true;
 }
 
 void EditorApp::handleShortcuts() {
@@ -120,6 +139,11 @@ void EditorApp::handleShortcuts() {
         if (auto err = editor_.duplicateNodes(editor_.selection())) setMessage(*err);
     }
     if (!ctrl && ImGui::IsKeyPressed(GLFW_KEY_B)) brushPanel_.toggle();
+    if (!ctrl && ImGui::IsKeyPressed(GLFW_KEY_Q)) setTool(GizmoMode::Select);
+    if (!ctrl && ImGui::IsKeyPressed(GLFW_KEY_W)) setTool(GizmoMode::Move);
+    if (!ctrl && ImGui::IsKeyPressed(GLFW_KEY_E)) setTool(GizmoMode::Rotate);
+    if (!ctrl && ImGui::IsKeyPressed(GLFW_KEY_R)) setTool(GizmoMode::Scale);
+    if (ImGui::IsKeyPressed(GLFW_KEY_ESCAPE) && gizmo_.dragging()) gizmo_.cancel(editor_), sceneDirty_ = true;
     if (ImGui::IsKeyPressed(GLFW_KEY_LEFT_BRACKET)) brushPanel_.scaleRadius(editor_, 1.0f / 1.2f);
     if (ImGui::IsKeyPressed(GLFW_KEY_RIGHT_BRACKET)) brushPanel_.scaleRadius(editor_, 1.2f);
     if (ImGui::IsKeyPressed(GLFW_KEY_ESCAPE) && editor_.inStroke())

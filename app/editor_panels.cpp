@@ -1,6 +1,7 @@
 #include "editor_window.h"
 
 #include "edit/rename_command.h"
+#include "gizmo_overlay.h"
 #include "style/material_decl.h"
 
 #define GLFW_INCLUDE_NONE
@@ -68,6 +69,9 @@ void EditorApp::drawMenu() {
         if (ImGui::MenuItem("Import warnings", nullptr, false, true)) showWarnings_ = true;
         ImGui::EndMenu();
     }
+    // The tools, as in Maya's tool box: Select Q, Move W, Rotate E, Scale R (the brush is B).
+    ImGui::Separator();
+    if (auto tool = ui::drawToolBar(brushPanel_.active() ? GizmoMode::Select : gizmo_.mode)) setTool(*tool);
     ImGui::EndMainMenuBar();
 }
 
@@ -313,6 +317,12 @@ void EditorApp::drawViewport(float left, float top, float width, float height) {
         dl->AddText(ImVec2(x0 + 62, p.y), IM_COL32(240, 240, 240, 255), "0");
         dl->AddRectFilled(ImVec2(x0 + 80, p.y + 2), ImVec2(x0 + 94, p.y + 16), IM_COL32(13, 89, 255, 255));
         dl->AddText(ImVec2(x0 + 98, p.y), IM_COL32(240, 240, 240, 255), "+1 (outlined)");
+    }
+    if (w > 0 && h > 0 && !brushPanel_.active()) {
+        const ViewCamera cam = viewCamera(static_cast<int>(avail.x), static_cast<int>(avail.y));
+        if (auto g = gizmo_.geometry(scene_, gizmo_.targetNode(editor_), cam))
+            ui::drawGizmo(ImGui::GetWindowDrawList(), viewportOrigin_, avail, cam, gizmo_.mode, *g,
+                          gizmoHover_);
     }
     ImGui::SetCursorPos(ImVec2(8, 8));
     ui::drawShaderErrors(report());

@@ -74,6 +74,8 @@ class AppScriptHost : public ScriptHost {
                 return std::nullopt;
             }
             if (op == "pointer") return pointer(command);
+            if (op == "tool") return tool(command);
+            if (op == "drag") return drag(command);
             if (op == "quit") {
                 app_.quit_ = true;
                 return std::nullopt;
@@ -129,6 +131,84 @@ class AppScriptHost : public ScriptHost {
         glfwPollEvents();
         app_.pointerQueue_.clear();
         for (const auto& e : events) app_.queuePointer(e.kind, e.x, e.y);
+        return std::nullopt;
+    }
+
+    // {"op":"tool","tool":"select"|"move"|"rotate"|"scale"}: as Q / W / E / R.
+    EditError tool(const nlohmann::json& command) {
+        const std::string t = command.value("tool", std::string());
+        static const std::pair<const char*, GizmoMode> modes[] = {{"select", GizmoMode::Select},
+                                                                  {"move", GizmoMode::Move},
+                                                                  {"rotate", GizmoMode::Rotate},
+                                                                  {"scale", GizmoMode::Scale}};
+        for (const auto& [name, mode] : modes)
+            if (t == name) {
+                app_.setTool(mode);
+                return std::nullopt;
+            }
+        return "field 'tool': '" + t + "' is not select, move, rotate or scale";
+    }
+
+    // {"op":"drag","handle":"x"|"y"|"z"|"centre","pixels":[dx,dy]}: the mouse presses on the handle where
+    // the artist would (a point the handle picks), moves by `pixels` in four steps and releases, as raw
+    // window events consumed by the next frame.
+    EditError drag(const nlohmann::json& command) {
+        const std::string h = command.value("handle", std::string());
+        GizmoHandle handle = h == "x"        ? GizmoHandle::X
+                             : h == "y"      ? GizmoHandle::Y
+                             : h == "z"      ? GizmoHandle::Z
+                             : h == "centre" ? GizmoHandle::Centre
+                                             : GizmoHandle::None;
+        if (handle == GizmoHandle::None) return "field 'handle': '" + h + "' is not x, y, z or centre";
+        const auto& px = command.contains("pixels") ? command["pixels"] : nlohmann::json();
+        if (!px.is_array() || px.size() != 2 || !px[0].is_number() || !px[1].is_number())
+            return std::string("field 'pixels' must be [dx, dy]");
+        const glm::vec2 by(px[0].get<float>(), px[1].get<float>());
+        if (!std::isfinite(by.x) || !std::isfinite(by.y)) return std::string("field 'pixels' is not finite");
+        const int node = app_.gizmo_.targetNode(app_.editor_);
+        if (node < 0) return std::string("no handles: pick move, rotate or scale and select a node first");
+        const ImVec2 size = app_.viewportSize_;
+        const ViewCamera cam = app_.viewCamera(static_cast<int>(size.x), static_cast<int>(size.y));
+        auto g = app_.gizmo_.geometry(app_.scene_, node, cam);
+        if (!g) return std::string("the selected node is behind the camera");
+        // Candidate press points along the handle (or around its ring); the first the handle picks.
+        std::vector<glm::vec3> candidates;
+        if (handle == GizmoHandle::Centre) {
+            candidates.push_back(g->origin);
+        } else {
+            const glm::vec3 a = g->axes[static_cast<int>(handle) - static_cast<int>(GizmoHandle::X)];
+            glm::vec3 u = std::abs(a.x) < 0.9f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0);
+            glm::vec3 e1 = glm::normalize(glm::cross(a, u)), e2 = glm::cross(a, e1);
+            for (int k = 0; k < 64; ++k) {
+                float t = static_cast<float>(k) / 64.0f;
+                if (app_.gizmo_.mode == GizmoMode::Rotate)
+                    candidates.push_back(g->origin + g->length * (std::cos(6.2831853f * t) * e1 +
+                                                                  std::sin(6.2831853f * t) * e2));
+                else
+                    candidates.push_back(g->origin + g->length * (0.95f - 0.5f * t) * a);
+            }
+        }
+        std::optional<glm::vec2> press;
+        for (const glm::vec3& c : candidates) {
+            auto q = cam.project(c);
+            if (q && app_.gizmo_.hit(app_.scene_, node, cam, glm::vec2(*q)) == handle) {
+                press = glm::vec2(*q);
+                break;
+            }
+        }
+        if (!press) return "handle '" + h + "' cannot be picked in this view";
+        const glm::vec2 origin(app_.viewportOrigin_.x, app_.viewportOrigin_.y), extent(size.x, size.y);
+        const glm::vec2 start = origin + *press * extent;
+        glfwFocusWindow(app_.window_.window());
+        glfwPollEvents();
+        glfwSetCursorPos(app_.window_.window(), start.x, start.y);
+        glfwPollEvents();
+        app_.pointerQueue_.clear();
+        app_.queuePointer(PointerEvent::Kind::Press, start.x, start.y);
+        for (int k = 1; k <= 4; ++k) {
+            glm::vec2 p = start + by * (static_cast<float>(k) / 4.0f);
+            app_.queuePointer(k < 4 ? PointerEvent::Kind::Move : PointerEvent::Kind::Release, p.x, p.y);
+        }
         return std::nullopt;
     }
 

@@ -9,6 +9,7 @@
 //   editor_script_host.cpp  script commands that need the application (open, save, screenshot, quit)
 #include "brush_panel.h"
 #include "edit/editor.h"
+#include "edit/gizmo.h"
 #include "edit/pointer_stroke.h"
 #include "file_browser.h"
 #include "gpu/context.h"
@@ -151,6 +152,9 @@ class EditorApp {
     };
     std::vector<RawPointer> pointerQueue_;
     PointerStroke pointerStroke_;
+    TransformGizmo gizmo_;                       // W / E / R handles on the active node (Q: select)
+    GizmoHandle gizmoHover_ = GizmoHandle::None; // the handle under the cursor, drawn highlighted
+    void setTool(GizmoMode mode);
     void installInputCallbacks();
     void queuePointer(PointerEvent::Kind kind, double x, double y);
     std::vector<PointerEvent> viewportPointerEvents() const;

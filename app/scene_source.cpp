@@ -11,8 +11,15 @@
 namespace easel::app {
 
 Scene openScene(const std::string& path) {
-    if (path.empty()) return makeDemoScene();
-    return loadScene(path);
+    if (!path.empty()) return loadScene(path);
+    // The bundled demo shows the shipped default look (cold-press paper, pooled edges, pigment turbulence),
+    // which carries scene-wide controls the bare style defaults do not.
+    Scene scene = makeDemoScene();
+    const std::string preset = shippedPresetFolder(PresetType::Style) + "/" + kDemoStylePreset;
+    PresetApplyResult r = applyStylePresetFile(preset, scene.stylization);
+    if (!r.ok) std::fprintf(stderr, "easel: warning: the demo's look: %s\n", r.error.c_str());
+    for (const auto& w : r.warnings) std::fprintf(stderr, "easel: warning: %s\n", w.c_str());
+    return scene;
 }
 
 void applyOverrides(Scene& scene, const Options& options) {

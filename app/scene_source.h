@@ -5,7 +5,11 @@
 
 namespace easel::app {
 
-// The file at `path` (any supported format), or the bundled demo when `path` is empty.
+// The shipped style preset the bundled demo opens with (presets/styles/).
+inline constexpr const char* kDemoStylePreset = "watercolor-default.json";
+
+// The file at `path` (any supported format), or the bundled demo with kDemoStylePreset applied when `path`
+// is empty.
 // Throws std::runtime_error naming the file and the problem.
 Scene openScene(const std::string& path);
 

@@ -2,10 +2,11 @@
 // addressing. Three blurs in one sweep:
 //  * bleeding (-> bleeding.rgba): depth-aware Gaussian, R = bleedingRadius x render scale, sigma = 2R,
 //    2R+1 taps (R <= 80: at most 161). A tap at offset a counts only if max(ctrl_src, ctrl_dst) >= |a|/R
-//    (the control scales the reach). The source is behind when depth_src - tau > depth_dst. The tap takes the
-//    source colour/control when the destination bleeds and the source is behind it, or the source bleeds and
-//    is not behind; otherwise it takes the destination's, so nothing bleeds where no one painted and a far
-//    object never bleeds over a near one. The bleed mask (abstraction.B in H, the H result in V) rides in A.
+//    (the control scales the reach). Roles as in the reference (see bleedTap): a pixel takes a tap's
+//    colour/control when the tap bleeds and the pixel is behind it by more than tau, or the pixel bleeds and
+//    is not behind; so nothing changes where no one painted, a painted wash gathers the colours around it,
+//    and an unpainted near object never takes a far one's colour. The bleed mask (abstraction.B in H, the H
+//    result in V) rides in A.
 //  * edge-darkening width (-> edgeBlur.G): Gaussian of the Sobel edge with a per-pixel radius
 //    r = max(1, K (1 + 3 edge.G)), sigma = r / 2, K = edgeDarkeningWidth x render scale (r <= 80).
 //  * gaps/overlaps width (-> edgeBlur.B): normalised tent, weights 1 - |l| / Kgo,
@@ -85,8 +86,13 @@ void bleedTap(ivec2 p, int a, float w, vec4 dst, bool dstBleeds, float dstDepth,
         sum += w * dst;
         return;
     }
-    bool behind = depthAt(q) - tau > dstDepth;
-    bool bleed = (dstBleeds && behind) || (srcCtrl > 0.0 && !behind);
+    // The reference's roles (MNPR): the centre pixel p is the "source", the tap q the "destination". The
+    // centre is behind when it is farther than the tap by more than tau. The centre takes the tap's
+    // colour/control when the tap bleeds and the centre is behind it (a near painted object bleeds over the
+    // background), or the centre bleeds and is not behind (a painted wash gathers its neighbours' colours,
+    // also on coplanar surfaces); otherwise it keeps its own.
+    bool centreBehind = dstDepth - tau > depthAt(q);
+    bool bleed = (srcCtrl > 0.0 && centreBehind) || (dstBleeds && !centreBehind);
     sum += w * (bleed ? vec4(colourAt(q), srcCtrl) : dst);
 }
 

@@ -570,6 +570,47 @@ TEST_F(Watercolor, BleedingDoesNotCarryAFarObjectOverANearOne) {
     EXPECT_GT(changedWall, 10); // the wall did bleed (its shading blurs)
 }
 
+TEST_F(Watercolor, BleedingOnCoplanarSurfacesFlowsIntoThePaintedWash) {
+    // Two touching boxes, red and blue, whose front faces are coplanar; only the red one is painted to
+    // bleed. The reference's roles: a painted pixel gathers its neighbours' colours (the red wash takes blue
+    // near the seam), an unpainted one keeps its own (the blue box does not turn red).
+    front = true;
+    Scene scene;
+    const int red = addObject(scene, "Red", makeBox(glm::vec3(1.6f)), glm::vec3(0.9f, 0.1f, 0.1f),
+                              glm::vec3(-0.8f, 0.0f, 0.0f));
+    addObject(scene, "Blue", makeBox(glm::vec3(1.6f)), glm::vec3(0.1f, 0.1f, 0.9f),
+              glm::vec3(0.8f, 0.0f, 0.0f));
+    scene.stylization.style = "watercolor";
+    scene.stylization.params["substrateDistortion"] = 0.0;
+    scene.stylization.params["bleedingRadius"] = 6.0;
+    enableUpTo("bleeding");
+    renderFrame(scene, 128, 64);
+    Image before = renderer->readTarget("stylization");
+    paint(scene, red, ControlMap::Abstraction, glm::vec3(0.0f, 0.0f, 1.0f));
+    renderer->invalidateScene();
+    renderFrame(scene, 128, 64);
+    Image after = renderer->readTarget("stylization");
+    dump(after, "bleeding-coplanar");
+    int redTookBlue = 0, blueTookRed = 0, redPixels = 0, bluePixels = 0;
+    for (int y = 0; y < before.height; ++y)
+        for (int x = 0; x < before.width; ++x) {
+            glm::vec3 b(pixel(before, x, y)), a(pixel(after, x, y));
+            if (b.r > b.b + 0.3f) {
+                ++redPixels;
+                redTookBlue += a.b > b.b + 0.05f;
+            } else if (b.b > b.r + 0.3f) {
+                ++bluePixels;
+                blueTookRed += a.r > b.r + 0.02f;
+            }
+        }
+    std::printf("coplanar bleeding: %d of %d red pixels took blue, %d of %d blue pixels took red\n",
+                redTookBlue, redPixels, blueTookRed, bluePixels);
+    ASSERT_GT(redPixels, 200);
+    ASSERT_GT(bluePixels, 200);
+    EXPECT_GT(redTookBlue, 20);
+    EXPECT_EQ(blueTookRed, 0);
+}
+
 TEST_F(Watercolor, DryBrushShowsPaperWhereApplicationIsNegativeOnRoughPaper) {
     front = true;
     Scene scene;

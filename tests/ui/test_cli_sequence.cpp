@@ -322,3 +322,24 @@ TEST(CliSequence, BadSequenceOptionsFailWithAReason) {
         run("render " + scene + " --frames 1 --progress loud --output " + dir() + "/x.png" + kSize, "bad"),
         0);
 }
+
+// The bundled demo opens with the shipped default look (issue 11): the same picture as the demo with the
+// cold-press default preset applied, and not the bare style defaults (which carry no pigment turbulence).
+TEST(CliSequence, TheDemoOpensWithTheShippedDefaultPreset) {
+    const std::string plain = dir() + "/demo_plain.png", preset = dir() + "/demo_preset.png",
+                      bare = dir() + "/demo_bare.png";
+    const std::string presetFile = std::string(EASEL_SOURCE_DIR) + "/presets/styles/watercolor-default.json";
+    ASSERT_EQ(run("render --size 96x54 --output " + plain, "demo_plain"), 0)
+        << slurp(dir() + "/demo_plain.err");
+    ASSERT_EQ(run("render --size 96x54 --preset " + presetFile + " --output " + preset, "demo_preset"), 0);
+    EXPECT_TRUE(samePixels(plain, preset));
+    // The bare defaults: the same preset minus its controls section renders differently.
+    nlohmann::json j = nlohmann::json::parse(slurp(presetFile));
+    ASSERT_TRUE(j.contains("controls"));
+    j.erase("controls");
+    const std::string bareFile = dir() + "/bare.json";
+    std::ofstream(bareFile) << j.dump(2);
+    ASSERT_EQ(run("render --size 96x54 --preset " + bareFile + " --output " + bare, "demo_bare"), 0)
+        << slurp(dir() + "/demo_bare.err");
+    EXPECT_GT(meanDifference(plain, bare), 1e-3);
+}

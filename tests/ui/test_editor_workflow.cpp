@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -77,6 +78,46 @@ TEST(EditorWorkflow, PointerStrokeInOneFramePaintsToTheReleasePoint) {
     // The pointer path reaches the release point: it covers what the point-by-point stroke covers.
     EXPECT_GE(common, byStroke.size() * 95 / 100) << byPointer.size() << " vs " << byStroke.size();
     EXPECT_LE(byPointer.size(), byStroke.size() * 105 / 100);
+}
+
+// W / E / R: the handles move, rotate and scale the selected node through the real window's input path
+// (raw events queued, consumed by the next frame), each drag one undo step.
+TEST(EditorWorkflow, MoveRotateScaleHandlesEditTheSelectionOneUndoStepEach) {
+    ASSERT_NE(std::getenv("DISPLAY"), nullptr) << "the editor tests need a display (xvfb-run)";
+    const fs::path dir = freshDir("easel_gizmo");
+    const std::string moved = (dir / "moved.glb").string(), turned = (dir / "turned.glb").string(),
+                      undone = (dir / "undone.glb").string();
+    std::string s;
+    s += "{\"op\":\"select\",\"name\":\"Sphere\"}\n";
+    s += "{\"op\":\"tool\",\"tool\":\"move\"}\n{\"op\":\"drag\",\"handle\":\"x\",\"pixels\":[60,0]}\n";
+    s += "{\"op\":\"save\",\"path\":\"" + moved + "\"}\n";
+    s += "{\"op\":\"tool\",\"tool\":\"rotate\"}\n{\"op\":\"drag\",\"handle\":\"y\",\"pixels\":[40,40]}\n";
+    s += "{\"op\":\"tool\",\"tool\":\"scale\"}\n{\"op\":\"drag\",\"handle\":\"centre\",\"pixels\":[45,0]}\n";
+    s += "{\"op\":\"save\",\"path\":\"" + turned + "\"}\n";
+    s += "{\"op\":\"undo\",\"count\":3}\n{\"op\":\"save\",\"path\":\"" + undone + "\"}\n{\"op\":\"quit\"}\n";
+    ASSERT_EQ(runScript(dir, s), 0) << "see " << (dir / "log.txt");
+    auto sphere = [](const std::string& file) {
+        easel::Scene scene = easel::loadScene(file);
+        for (const auto& n : scene.nodes)
+            if (n.name == "Sphere") return n.transform;
+        ADD_FAILURE() << "no Sphere in " << file;
+        return easel::Transform{};
+    };
+    const easel::Transform a = sphere(moved), b = sphere(turned), c = sphere(undone);
+    // The demo's sphere stands at (-1.6, 1, 0.3): the X handle moved it along X only.
+    EXPECT_GT(a.translation.x, -1.6f + 0.1f);
+    EXPECT_NEAR(a.translation.y, 1.0f, 1e-4f);
+    EXPECT_NEAR(a.translation.z, 0.3f, 1e-4f);
+    // Rotated about Y (the axis stays Y), scaled uniformly by 1 + 45 / 90.
+    EXPECT_GT(std::abs(2.0f * std::acos(std::min(1.0f, std::abs(b.rotation.w)))), 0.1f);
+    EXPECT_NEAR(std::abs(b.rotation.x) + std::abs(b.rotation.z), 0.0f, 1e-4f);
+    EXPECT_NEAR(b.scale.x, 1.5f, 1e-3f);
+    EXPECT_NEAR(b.scale.z, 1.5f, 1e-3f);
+    EXPECT_FLOAT_EQ(b.translation.x, a.translation.x);
+    // Three drags, three undo steps: back where it started.
+    EXPECT_NEAR(c.translation.x, -1.6f, 1e-5f);
+    EXPECT_NEAR(c.rotation.w, 1.0f, 1e-6f);
+    EXPECT_NEAR(c.scale.x, 1.0f, 1e-6f);
 }
 
 // The window manager's close with unsaved changes asks first: the editor stays open (the script goes on
