@@ -21,7 +21,7 @@ void EditorApp::replaceScene(Scene scene, const std::string& path) {
     editor_.evaluateKeys();
     path_ = path;
     savedRevision_ = editor_.history().revision();
-    camera_ = framedCamera(scene_);
+    camera_ = scene_.editorView.value_or(framedCamera(scene_));
     // Nothing of the previous scene's session state carries over: the debug view goes back to the output
     // (a control target of the old scene would leave the viewport black), half-done edits and messages go.
     debug_ = ui::DebugState{};
@@ -170,6 +170,7 @@ void EditorApp::openLoaded(Scene scene, const std::string& path) {
 
 void EditorApp::saveTo(const std::string& path) {
     try {
+        scene_.editorView = camera_; // the view is saved with the scene and restored on open
         saveScene(scene_, path);
         path_ = path;
         savedRevision_ = editor_.history().revision();

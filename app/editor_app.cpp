@@ -1,6 +1,8 @@
 #include "editor_app.h"
 #include "editor_window.h"
 
+#include <imgui_internal.h> // ClosePopupsExceptModals
+
 #include "io/image.h"
 #include "scene_source.h"
 
@@ -133,6 +135,9 @@ void EditorApp::frame() {
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
     ImGui::NewFrame();
+    // Escape closes open menus and pop-ups first (the modal dialogs answer it themselves: Cancel).
+    if (ImGui::IsKeyPressed(GLFW_KEY_ESCAPE) && ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId))
+        ImGui::ClosePopupsExceptModals();
     drawMenu();
     const ImGuiViewport* vp = ImGui::GetMainViewport();
     const float statusH = 26.0f;

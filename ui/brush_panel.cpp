@@ -3,6 +3,15 @@
 #include <cmath>
 
 namespace easel {
+namespace {
+// The brush controls' tooltips, in the artist's words.
+void tip(const char* text) {
+    if (!ImGui::IsItemHovered()) return;
+    ImGui::PushTextWrapPos(ImGui::GetFontSize() * 26.0f);
+    ImGui::SetTooltip("%s", text);
+    ImGui::PopTextWrapPos();
+}
+} // namespace
 
 void BrushPanel::scaleRadius(Editor& editor, float factor) {
     BrushSettings b = editor.brush;
@@ -12,8 +21,10 @@ void BrushPanel::scaleRadius(Editor& editor, float factor) {
 
 void BrushPanel::draw(Editor& editor, const StyleDecl* style) {
     ImGui::Checkbox("Brush active (B)", &active_);
+    tip("Paint control values onto the objects with the left mouse button (B toggles).");
     ImGui::SameLine();
     ImGui::Checkbox("Overlay channel", &overlay_);
+    tip("Shows the painted values of the brush channel over the picture: red below 0, blue above.");
     BrushSettings b = editor.brush;
     bool changed = false;
     std::string current(controlChannelName(b.channel));
@@ -30,21 +41,30 @@ void BrushPanel::draw(Editor& editor, const StyleDecl* style) {
         }
         ImGui::EndCombo();
     }
+    tip("Which effect the brush paints, in the active style's words (the control channel in brackets).");
     const char* modes[] = {"add", "subtract", "set", "smooth", "erase"};
     int mode = static_cast<int>(b.mode);
     if (ImGui::Combo("Mode", &mode, modes, 5)) b.mode = static_cast<BrushMode>(mode), changed = true;
+    tip("Add raises the effect, subtract lowers it, set paints the value exactly, smooth evens out what is "
+        "there, erase returns it to 0.");
     const char* falloffs[] = {"smooth", "linear", "constant"};
     int falloff = static_cast<int>(b.falloff);
     if (ImGui::Combo("Falloff", &falloff, falloffs, 3))
         b.falloff = static_cast<Falloff>(falloff), changed = true;
+    tip("How the brush fades toward its rim: smooth, linear, or constant (a hard edge).");
     bool pixels = b.unit == RadiusUnit::Pixels;
     changed |=
         ImGui::SliderFloat(pixels ? "Radius (px)" : "Radius (world)", &b.radius, pixels ? 1.0f : 0.001f,
                            pixels ? 400.0f : 10.0f, "%.3g", ImGuiSliderFlags_Logarithmic);
+    tip("The brush size ([ and ] change it).");
     if (ImGui::Checkbox("Radius in screen pixels", &pixels))
         b.unit = pixels ? RadiusUnit::Pixels : RadiusUnit::World, changed = true;
+    tip("On: the brush keeps its size on screen as you zoom. Off: it has a fixed size on the object.");
     changed |= ImGui::SliderFloat("Strength", &b.strength, 0.0f, 1.0f);
+    tip("How much each dab adds: low values build the effect up gently over several strokes.");
     changed |= ImGui::SliderFloat("Value", &b.value, -1.0f, 1.0f);
+    tip("The value painted: positive strengthens the effect, negative gives its opposite (dilute, dry, "
+        "gaps).");
     ImGui::TextUnformatted("Mirror");
     ImGui::SameLine();
     changed |= ImGui::Checkbox("X", &b.mirror[0]);
@@ -53,22 +73,27 @@ void BrushPanel::draw(Editor& editor, const StyleDecl* style) {
     ImGui::SameLine();
     changed |= ImGui::Checkbox("Z", &b.mirror[2]);
     changed |= ImGui::Checkbox("Front faces only", &b.frontFacesOnly);
+    tip("Paints only surfaces facing you, not the back of the object under the brush.");
     if (changed)
         if (auto err = editor.setBrush(b)) message_ = *err;
     ImGui::Separator();
     ImGui::TextDisabled("Selection (%zu nodes)", editor.selection().size());
     ImGui::SliderFloat("Flood value", &floodValue_, -1.0f, 1.0f);
+    tip("The value Flood adds over the whole selection.");
     if (ImGui::Button("Flood")) {
         if (auto err = editor.flood(editor.brush.channel, floodValue_)) message_ = *err;
     }
+    tip("Adds half the flood value to every vertex of the selected objects.");
     ImGui::SameLine();
     if (ImGui::Button("Reset")) {
         if (auto err = editor.reset(editor.brush.channel)) message_ = *err;
     }
+    tip("Sets the channel back to 0 on the selected objects.");
     ImGui::SameLine();
     if (ImGui::Button("Key painted values")) {
         if (auto err = editor.setPaintKeys(editor.brush.channel.map)) message_ = *err;
     }
+    tip("Keys the painted values of this map at the current frame, to animate them over time.");
     if (!message_.empty()) ImGui::TextWrapped("%s", message_.c_str());
 }
 

@@ -19,12 +19,16 @@ void finishItem(std::vector<ParamEdit>& edits, const ParamDecl& d, const ParamVa
     bool commit = ImGui::IsItemDeactivatedAfterEdit();
     if (changed || commit) edits.push_back({d.name, v, commit});
     if (ImGui::IsItemHovered()) {
+        // What it does in the artist's words (from the declaration), then the technical facts.
+        const std::string what = d.description.empty() ? std::string() : d.description + "\n\n";
+        ImGui::PushTextWrapPos(ImGui::GetFontSize() * 28.0f);
         if (d.type == ParamType::Float || d.type == ParamType::Int)
-            ImGui::SetTooltip("%s\nrange %g..%g (slider %g..%g)%s\nCtrl+click to type a value",
-                              d.name.c_str(), d.hardMin, d.hardMax, d.softMin, d.softMax,
+            ImGui::SetTooltip("%s%s  range %g..%g (slider %g..%g)%s\nCtrl+click to type a value",
+                              what.c_str(), d.name.c_str(), d.hardMin, d.hardMax, d.softMin, d.softMax,
                               d.scalesWithRenderScale ? "\nscales with the render scale" : "");
         else
-            ImGui::SetTooltip("%s", d.name.c_str());
+            ImGui::SetTooltip("%s%s", what.c_str(), d.name.c_str());
+        ImGui::PopTextWrapPos();
     }
 }
 

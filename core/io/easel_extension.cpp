@@ -446,6 +446,29 @@ void readSceneExtension(const json& ext, const std::string& ptr, Scene& s) {
             s.paramTracks.push_back(std::move(track));
         }
     }
+    if (ext.contains("editorView")) {
+        // A view that does not read is dropped with a warning: the scene itself is fine.
+        const std::string vp = ptr + "/editorView";
+        try {
+            const json& v = ext["editorView"];
+            requireObject(v, vp);
+            OrbitCamera c;
+            const json& t = member(v, "target", vp);
+            if (!t.is_array() || t.size() != 3) bad(vp + "/target", "expected [x, y, z]");
+            for (int i = 0; i < 3; ++i) c.target[i] = numberF(t[static_cast<size_t>(i)], vp + "/target");
+            c.distance = numberF(member(v, "distance", vp), vp + "/distance");
+            if (!(c.distance > 0.0f)) bad(vp + "/distance", "must be positive");
+            c.yaw = numberF(member(v, "yaw", vp), vp + "/yaw");
+            c.pitch = numberF(member(v, "pitch", vp), vp + "/pitch");
+            if (std::fabs(c.pitch) > 1.5708f) bad(vp + "/pitch", "must be within +-pi/2 radians");
+            c.yfov = numberF(member(v, "yfov", vp), vp + "/yfov");
+            if (!(c.yfov > 0.0f && c.yfov < 3.1f)) bad(vp + "/yfov", "must be between 0 and pi radians");
+            if (v.contains("orthographic")) c.orthographic = boolean(v["orthographic"], vp + "/orthographic");
+            s.editorView = c;
+        } catch (const std::exception& e) {
+            s.warnings.push_back(std::string(e.what()) + " (the editor frames the scene instead)");
+        }
+    }
     if (ext.contains("lightShadows")) {
         const json& l = ext["lightShadows"];
         if (!l.is_array()) bad(ptr + "/lightShadows", "expected an array of booleans");
@@ -473,6 +496,15 @@ json writeSceneExtension(const Scene& s) {
             tracks.push_back({{"target", t.target}, {"param", t.param}, {"keys", keys}});
         }
         j["paramTracks"] = tracks;
+    }
+    if (s.editorView) {
+        const OrbitCamera& c = *s.editorView;
+        j["editorView"] = {{"target", {c.target.x, c.target.y, c.target.z}},
+                           {"distance", c.distance},
+                           {"yaw", c.yaw},
+                           {"pitch", c.pitch},
+                           {"yfov", c.yfov},
+                           {"orthographic", c.orthographic}};
     }
     bool anyNoShadow = false;
     for (const auto& l : s.lights) anyNoShadow |= !l.castShadows;

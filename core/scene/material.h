@@ -27,7 +27,7 @@ struct TextureRef {
 enum class NoiseSpace { UV, Object, World };
 struct NoiseFx {
     bool enabled = false;
-    NoiseSpace space = NoiseSpace::UV;
+    NoiseSpace space = NoiseSpace::Object; // seamless on any mesh (UV space shows the UV seams)
     float scale = 1.0f;
     float intensity = 1.0f;
     float shift = 0.0f;

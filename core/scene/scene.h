@@ -2,6 +2,7 @@
 // The scene model: nodes, meshes, materials, textures, cameras, lights and Easel's art-direction state.
 // GL-free and ImGui-free: tested without a context.
 #include "scene/animation.h"
+#include "scene/camera_view.h"
 #include "scene/control.h"
 #include "scene/material.h"
 #include "scene/mesh.h"
@@ -121,6 +122,9 @@ struct Scene {
     Stylization stylization;
     std::vector<ParamTrack> paramTracks;
     Timeline timeline;
+    // The editor's orbit view when the scene was saved (EASEL extension "editorView"); the editor opens
+    // with it instead of framing the scene.
+    std::optional<OrbitCamera> editorView;
     std::vector<Animation> animations; // glTF node animations (scene/animation.h)
 
     std::vector<std::string> warnings; // import warnings, for `easel info` and the editor's log

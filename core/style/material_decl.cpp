@@ -24,7 +24,7 @@ ParamSet makePainterly() {
     const std::string shading = "Shading", paint = "Painterly", highlight = "Highlight",
                       specular = "Specular", transparency = "Transparency", textures = "Textures",
                       geometry = "Geometry";
-    return ParamSet({
+    ParamSet d({
         // Shading: the light response that the painterly colour chain starts from.
         enumParam(kReflectanceModel, "Reflectance model",
                   {"lambert", "halfLambert", "extendedLambert", "angularLambert"}, "lambert", shading),
@@ -68,28 +68,88 @@ ParamSet makePainterly() {
         boolParam(kCastShadows, "Cast shadows", true, geometry),
         boolParam(kReceiveShadows, "Receive shadows", true, geometry),
     });
+    d.describe({
+        {kReflectanceModel,
+         "How light wraps around the form: Lambert is plain, half Lambert softer, the extended "
+         "and angular models flatten the shading as paint does."},
+        {"colorTint", "Tints the object's colour (multiplies the base colour)."},
+        {"diffuseFactor", "How much the light shades the colour: 0 is flat paint, 1 full modelling."},
+        {"shadeColor", "The colour the shaded side turns toward."},
+        {"shadeOverride", "Paints the shaded side in the shade colour instead of a darker base colour."},
+        {"shadeWrap", "Lets the shade creep further around into the light."},
+        {"cangiante",
+         "Shifts the hue toward the light in lit areas, as painters lighten with a brighter hue."},
+        {"cangianteArea", "How far from the brightest light the cangiante hue shift reaches."},
+        {"diluteColor", "The colour lit areas are diluted toward (usually the paper's)."},
+        {"dilutePaint", "How much lit areas are diluted: paint thins out in the light."},
+        {"diluteArea", "How far from the brightest light the dilution reaches."},
+        {"highlightRollOff",
+         "Size of the painterly highlight, where paint is left out in the brightest light."},
+        {"highlightTransparency", "How much paper shows through the painterly highlight."},
+        {kSpecularModel,
+         "The shape of shiny reflections: none, Blinn (round), or Ward (stretched, brushed)."},
+        {"specularColor", "The colour of shiny reflections."},
+        {"specularRollOff", "Size of the shiny reflection: small is glossy, large is satin."},
+        {"specularRollOffU", "Ward only: the reflection's size along the surface's U direction."},
+        {"specularRollOffV", "Ward only: the reflection's size along the surface's V direction."},
+        {"specularDiffusion", "Softens the edge of the shiny reflection."},
+        {"specularTransparency", "Lets the colour underneath show through the shiny reflection."},
+        {kSpecularMap, "Uses the material's specular texture, where it has one."},
+        {kTransparent, "Makes the object see-through (compiles a transparent variant)."},
+        {"transparency", "How see-through the object is."},
+        {"transparentTint", "The colour seen through the object."},
+        {kAlbedoTexture, "Uses the material's colour texture, where it has one."},
+        {kNormalMap, "Uses the material's normal map for surface detail, where it has one."},
+        {"bumpDepth", "How deep the normal map's detail looks; negative inverts it."},
+        {"invertU", "Flips the normal map's U direction (for maps made the other way round)."},
+        {"invertV", "Flips the normal map's V direction."},
+        {kAlphaMask, "Cuts the object out where its texture's alpha is below the cutoff (leaves, fences)."},
+        {kAlphaMaskCutoff, "The alpha below which the alpha mask cuts the object away."},
+        {kFlipBackFaces, "Lights back faces as if they faced the camera (open or single-sided meshes)."},
+        {kCastShadows, "Whether the object casts shadows on others."},
+        {kReceiveShadows, "Whether shadows fall on the object."},
+    });
+    return d;
 }
 
 ParamSet makeProxy() {
     using namespace proxy;
     const std::string g = "Proxy";
-    return ParamSet({
+    ParamSet d({
         number(kFeathering, "Feathering", 1.0, 0.0, 64.0, 0.0, 8.0, g),
         boolParam(kCookie, "Cookie texture", true, g),
         boolParam(kCookieInvert, "Invert cookie", false, g),
         number("controlScale", "Control scale", 1.0, -10.0, 10.0, 0.0, 2.0, g),
     });
+    d.describe({
+        {kFeathering,
+         "Softens the proxy's effect toward its silhouette, so it fades in instead of ending hard."},
+        {kCookie, "Masks the proxy's effect with the alpha of its texture."},
+        {kCookieInvert, "Uses the inverse of the cookie mask."},
+        {"controlScale", "Multiplies every control value the proxy adds."},
+    });
+    return d;
 }
 
 ParamSet makeNoise() {
     const std::string g = "NoiseFX";
-    return ParamSet({
+    ParamSet d({
         boolParam("enabled", "Enabled", false, g),
-        enumParam("space", "Space", {"uv", "object", "world"}, "uv", g),
+        enumParam("space", "Space", {"uv", "object", "world"}, "object", g),
         number("scale", "Scale", 1.0, 0.0, 1000.0, 0.0, 10.0, g),
         number("intensity", "Intensity", 1.0, -10.0, 10.0, 0.0, 2.0, g),
         number("shift", "Shift", 0.0, -10.0, 10.0, -1.0, 1.0, g),
     });
+    d.describe({
+        {"enabled", "Adds procedural noise to this control channel, on top of what is painted."},
+        {"space",
+         "Where the noise lives: object (moves with the object, no seams; the default), world (fixed in "
+         "the scene), or uv (follows the texture layout and can show its seams)."},
+        {"scale", "Size of the noise pattern: larger values give finer, busier noise."},
+        {"intensity", "How strong the noise is; negative flips it."},
+        {"shift", "Adds a constant to the channel: the effect moves up or down over the whole object."},
+    });
+    return d;
 }
 
 bool validTexture(const TextureRef& t, const Scene& scene) {

@@ -1,5 +1,7 @@
 #include "style/param.h"
 
+#include <stdexcept>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -10,6 +12,15 @@ const ParamDecl* ParamSet::find(const std::string& name) const {
     for (const auto& d : decls_)
         if (d.name == name) return &d;
     return nullptr;
+}
+
+void ParamSet::describe(const std::string& name, std::string text) {
+    for (auto& d : decls_)
+        if (d.name == name) {
+            d.description = std::move(text);
+            return;
+        }
+    throw std::logic_error("describe: no parameter '" + name + "' is declared");
 }
 
 namespace {

@@ -5,8 +5,10 @@
 
 #include <glm/glm.hpp>
 
+#include <initializer_list>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace easel {
@@ -24,6 +26,7 @@ struct ParamDecl {
     bool scalesWithRenderScale = false;  // measured in pixels: multiplied by the render scale
     std::vector<std::string> options;    // Enum only
     std::string group;                   // UI grouping, e.g. "Substrate"
+    std::string description;             // what it does, in the artist's words (the panel's tooltip)
 };
 
 // A set of declarations with lookups; values absent from a ParamValues map take the declared default.
@@ -34,6 +37,12 @@ class ParamSet {
     const std::vector<ParamDecl>& decls() const { return decls_; }
     const ParamDecl* find(const std::string& name) const;
     void add(ParamDecl d) { decls_.push_back(std::move(d)); }
+    // Sets the description of a declared parameter. Throws std::logic_error naming an undeclared one (a
+    // declaration's typo is a programming error, caught by the tests that build every declaration).
+    void describe(const std::string& name, std::string text);
+    void describe(std::initializer_list<std::pair<const char*, const char*>> texts) {
+        for (const auto& [n, t] : texts) describe(n, t);
+    }
 
   private:
     std::vector<ParamDecl> decls_;

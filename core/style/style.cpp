@@ -79,6 +79,30 @@ FrameworkDecl makeFramework() {
         boolParam("antiAliasing", "Anti-aliasing", true, outputG),
         number("renderScale", "Render scale", 1.0, 0.25, 2.0, 0.25, 2.0, "x", false, outputG),
     });
+    f.params.describe({
+        {"saturation",
+         "Colour saturation of the whole picture: 0 is grey, 1 as modelled, above 1 more vivid."},
+        {"contrast", "Spreads or flattens the tones around mid grey; below 1 the picture gets hazier."},
+        {"brightness", "Lightens or darkens every colour before the paint is laid on the paper."},
+        {"substrateColor", "The colour of the paper or canvas, seen wherever there is no paint."},
+        {"substrateKind",
+         "The kind of sheet: cold press (medium tooth), hot press (smooth), rough, or canvas."},
+        {"substrateTexture", "A grey height map of your own (PNG, JPEG, EXR) to use as the paper instead."},
+        {"substrateScale", "Size of the paper's grain on screen; larger is coarser."},
+        {"substrateRoughness",
+         "How deep the paper's tooth is: more catches more pigment and shows more relief."},
+        {"substrateLightDir", "The direction the paper is lit from, as a compass angle on screen."},
+        {"substrateLightTilt", "How low the light grazes the paper: low angles show the relief more."},
+        {"substrateShading", "How strongly the paper's relief shades the picture (0: flat paper)."},
+        {"atmosphereTint", "The colour distant objects fade toward (aerial perspective)."},
+        {"atmosphereStart", "Distance from the camera where the atmosphere begins to show."},
+        {"atmosphereEnd", "Distance where the atmosphere reaches its full amount."},
+        {"atmosphereAmount", "How much far objects fade into the atmosphere tint."},
+        {"depthRangeMargin",
+         "Extra room around the scene's depth range so the depth-based effects do not clip."},
+        {"antiAliasing", "Smooths jagged edges (FXAA). Charcoal and crisp looks may want it off."},
+        {"renderScale", "Renders internally smaller (faster) or larger (sharper) than the viewport."},
+    });
     return f;
 }
 

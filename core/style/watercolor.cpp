@@ -56,6 +56,20 @@ StyleDecl makeWatercolorStyle() {
         number("handTremor", "Hand tremor", 2.5, 0.0, 50.0, 0.0, 10.0, "px", true, g),
         number("handTremorWavelength", "Hand tremor wavelength", 40.0, 4.0, 400.0, 8.0, 120.0, "px", true, g),
     });
+    s.params.describe({
+        {"bleedingThreshold", "How much nearer a wet wash must be to bleed over what lies behind it."},
+        {"bleedingBloom", "How irregular and dark-rimmed a bleed's edge is, as wet paint blooms on paper."},
+        {"bleedingRadius", "How far colours run into each other where bleeding is painted."},
+        {"edgeDarkeningIntensity", "How much pigment pools and darkens at the edges of a wash."},
+        {"edgeDarkeningLimit", "Caps edge darkening so that pooled edges never turn into ink lines."},
+        {"edgeDarkeningWidth", "How wide the darkened rim of a wash is."},
+        {"gapsOverlapsWidth", "How far washes pull apart (gaps of paper) or overlap at their edges."},
+        {"pigmentDensity", "How strongly granulating pigment settles into the paper's valleys."},
+        {"drybrushThreshold", "How readily a dry brush skips over the paper's tooth, leaving it white."},
+        {"substrateDistortion", "How much the paper's grain breaks up the outlines of the paint."},
+        {"handTremor", "How much a shaky hand wobbles the outlines of each shape."},
+        {"handTremorWavelength", "The length of the hand tremor's wobbles: short is jittery, long is wavy."},
+    });
     s.effects = {
         {"Pigment variation (hue shift)", {ControlMap::Pigment, 0}},
         {"Dry brush / granulation", {ControlMap::Pigment, 1}},

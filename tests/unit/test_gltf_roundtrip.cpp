@@ -183,6 +183,45 @@ TEST_F(RoundTrip, FileCarriesStandardAttributesAndTheExtension) {
     EXPECT_TRUE(fs::exists(dir + "/check.bin"));
 }
 
+// The editor's view is saved with the scene (issue 14) and comes back exactly; a view that does not read
+// is dropped with a warning naming the field, and the scene still opens.
+TEST_F(RoundTrip, TheEditorViewIsSavedWithTheScene) {
+    Scene s = art(handMade());
+    OrbitCamera view;
+    view.target = {0.25f, -1.5f, 3.0f};
+    view.distance = 7.125f;
+    view.yaw = -2.5f;
+    view.pitch = 0.75f;
+    view.yfov = 0.5f;
+    view.orthographic = true;
+    s.editorView = view;
+    const std::string path = dir + "/view.gltf";
+    saveScene(s, path);
+    Scene again = loadScene(path);
+    ASSERT_TRUE(again.editorView.has_value());
+    EXPECT_EQ(again.editorView->target, view.target);
+    EXPECT_EQ(again.editorView->distance, view.distance);
+    EXPECT_EQ(again.editorView->yaw, view.yaw);
+    EXPECT_EQ(again.editorView->pitch, view.pitch);
+    EXPECT_EQ(again.editorView->yfov, view.yfov);
+    EXPECT_TRUE(again.editorView->orthographic);
+    // No view saved: none loaded (the editor frames the scene).
+    s.editorView.reset();
+    saveScene(s, path);
+    EXPECT_FALSE(loadScene(path).editorView.has_value());
+    // A broken view: the scene opens, with a warning.
+    s.editorView = view;
+    saveScene(s, path);
+    json doc = json::parse(std::ifstream(path));
+    doc["extensions"]["EASEL_stylization"]["editorView"]["distance"] = -3;
+    std::ofstream(path) << doc.dump();
+    Scene broken = loadScene(path);
+    EXPECT_FALSE(broken.editorView.has_value());
+    bool warned = false;
+    for (const auto& w : broken.warnings) warned |= w.find("editorView/distance") != std::string::npos;
+    EXPECT_TRUE(warned);
+}
+
 TEST_F(RoundTrip, AssimpModelsRoundTripAndPassTheValidator) {
     if (!fs::exists(kModels)) GTEST_SKIP() << "assimp-testmodels not installed";
     // Inputs the validator finds no errors in; their saved copies must have none either.

@@ -113,7 +113,10 @@ TEST(MaterialDefines, ChangeExactlyWhenASwitchChanges) {
         {"alpha mask", [](Material& m) { m.painterly["alphaMask"] = true; }, "USE_ALPHA_MASK"},
         {"albedo", [](Material& m) { m.baseColorTexture.texture = 0; }, "USE_ALBEDO_TEXTURE"},
         {"normal", [](Material& m) { m.normalTexture.texture = 0; }, "USE_NORMAL_MAP"},
-        {"noise", [](Material& m) { m.noise[2].enabled = true; }, "NOISE_PIGMENT_DENSITY_UV"},
+        // The default space is object (seamless on any mesh; UV space shows the UV seams).
+        {"noise", [](Material& m) { m.noise[2].enabled = true; }, "NOISE_PIGMENT_DENSITY_OBJECT"},
+        {"uv noise", [](Material& m) { m.noise[2].enabled = true, m.noise[2].space = NoiseSpace::UV; },
+         "NOISE_PIGMENT_DENSITY_UV"},
     };
     for (const auto& c : cases) {
         Material m = base;

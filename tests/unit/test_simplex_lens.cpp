@@ -31,7 +31,9 @@ TEST(Simplex, BoundedVaryingAndZeroAtLatticePoints) {
 TEST(Simplex, NoiseFxValue) {
     NoiseFx n;
     EXPECT_EQ(noiseFxValue(n, glm::vec2(0.3f), glm::vec3(1), glm::vec3(2)), 0.0f); // disabled
+    EXPECT_EQ(n.space, NoiseSpace::Object);                                        // the seamless default
     n.enabled = true;
+    n.space = NoiseSpace::UV;
     n.scale = 3.0f;
     n.intensity = 0.5f;
     n.shift = 0.25f;
