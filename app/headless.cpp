@@ -2,6 +2,7 @@
 
 #include "gpu/context.h"
 #include "io/image.h"
+#include "io/quality_file.h"
 #include "io/scene_io.h"
 #include "render/renderer.h"
 #include "scene_source.h"
@@ -34,6 +35,28 @@ Headless::Headless(const Options& o)
     : scene(openScene(o.scene)), context(gpu::createHeadlessContext()), shaders(shaderRoot()),
       renderer(shaders) {
     applyOverrides(scene, o);
+    qualityLevel = applyQualityLevel(o, scene, renderer);
+}
+
+std::string applyQualityLevel(const Options& o, Scene& scene, render::Renderer& renderer) {
+    std::string name = o.quality;
+    if (name.empty() && o.command == Command::Render) name = "Final";
+    if (name.empty() || name == "none") return {};
+    std::string file;
+    auto levels = loadQualityLevels(qualityPresetDir(), scene.stylization.style, &file);
+    if (!levels) {
+        if (!o.quality.empty())
+            throw std::runtime_error("--quality: no measured levels for style '" + scene.stylization.style +
+                                     "' in " + qualityPresetDir() +
+                                     " (run easel bench --ladder --write-levels)");
+        return {};
+    }
+    const QualityLevel* level = levels->find(name);
+    if (!level) throw std::runtime_error("--quality: " + file + " has no level '" + name + "'");
+    renderer.setQuality(level->settings);
+    if (o.scale <= 0.0f)
+        scene.stylization.params["renderScale"] = static_cast<double>(level->settings.renderScale);
+    return level->name;
 }
 
 ViewCamera cameraFor(const Scene& scene, int w, int h) {
@@ -45,6 +68,12 @@ ViewCamera cameraFor(const Scene& scene, int w, int h) {
 }
 
 bool isDisplayTarget(const render::PassGraph& graph, const std::string& name) {
+    // The declared format: a precision setting may hold a display target in floats.
+    for (const auto& t : frameworkDecl().targets)
+        if (t.name == name) return t.format == TargetFormat::RGBA8;
+    for (const auto& s : styleDecls())
+        for (const auto& t : s.targets)
+            if (t.name == name) return t.format == TargetFormat::RGBA8;
     for (const auto& t : graph.targets())
         if (t.name == name) return t.format == TargetFormat::RGBA8;
     return false;
@@ -90,19 +119,18 @@ int runRender(const Options& o) {
     return 0;
 }
 
-int runBench(const Options& o) {
-    Headless h(o);
-    Scene& scene = h.scene;
-    auto& context = h.context;
-    gpu::ShaderLibrary& shaders = h.shaders;
+namespace {
+
+// Times `frames` frames after three warm-up frames: per-pass GPU/CPU medians.
+nlohmann::json timeFrames(Headless& h, const Options& o, const ViewCamera& cam, double& gpuTotal,
+                          double& fullscreenTotal, double& frameMedian) {
     render::Renderer& renderer = h.renderer;
-    const ViewCamera cam = cameraFor(scene, o.width, o.height);
     const int warmup = 3;
     std::map<std::string, std::vector<double>> gpuMs, cpuMs;
     std::vector<double> frameMs;
     for (int f = 0; f < warmup + o.frames; ++f) {
         auto t0 = std::chrono::steady_clock::now();
-        renderer.render(scene, cam, {o.width, o.height}, o.scale);
+        renderer.render(h.scene, cam, {o.width, o.height}, o.scale);
         glFinish();
         auto t1 = std::chrono::steady_clock::now();
         if (f < warmup) continue;
@@ -112,6 +140,31 @@ int runBench(const Options& o) {
             cpuMs[t.name].push_back(t.cpuMs);
         }
     }
+    nlohmann::json passes = nlohmann::json::array();
+    gpuTotal = fullscreenTotal = 0.0;
+    for (const auto& t : renderer.graph().timings()) {
+        double g = median(gpuMs[t.name]);
+        gpuTotal += t.enabled ? g : 0.0;
+        if (t.name != "scene") fullscreenTotal += t.enabled ? g : 0.0;
+        passes.push_back(
+            {{"name", t.name}, {"enabled", t.enabled}, {"gpuMs", g}, {"cpuMs", median(cpuMs[t.name])}});
+    }
+    frameMedian = median(frameMs);
+    return passes;
+}
+
+} // namespace
+
+int runBench(const Options& o) {
+    Headless h(o);
+    Scene& scene = h.scene;
+    auto& context = h.context;
+    gpu::ShaderLibrary& shaders = h.shaders;
+    render::Renderer& renderer = h.renderer;
+    const ViewCamera cam = cameraFor(scene, o.width, o.height);
+    double gpuTotal = 0.0, fullscreenTotal = 0.0, frameMedian = 0.0;
+    nlohmann::json passes = timeFrames(h, o, cam, gpuTotal, fullscreenTotal, frameMedian);
+    checkShaders(shaders);
     nlohmann::json j;
     j["renderer"] = context->rendererName();
     j["scene"] = o.scene.empty() ? "demo" : o.scene;
@@ -119,18 +172,14 @@ int runBench(const Options& o) {
     j["size"] = {o.width, o.height};
     j["renderScale"] = renderer.renderScale();
     j["style"] = renderer.styleName();
+    j["quality"] = h.qualityLevel.empty() ? "none" : h.qualityLevel;
+    j["precision"] = precisionName(renderer.quality().precision);
+    j["antiAliasingMode"] = antiAliasingName(renderer.quality().antiAliasing);
     j["frames"] = o.frames;
-    nlohmann::json passes = nlohmann::json::array();
-    double gpuTotal = 0.0;
-    for (const auto& t : renderer.graph().timings()) {
-        double g = median(gpuMs[t.name]);
-        gpuTotal += t.enabled ? g : 0.0;
-        passes.push_back(
-            {{"name", t.name}, {"enabled", t.enabled}, {"gpuMs", g}, {"cpuMs", median(cpuMs[t.name])}});
-    }
     j["passes"] = passes;
     j["gpuMsTotal"] = gpuTotal;
-    j["frameMs"] = median(frameMs);
+    j["fullscreenMsTotal"] = fullscreenTotal;
+    j["frameMs"] = frameMedian;
     nlohmann::json targets = nlohmann::json::array();
     for (const auto& t : renderer.graph().targets())
         targets.push_back({{"name", t.name},
@@ -142,6 +191,22 @@ int runBench(const Options& o) {
     j["targetBytes"] = renderer.graph().targetBytes();
     j["shaderVariants"] = shaders.variantNames();
     j["shaderVariantsCompiled"] = shaders.variantCount();
+    const render::RenderCounts counts = renderer.counts();
+    j["uploads"] = {{"primitives", counts.uploads.primitivesUploaded},
+                    {"controlRanges", counts.uploads.controlRangeUploads},
+                    {"bytes", counts.uploads.bytesUploaded}};
+    // The same frame with the framework alone: the style's cost over the whole frame and over the
+    // full-screen passes only (on a GPU the scene pass is a smaller share than on a software rasteriser).
+    if (renderer.styleName() != "framework") {
+        const std::string style = scene.stylization.style;
+        scene.stylization.style = "framework";
+        double fwGpu = 0.0, fwFullscreen = 0.0, fwFrame = 0.0;
+        timeFrames(h, o, cam, fwGpu, fwFullscreen, fwFrame);
+        scene.stylization.style = style;
+        j["framework"] = {{"gpuMsTotal", fwGpu}, {"fullscreenMsTotal", fwFullscreen}, {"frameMs", fwFrame}};
+        j["ratioWholeFrame"] = fwGpu > 0.0 ? gpuTotal / fwGpu : 0.0;
+        j["ratioFullscreen"] = fwFullscreen > 0.0 ? fullscreenTotal / fwFullscreen : 0.0;
+    }
     std::cout << j.dump(2) << "\n";
     return 0;
 }

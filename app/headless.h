@@ -15,7 +15,14 @@ struct Headless {
     std::unique_ptr<gpu::Context> context;
     gpu::ShaderLibrary shaders;
     render::Renderer renderer;
+    std::string qualityLevel; // the measured level applied (empty: the scene's own settings)
 };
+
+// The quality level `o.quality` names (render: Final unless given; "none" = the scene's settings), read
+// from presets/quality/<style>.json: sets the renderer's settings and, unless --scale is given, the scene's
+// renderScale. Returns the level's name, or empty when none applies. Throws when a level was asked for by
+// name and the style has no measured levels.
+std::string applyQualityLevel(const Options& o, Scene& scene, render::Renderer& renderer);
 
 // The scene's first camera, or else one framing the whole scene.
 ViewCamera cameraFor(const Scene& scene, int w, int h);

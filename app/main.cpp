@@ -1,4 +1,5 @@
 // easel: the editor, headless rendering, benchmarks, scene info and conversion in one executable.
+#include "bench_ladder.h"
 #include "editor_app.h"
 #include "farm.h"
 #include "headless.h"
@@ -18,7 +19,7 @@ int main(int argc, char** argv) {
         case Command::Render:
             return runRender(o);
         case Command::Bench:
-            return runBench(o);
+            return o.ladder ? runLadder(o) : runBench(o);
         case Command::Info:
             return runInfo(o);
         case Command::Convert:

@@ -41,13 +41,18 @@ std::string usage() {
            "      open the editor (no SCENE = the bundled demo scene)\n"
            "  easel render [SCENE] --output PATH [--size WxH] [--scale S] [--target NAME]\n"
            "               [--preset FILE] [--material-preset FILE] [--style NAME] [--param NAME=VALUE]...\n"
+           "               [--quality Draft|Preview|Final|none] (default Final: the measured levels)\n"
            "      render headless; PNG for display targets, EXR for float targets (negative values kept)\n"
            "  easel render [SCENE] --frames A-B[:STEP] --output shot.####.png|.exr [--fps F] [--resume]\n"
            "               [--progress bar|lines|json|none] [--aov NAME[,NAME...]|all] [render options]\n"
            "      render a sequence (#### = the frame number, zero padded); keys and glTF animations are\n"
            "      evaluated per frame; without --frames an output with #### renders the scene's frame range\n"
-           "  easel bench [SCENE] [--size WxH] [--style NAME] [--frames N] [--scale S]\n"
-           "      time every pass; prints JSON\n"
+           "  easel bench [SCENE] [--size WxH] [--style NAME] [--frames N] [--scale S] [--quality Q]\n"
+           "      time every pass, and the same frame with the framework alone; prints JSON\n"
+           "  easel bench --ladder [SCENE] [--size WxH] [--style NAME] [--frames N] [--output F.json]\n"
+           "               [--plot F.png] [--write-levels F.json]\n"
+           "      frame time against PSNR/SSIM for every speed/accuracy setting; JSON, plots, quality "
+           "levels\n"
            "  easel info SCENE       print the scene's contents as JSON\n"
            "  easel convert IN OUT   convert any supported format to glTF/GLB\n"
            "  easel farm submit [SCENE] --frames A-B --chunk N --output PATTERN [--job-dir DIR]\n"
@@ -176,6 +181,18 @@ Options parseOptions(int argc, char** argv) {
             o.screenshot = value(a);
         } else if (a == "--script") {
             o.script = value(a);
+        } else if (a == "--quality") {
+            o.quality = value(a);
+            if (o.quality != "Draft" && o.quality != "Preview" && o.quality != "Final" && o.quality != "none")
+                throw std::runtime_error("--quality: expected Draft, Preview, Final or none, got '" +
+                                         o.quality + "'");
+            passOn(start);
+        } else if (a == "--ladder") {
+            o.ladder = true;
+        } else if (a == "--plot") {
+            o.plot = value(a);
+        } else if (a == "--write-levels") {
+            o.writeLevels = value(a);
         } else if (a == "--hidden") {
             o.hidden = true;
         } else if (!a.empty() && a[0] == '-') {
@@ -214,7 +231,16 @@ Options parseOptions(int argc, char** argv) {
     }
     if (o.command == Command::Render && o.output.empty())
         throw std::runtime_error("render: --output PATH is required");
-    if (o.command == Command::Bench && o.frames == 0) o.frames = 30;
+    if (o.command == Command::Bench && o.frames == 0) o.frames = o.ladder ? 5 : 30;
+    if (o.command != Command::Bench && (o.ladder || !o.plot.empty() || !o.writeLevels.empty()))
+        throw std::runtime_error("--ladder, --plot and --write-levels belong to 'easel bench'");
+    if (!o.ladder && (!o.plot.empty() || !o.writeLevels.empty()))
+        throw std::runtime_error("--plot and --write-levels need --ladder");
+    if (o.ladder && !o.quality.empty())
+        throw std::runtime_error("--quality: the ladder measures every setting itself; drop --quality");
+    if (!o.quality.empty() && o.command != Command::Render && o.command != Command::Bench &&
+        o.command != Command::Farm)
+        throw std::runtime_error("--quality belongs to 'easel render' and 'easel bench'");
     if (!o.screenshot.empty() && o.frames == 0 && o.script.empty()) o.frames = 3;
     return o;
 }

@@ -15,9 +15,10 @@ namespace {
 
 constexpr const char* kFullscreenVs = "common/fullscreen.vert";
 
-std::vector<TargetDecl> allTargets(const StyleDecl& style) {
+std::vector<TargetDecl> allTargets(const StyleDecl& style, TargetPrecision precision) {
     std::vector<TargetDecl> t = frameworkDecl().targets;
     t.insert(t.end(), style.targets.begin(), style.targets.end());
+    for (auto& d : t) d.format = targetFormatFor(d, precision);
     return t;
 }
 
@@ -40,6 +41,15 @@ Renderer::Renderer(gpu::ShaderLibrary& shaders) : shaders_(shaders), scenePass_(
         glBindVertexArray(emptyVao_.id());
         glDrawArrays(GL_TRIANGLES, 0, 3);
     });
+}
+
+void Renderer::setQuality(const RenderQuality& q) {
+    quality_ = q;
+    quality_.shadowMapSize = std::clamp(q.shadowMapSize, 16, 8192);
+    quality_.maxLights = std::clamp(q.maxLights, 1, 16);
+    if (scenePass_.shadowMapSize() != quality_.shadowMapSize)
+        scenePass_.setShadowMapSize(quality_.shadowMapSize);
+    if (scenePass_.maxLights() != quality_.maxLights) scenePass_.setMaxLights(quality_.maxLights);
 }
 
 void Renderer::invalidateScene() {
@@ -77,7 +87,7 @@ glm::vec2 Renderer::depthRange(const Scene& scene, const ViewCamera& camera, flo
 }
 
 void Renderer::ensureGraph(const StyleDecl& style, Extent scaled, Extent output) {
-    if (graph_.built() && styleName_ == style.name) {
+    if (graph_.built() && styleName_ == style.name && builtPrecision_ == quality_.precision) {
         graph_.resize(scaled, output);
         return;
     }
@@ -94,8 +104,9 @@ void Renderer::ensureGraph(const StyleDecl& style, Extent scaled, Extent output)
     for (const auto& d : frameworkDecl().before) add(d);
     for (const auto& d : style.passes) add(d);
     for (const auto& d : frameworkDecl().after) add(d);
-    graph_.build(std::move(passes), allTargets(style), scaled, output);
+    graph_.build(std::move(passes), allTargets(style, quality_.precision), scaled, output);
     styleName_ = style.name;
+    builtPrecision_ = quality_.precision;
     ++graphBuilds_;
 }
 
@@ -118,7 +129,8 @@ void Renderer::render(const Scene& scene, const ViewCamera& camera, Extent viewp
     depthRange_ = depthRange(scene, camera, paramOr(params, fw.find("depthRangeMargin"), 0.05f));
     ensureGraph(*style, scaled, viewport);
     if (const ParamDecl* aa = fw.find("antiAliasing"))
-        graph_.setEnabled("antiAliasing", paramBool(params, *aa));
+        graph_.setEnabled("antiAliasing",
+                          paramBool(params, *aa) && quality_.antiAliasing != AntiAliasingMode::Off);
     updatePaper();
 
     GLint unpack = 0;
@@ -194,7 +206,14 @@ void Renderer::setParameters(const gpu::Program& program) const {
 }
 
 void Renderer::runFullscreen(const PassDecl& pass, PassContext& ctx) {
-    const gpu::Program* prog = shaders_.program(kFullscreenVs, pass.shader, pass.defines);
+    const gpu::Program* prog = nullptr;
+    if (pass.enabledBy == "antiAliasing" && quality_.antiAliasing == AntiAliasingMode::Fast) {
+        std::vector<std::string> defines = pass.defines;
+        defines.push_back("FAST");
+        prog = shaders_.program(kFullscreenVs, pass.shader, defines);
+    } else {
+        prog = shaders_.program(kFullscreenVs, pass.shader, pass.defines);
+    }
     if (!prog) return; // never compiled: the diagnostic is shown; the target keeps its last contents
     prog->use();
     int unit = 0;
@@ -257,7 +276,8 @@ const gpu::Texture2D& Renderer::present(const DebugView& view, const EditorOverl
     }
     if (editorOverlay && editorOverlay->scene) {
         if (editorOverlay->proxies) drawProxyOverlay(*editorOverlay->scene);
-        if (!editorOverlay->selection.empty()) drawSelectionOutline(*editorOverlay->scene, editorOverlay->selection);
+        if (!editorOverlay->selection.empty())
+            drawSelectionOutline(*editorOverlay->scene, editorOverlay->selection);
     }
     if (!editorOverlay || editorOverlay->selection.empty())
         selectionMask_ = gpu::Texture2D(); // nothing selected: no mask

@@ -9,6 +9,7 @@
 #include "render/scene_pass.h"
 #include "scene/camera_view.h"
 #include "scene/scene.h"
+#include "style/quality.h"
 #include "style/style.h"
 
 #include <map>
@@ -71,6 +72,11 @@ class Renderer {
     float renderScale() const { return renderScale_; }
     RenderCounts counts() const;
 
+    // Speed/accuracy settings (style/quality.h). A different precision rebuilds the targets; the render
+    // scale of `q` is not applied here (pass it to render(), or set the scene's renderScale).
+    void setQuality(const RenderQuality& q);
+    const RenderQuality& quality() const { return quality_; }
+
     // Drops GPU copies of meshes and textures (call when the scene is replaced or its topology changes).
     void invalidateScene();
 
@@ -112,6 +118,8 @@ class Renderer {
     glm::mat4 previousViewProj_{1.0f};
     std::string styleName_;
     size_t frames_ = 0, graphBuilds_ = 0;
+    RenderQuality quality_;
+    TargetPrecision builtPrecision_ = TargetPrecision::Declared;
 };
 
 } // namespace easel::render

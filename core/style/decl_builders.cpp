@@ -1,5 +1,7 @@
 #include "style/decl_builders.h"
 
+#include <algorithm>
+
 namespace easel::decl {
 
 ParamDecl number(std::string name, std::string label, double def, double hardMin, double hardMax,
@@ -30,6 +32,16 @@ PassDecl pass(std::string name, std::string label, std::string shader, std::vect
     p.defines = std::move(defines);
     p.enabledBy = std::move(enabledBy);
     return p;
+}
+
+void markUnbounded(std::vector<TargetDecl>& targets, const std::vector<std::string>& names) {
+    for (auto& t : targets)
+        if (std::find(names.begin(), names.end(), t.name) != names.end()) t.unbounded = true;
+}
+
+ParamDecl costKnob(ParamDecl d, std::vector<double> ladder) {
+    d.ladder = std::move(ladder);
+    return d;
 }
 
 } // namespace easel::decl

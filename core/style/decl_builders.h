@@ -20,4 +20,9 @@ PassDecl pass(std::string name, std::string label, std::string shader, std::vect
               std::vector<std::string> outputs, std::vector<std::string> defines = {},
               std::string enabledBy = "");
 
+// Marks the named targets as holding values outside 0..1 (TargetDecl::unbounded).
+void markUnbounded(std::vector<TargetDecl>& targets, const std::vector<std::string>& names);
+// Marks a parameter as a cost knob with the values the ladder measures (ParamDecl::ladder).
+ParamDecl costKnob(ParamDecl d, std::vector<double> ladder);
+
 } // namespace easel::decl

@@ -24,6 +24,9 @@ struct ParamDecl {
     bool scalesWithRenderScale = false;  // measured in pixels: multiplied by the render scale
     std::vector<std::string> options;    // Enum only
     std::string group;                   // UI grouping, e.g. "Substrate"
+    // A cost knob (a kernel size, a tap count ...): the values `easel bench --ladder` measures, cheapest
+    // first (within the hard range). Empty: not a cost knob.
+    std::vector<double> ladder;
 };
 
 // A set of declarations with lookups; values absent from a ParamValues map take the declared default.

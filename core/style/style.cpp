@@ -33,6 +33,8 @@ FrameworkDecl makeFramework() {
         {"edges", F::RGBA16F, TargetSize::Scaled, "Sobel edges of colour and linear depth"},
         {"output", F::RGBA8, TargetSize::Output, "anti-aliased, substrate-lit image at viewport size"},
     };
+    decl::markUnbounded(f.targets, {"diffuse", "specular", "pigmentCtrl", "substrateCtrl", "edgeCtrl",
+                                    "abstractionCtrl", "velocity", "depth", "linearDepth", "edges"});
     PassDecl scene;
     scene.name = "scene";
     scene.label = "Scene";

@@ -22,6 +22,9 @@ struct TargetDecl {
     TargetSize size = TargetSize::Scaled;
     std::string description;
     int width = 0, height = 0; // TargetSize::Fixed only
+    // Holds values outside 0..1 (signed controls, depth, velocity, edge magnitudes, light sums): never
+    // lowered to 8 bits by a precision setting (style/quality.h).
+    bool unbounded = false;
 };
 
 enum class PassKind {

@@ -5,6 +5,7 @@
 
 namespace easel {
 
+using decl::costKnob;
 using decl::integer;
 using decl::number;
 using decl::pass;
@@ -19,6 +20,7 @@ StyleDecl makeWatercolorStyle() {
         {"edgeBlur", F::RGBA16F, TargetSize::Scaled,
          "R: Sobel, G: edge-darkening width blur, B: gaps/overlaps tent, A: bleed mask"},
     };
+    decl::markUnbounded(s.targets, {"edgeBlur"}); // R: the raw Sobel magnitude
     const std::vector<std::string> sepIn = {"stylization", "edges", "linearDepth", "edgeCtrl",
                                             "abstractionCtrl"};
     s.passes = {
@@ -45,11 +47,15 @@ StyleDecl makeWatercolorStyle() {
     s.params = ParamSet({
         number("bleedingThreshold", "Bleeding threshold", 0.0002, 0.0, 1.0, 0.0, 0.003, "", false, g),
         number("bleedingBloom", "Bleeding bloom", 0.6, 0.0, 1.0, 0.0, 1.0, "", false, g),
-        integer("bleedingRadius", "Bleeding radius", 10, 1, 40, "px", true, g),
+        costKnob(integer("bleedingRadius", "Bleeding radius", 10, 1, 40, "px", true, g), {2, 5, 10, 20, 40}),
         number("edgeDarkeningIntensity", "Edge darkening intensity", 1.0, 0.0, 25.0, 0.0, 3.0, "", true, g),
         number("edgeDarkeningLimit", "Edge darkening limit", 1.0, 0.0, 8.0, 0.0, 3.0, "", false, g),
-        number("edgeDarkeningWidth", "Edge darkening width", 3.0, 1.0, 50.0, 1.0, 50.0, "px", true, g),
-        number("gapsOverlapsWidth", "Gaps and overlaps width", 3.0, 1.0, 10.0, 1.0, 10.0, "px", true, g),
+        costKnob(
+            number("edgeDarkeningWidth", "Edge darkening width", 3.0, 1.0, 50.0, 1.0, 50.0, "px", true, g),
+            {1, 2, 3, 6, 12, 24}),
+        costKnob(
+            number("gapsOverlapsWidth", "Gaps and overlaps width", 3.0, 1.0, 10.0, 1.0, 10.0, "px", true, g),
+            {1, 2, 3, 6, 10}),
         number("pigmentDensity", "Pigment density", 5.0, 0.0, 100.0, 0.0, 10.0, "", false, g),
         number("drybrushThreshold", "Dry-brush threshold", 15.0, 0.0, 20.0, 0.0, 20.0, "", false, g),
         number("substrateDistortion", "Substrate distortion", 1.0, 0.0, 100.0, 0.0, 10.0, "px", true, g),

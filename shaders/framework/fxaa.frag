@@ -1,5 +1,6 @@
 // Anti-aliasing (FXAA-style, at output size; also resamples from the render scale to the viewport).
-// Edge threshold min 0.0312, relative 0.125; 12 search steps; subpixel 0.75; alpha is never overwritten.
+// Edge threshold min 0.0312, relative 0.125; 12 search steps (FAST: 4, reaching 15 texels instead of 52);
+// subpixel 0.75; alpha is never overwritten.
 #include "../common/common.glsl"
 
 uniform sampler2D u_stylization; // internal size, bilinear
@@ -9,8 +10,13 @@ layout(location = 0) out vec4 o_output;
 const float kEdgeThresholdMin = 0.0312;
 const float kEdgeThreshold = 0.125;
 const float kSubpixel = 0.75;
+#if defined(FAST)
+const int kSteps = 4;
+const float kStepSize[4] = float[](1.0, 2.0, 4.0, 8.0);
+#else
 const int kSteps = 12;
 const float kStepSize[12] = float[](2.0, 2.0, 2.0, 2.0, 2.0, 3.0, 4.0, 4.0, 4.0, 4.0, 8.0, 16.0);
+#endif
 
 float lumaAt(vec2 uv) { return sqrt(max(dot(texture(u_stylization, uv).rgb, vec3(0.299, 0.587, 0.114)), 0.0)); }
 
