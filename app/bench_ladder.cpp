@@ -7,8 +7,10 @@
 //    all these points.
 //  * cost knobs (ParamDecl::ladder: the style's kernel sizes) change the look as well as the cost. A knob's
 //    reference is its largest value at the reference settings; its curve is measured like the others.
-// The quality levels combine, per approximation setting, the cheapest value whose own error stays above
-// the level's bound (Final 40 dB, Preview 30 dB, Draft 20 dB), and are then measured as combined.
+// Settings interact (anti-aliasing matters less at render scale 2), so each point also reports its error
+// at the defaults against the defaults' frame (psnrVsDefaultsDb). The quality levels are found greedily
+// and measured as combined: from the reference, each setting in turn takes its cheapest value for which
+// the whole combination still meets the level's bound (Draft 25 dB, Preview 30 dB, Final 40 dB).
 #include "bench_ladder.h"
 
 #include "headless.h"
@@ -52,6 +54,7 @@ struct Point {
     ParamValues params;
     Timing timing;
     double psnrDb = 0.0, ssim = 0.0;
+    double psnrVsDefaultsDb = -1.0; // approximations: at the defaults, against the defaults' frame
     bool onFront = false;
 };
 
@@ -172,6 +175,7 @@ nlohmann::json pointJson(const Point& p) {
             {"targetBytes", p.timing.targetBytes},
             {"psnrDb", std::round(p.psnrDb * 100.0) / 100.0},
             {"ssim", std::round(p.ssim * 10000.0) / 10000.0},
+            {"psnrVsDefaultsDb", std::round(p.psnrVsDefaultsDb * 100.0) / 100.0},
             {"onFront", p.onFront}};
 }
 
@@ -227,6 +231,7 @@ int runLadder(const Options& o) {
     // Approximation settings.
     progress("reference frame");
     const Image reference = ladder.outputOf(ladder.reference(), ladder.baseParams());
+    const Image defaults = ladder.outputOf(ladder.base(), ladder.baseParams());
     std::vector<Point> approx;
     for (const Setting& s : approximationSettings())
         for (size_t i = 0; i < s.labels.size(); ++i) {
@@ -242,6 +247,8 @@ int runLadder(const Options& o) {
             p.psnrDb = psnr(img, reference);
             p.ssim = ssim(img, reference);
             p.timing = ladder.time(timeQ, ladder.baseParams());
+            // The frame the timing rendered (this value, the others at the defaults) against the defaults'.
+            p.psnrVsDefaultsDb = psnr(h.renderer.readTarget("output"), defaults);
             approx.push_back(p);
         }
     std::vector<glm::dvec2> xy;
@@ -287,21 +294,20 @@ int runLadder(const Options& o) {
                         "x" + std::to_string(o.height) + ", " + h.context->rendererName();
     nlohmann::json levelsJson = nlohmann::json::array();
     const auto settings = approximationSettings();
-    for (Bound b : {Bound{"Draft", 20.0}, Bound{"Preview", 30.0}, Bound{"Final", 40.0}}) {
-        RenderQuality q = ladder.base();
-        for (const Setting& s : settings) {
-            // The values are listed cheapest first (less work per frame): the first that meets the bound,
-            // else the most accurate. The order, not the noisy measured ms, decides.
-            size_t first = 0;
-            while (approx[first].setting != s.name) ++first;
-            size_t bestIndex = first + s.labels.size() - 1;
-            for (size_t i = first; i < first + s.labels.size(); ++i)
-                if (approx[i].psnrDb >= b.db) {
-                    bestIndex = i;
+    for (Bound b : {Bound{"Draft", 25.0}, Bound{"Preview", 30.0}, Bound{"Final", 40.0}}) {
+        // Greedy, measured as combined: from the reference, each setting in turn takes its cheapest value
+        // (values are listed cheapest first) for which the whole combination still meets the bound.
+        RenderQuality q = ladder.reference();
+        for (const Setting& s : settings)
+            for (size_t i = 0; i + 1 < s.labels.size(); ++i) {
+                RenderQuality trial = q;
+                s.set(trial, i);
+                progress(std::string("level ") + b.name + ": " + s.name + " = " + s.labels[i]);
+                if (psnr(ladder.outputOf(trial, ladder.baseParams()), reference) >= b.db) {
+                    q = trial;
                     break;
                 }
-            s.set(q, bestIndex - first);
-        }
+            }
         progress(std::string("level ") + b.name);
         QualityLevel l;
         l.name = b.name;

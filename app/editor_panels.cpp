@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 
 namespace easel::app {
@@ -45,6 +46,7 @@ void EditorApp::drawMenu() {
                 if (auto err = editor_.setParam("renderScale", scale)) setMessage(*err);
         }
         ImGui::TextDisabled("(any value 0.25..2: Style > Framework > Output)");
+        drawQualityMenu();
         if (ImGui::BeginMenu("Look through")) {
             if (ImGui::MenuItem("Editor camera", nullptr, lookThrough_ < 0))
                 leaveLookThrough(), sceneDirty_ = true;
@@ -69,6 +71,52 @@ void EditorApp::drawMenu() {
         ImGui::EndMenu();
     }
     ImGui::EndMainMenuBar();
+}
+
+void EditorApp::drawQualityMenu() {
+    if (qualityStyle_ != scene_.stylization.style) {
+        qualityStyle_ = scene_.stylization.style;
+        qualityLevels_.reset();
+        qualityError_.clear();
+        try {
+            qualityLevels_ = loadQualityLevels(qualityPresetDir(), qualityStyle_, &qualityFile_);
+        } catch (const std::exception& e) {
+            qualityError_ = e.what();
+        }
+    }
+    if (!ImGui::BeginMenu("Quality")) return;
+    if (ImGui::MenuItem("Scene settings", nullptr, qualityLevel_.empty())) {
+        renderer_.setQuality(RenderQuality{});
+        qualityLevel_.clear();
+        sceneDirty_ = true;
+    }
+    if (!qualityLevels_) {
+        ImGui::TextDisabled("%s", qualityError_.empty() ? "(no measured levels for this style)"
+                                                        : qualityError_.c_str());
+    } else {
+        for (const QualityLevel& l : qualityLevels_->levels) {
+            char label[160];
+            std::snprintf(label, sizeof label, "%s  (%.0f ms, %.1f dB)", l.name.c_str(), l.ms, l.psnrDb);
+            if (ImGui::MenuItem(label, nullptr, qualityLevel_ == l.name)) {
+                if (auto err = editor_.setParam("renderScale", static_cast<double>(l.settings.renderScale))) {
+                    setMessage(*err);
+                } else {
+                    renderer_.setQuality(l.settings);
+                    qualityLevel_ = l.name;
+                    sceneDirty_ = true;
+                }
+            }
+            if (ImGui::IsItemHovered())
+                ImGui::SetTooltip("render scale %g, %s targets, anti-aliasing %s, shadow maps %d, %d lights",
+                                  static_cast<double>(l.settings.renderScale),
+                                  precisionName(l.settings.precision),
+                                  antiAliasingName(l.settings.antiAliasing), l.settings.shadowMapSize,
+                                  l.settings.maxLights);
+        }
+        ImGui::TextDisabled("measured: %s (%s)", qualityLevels_->measuredOn.c_str(),
+                            std::filesystem::path(qualityFile_).filename().string().c_str());
+    }
+    ImGui::EndMenu();
 }
 
 void EditorApp::drawLeftPanel(float top, float height) {

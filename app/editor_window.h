@@ -13,6 +13,7 @@
 #include "file_browser.h"
 #include "gpu/context.h"
 #include "io/preset_file.h"
+#include "io/quality_file.h"
 #include "material_panel.h"
 #include "options.h"
 #include "panels.h"
@@ -166,6 +167,14 @@ class EditorApp {
     bool closeRequested_ = false; // the window manager asked to close: ask about unsaved changes first
     std::optional<Transform> transformBeforeEdit_;
     std::optional<glm::vec4> colourBeforeEdit_; // base colour before a colour drag
+
+    // View > Quality: the measured levels of the scene's style (presets/quality/<style>.json), read once
+    // per style. A level sets the renderer's settings (view state) and the scene's render scale (an edit).
+    void drawQualityMenu();
+    std::string qualityStyle_ = "<none>";
+    std::optional<QualityLevels> qualityLevels_;
+    std::string qualityFile_, qualityError_;
+    std::string qualityLevel_; // the level chosen; empty = the scene's settings
 };
 
 } // namespace easel::app
