@@ -101,7 +101,9 @@ void EditorApp::drawQualityMenu() {
                 if (auto err = editor_.setParam("renderScale", static_cast<double>(l.settings.renderScale))) {
                     setMessage(*err);
                 } else {
-                    renderer_.setQuality(l.settings);
+                    int lights = 0;
+                    for (const auto& node : scene_.nodes) lights += node.light >= 0 ? 1 : 0;
+                    renderer_.setQuality(withSceneLights(l.settings, lights));
                     qualityLevel_ = l.name;
                     sceneDirty_ = true;
                 }

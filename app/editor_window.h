@@ -20,6 +20,7 @@
 #include "preset_browser.h"
 #include "recovery.h"
 #include "render/renderer.h"
+#include "style/quality_lights.h"
 #include "timeline_panel.h"
 
 #include <imgui.h>

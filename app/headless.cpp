@@ -7,6 +7,7 @@
 #include "render/renderer.h"
 #include "scene_source.h"
 #include "sequence.h"
+#include "style/quality_lights.h"
 
 #include <nlohmann/json.hpp>
 
@@ -38,6 +39,12 @@ Headless::Headless(const Options& o)
     qualityLevel = applyQualityLevel(o, scene, renderer);
 }
 
+int sceneLightCount(const Scene& scene) {
+    int n = 0;
+    for (const auto& node : scene.nodes) n += node.light >= 0 ? 1 : 0;
+    return n;
+}
+
 std::string applyQualityLevel(const Options& o, Scene& scene, render::Renderer& renderer) {
     std::string name = o.quality;
     if (name.empty() && o.command == Command::Render) name = "Final";
@@ -53,7 +60,7 @@ std::string applyQualityLevel(const Options& o, Scene& scene, render::Renderer& 
     }
     const QualityLevel* level = levels->find(name);
     if (!level) throw std::runtime_error("--quality: " + file + " has no level '" + name + "'");
-    renderer.setQuality(level->settings);
+    renderer.setQuality(withSceneLights(level->settings, sceneLightCount(scene)));
     if (o.scale <= 0.0f)
         scene.stylization.params["renderScale"] = static_cast<double>(level->settings.renderScale);
     return level->name;

@@ -22,6 +22,8 @@ struct Headless {
 // from presets/quality/<style>.json: sets the renderer's settings and, unless --scale is given, the scene's
 // renderScale. Returns the level's name, or empty when none applies. Throws when a level was asked for by
 // name and the style has no measured levels.
+// Light nodes in the scene.
+int sceneLightCount(const Scene& scene);
 std::string applyQualityLevel(const Options& o, Scene& scene, render::Renderer& renderer);
 
 // The scene's first camera, or else one framing the whole scene.

@@ -1,6 +1,7 @@
 // Quality settings: target formats per precision, the cost-knob declarations of every style, and the
 // quality-level files (round trip and errors that name the field).
 #include "style/quality.h"
+#include "style/quality_lights.h"
 #include "style/style.h"
 
 #include <gtest/gtest.h>
@@ -121,4 +122,14 @@ TEST(Quality, LevelErrorsNameTheField) {
     badAa.replace(badAa.find("\"off\""), 5, "\"some\"");
     EXPECT_EQ(error("{\"levels\":[{" + badAa + "}]}"),
               "q.json: levels[0].antiAliasing must be off, fast or full");
+}
+
+TEST(Quality, ALevelNeverDropsTheScenesLights) {
+    RenderQuality q;
+    q.maxLights = 1;
+    EXPECT_EQ(withSceneLights(q, 3).maxLights, 3);
+    EXPECT_EQ(withSceneLights(q, 0).maxLights, 1);
+    q.maxLights = 8;
+    EXPECT_EQ(withSceneLights(q, 3).maxLights, 8);
+    EXPECT_EQ(withSceneLights(q, 40).maxLights, 16); // the renderer's limit
 }
