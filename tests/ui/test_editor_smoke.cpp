@@ -79,7 +79,8 @@ TEST(CommandLine, RenderWritesPngAndSignedExr) {
     easel::Image a = easel::readImage(png);
     EXPECT_EQ(a.width, 64);
     EXPECT_EQ(a.height, 40);
-    ASSERT_EQ(run("render --output " + exr + " --size 64x40 --target linearDepth"), 0);
+    // The scene's own settings: the Final quality level (the default) may render internal targets larger.
+    ASSERT_EQ(run("render --output " + exr + " --size 64x40 --target linearDepth --quality none"), 0);
     easel::Image d = easel::readImage(exr);
     EXPECT_EQ(d.width, 64);
     // Background linear depth is exactly 1; geometry is below it.
