@@ -14,12 +14,14 @@
 #include "file_browser.h"
 #include "gpu/context.h"
 #include "io/preset_file.h"
+#include "io/quality_file.h"
 #include "material_panel.h"
 #include "options.h"
 #include "panels.h"
 #include "preset_browser.h"
 #include "recovery.h"
 #include "render/renderer.h"
+#include "style/quality_lights.h"
 #include "timeline_panel.h"
 
 #include <imgui.h>
@@ -170,6 +172,14 @@ class EditorApp {
     bool closeRequested_ = false; // the window manager asked to close: ask about unsaved changes first
     std::optional<Transform> transformBeforeEdit_;
     std::optional<glm::vec4> colourBeforeEdit_; // base colour before a colour drag
+
+    // View > Quality: the measured levels of the scene's style (presets/quality/<style>.json), read once
+    // per style. A level sets the renderer's settings (view state) and the scene's render scale (an edit).
+    void drawQualityMenu();
+    std::string qualityStyle_ = "<none>";
+    std::optional<QualityLevels> qualityLevels_;
+    std::string qualityFile_, qualityError_;
+    std::string qualityLevel_; // the level chosen; empty = the scene's settings
 };
 
 } // namespace easel::app

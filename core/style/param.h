@@ -27,6 +27,9 @@ struct ParamDecl {
     std::vector<std::string> options;    // Enum only
     std::string group;                   // UI grouping, e.g. "Substrate"
     std::string description;             // what it does, in the artist's words (the panel's tooltip)
+    // A cost knob (a kernel size, a tap count ...): the values `easel bench --ladder` measures, cheapest
+    // first (within the hard range). Empty: not a cost knob.
+    std::vector<double> ladder;
 };
 
 // A set of declarations with lookups; values absent from a ParamValues map take the declared default.
