@@ -91,9 +91,7 @@ void Renderer::ensureGraph(const StyleDecl& style, Extent scaled, Extent output)
             p.execute = [this, d](PassContext& ctx) { runFullscreen(d, ctx); };
         passes.push_back(std::move(p));
     };
-    for (const auto& d : frameworkDecl().before) add(d);
-    for (const auto& d : style.passes) add(d);
-    for (const auto& d : frameworkDecl().after) add(d);
+    for (const auto& d : framePasses(style)) add(d);
     graph_.build(std::move(passes), allTargets(style), scaled, output);
     styleName_ = style.name;
     ++graphBuilds_;
@@ -257,7 +255,8 @@ const gpu::Texture2D& Renderer::present(const DebugView& view, const EditorOverl
     }
     if (editorOverlay && editorOverlay->scene) {
         if (editorOverlay->proxies) drawProxyOverlay(*editorOverlay->scene);
-        if (!editorOverlay->selection.empty()) drawSelectionOutline(*editorOverlay->scene, editorOverlay->selection);
+        if (!editorOverlay->selection.empty())
+            drawSelectionOutline(*editorOverlay->scene, editorOverlay->selection);
     }
     if (!editorOverlay || editorOverlay->selection.empty())
         selectionMask_ = gpu::Texture2D(); // nothing selected: no mask

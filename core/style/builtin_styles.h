@@ -6,5 +6,6 @@
 namespace easel {
 
 StyleDecl makeWatercolorStyle();
+StyleDecl makeOilStyle();
 
 } // namespace easel

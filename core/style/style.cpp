@@ -4,6 +4,9 @@
 #include "style/decl_builders.h"
 #include "style/substrate.h"
 
+#include <map>
+#include <stdexcept>
+
 namespace easel {
 namespace {
 
@@ -96,8 +99,37 @@ const FrameworkDecl& frameworkDecl() {
     return f;
 }
 
+std::vector<PassDecl> framePasses(const StyleDecl& style) {
+    const FrameworkDecl& fw = frameworkDecl();
+    std::map<std::string, const PassDecl*> replacement;
+    for (const auto& p : style.passes) {
+        if (p.replaces.empty()) continue;
+        bool known = false;
+        for (const auto* list : {&fw.before, &fw.after})
+            for (const auto& f : *list) known = known || f.name == p.replaces;
+        if (!known)
+            throw std::invalid_argument("style '" + style.name + "': pass '" + p.name + "' replaces '" +
+                                        p.replaces + "', which is no framework pass");
+        if (!replacement.emplace(p.replaces, &p).second)
+            throw std::invalid_argument("style '" + style.name + "': two passes replace '" + p.replaces +
+                                        "'");
+    }
+    std::vector<PassDecl> out;
+    auto addFramework = [&](const std::vector<PassDecl>& list) {
+        for (const auto& f : list) {
+            auto it = replacement.find(f.name);
+            out.push_back(it == replacement.end() ? f : *it->second);
+        }
+    };
+    addFramework(fw.before);
+    for (const auto& p : style.passes)
+        if (p.replaces.empty()) out.push_back(p);
+    addFramework(fw.after);
+    return out;
+}
+
 const std::vector<StyleDecl>& styleDecls() {
-    static const std::vector<StyleDecl> styles = {makeFrameworkOnly(), makeWatercolorStyle()};
+    static const std::vector<StyleDecl> styles = {makeFrameworkOnly(), makeWatercolorStyle(), makeOilStyle()};
     return styles;
 }
 

@@ -38,6 +38,9 @@ struct PassDecl {
     std::vector<std::string> inputs;  // targets sampled, bound as `sampler2D u_<name>`
     std::vector<std::string> outputs; // targets written, in location order
     std::string enabledBy;            // optional Bool parameter that switches the pass (e.g. "antiAliasing")
+    // A style pass that names a framework pass here runs in that pass's place instead of among the style
+    // passes (oil's impasto lighting replaces substrate lighting). See framePasses().
+    std::string replaces;
 };
 
 // A control channel under the style's own effect name ("Bleeding" -> abstraction.blending).
@@ -67,6 +70,11 @@ struct FrameworkDecl {
 };
 
 const FrameworkDecl& frameworkDecl();
+// Every pass of a frame with `style`, in order: the framework's passes before the style, the style's own
+// passes, the framework's passes after it; a style pass with `replaces` set runs in place of the framework
+// pass of that name. Throws std::invalid_argument when `replaces` names no framework pass, or two style
+// passes replace the same one.
+std::vector<PassDecl> framePasses(const StyleDecl& style);
 // Every registered style, in menu order; "framework" (no style passes) is always the first.
 const std::vector<StyleDecl>& styleDecls();
 const StyleDecl* findStyle(const std::string& name);

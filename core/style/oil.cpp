@@ -1,0 +1,106 @@
+// The oil paint style (reference section 3, "Oil paint", after Semmo et al. 2016): its targets, passes,
+// parameters and effect names. Shaders: shaders/oil/. docs/oil.md describes every pass.
+#include "style/builtin_styles.h"
+#include "style/decl_builders.h"
+
+namespace easel {
+
+using decl::number;
+using decl::pass;
+
+StyleDecl makeOilStyle() {
+    StyleDecl s;
+    s.name = "oil";
+    s.label = "Oil paint";
+    using F = TargetFormat;
+    const auto S = TargetSize::Scaled;
+    s.targets = {
+        {"paintMask", F::R16F, S, "amount of paint: 0 bare canvas, 1 a full layer, more is thicker"},
+        {"bilateral", F::RGBA16F, S, "horizontal bilateral smoothing of the colour"},
+        {"lab", F::RGBA32F, S, "CIE Lab of the smoothed colour: L/100, 0.5 + a/254, 0.5 + b/254"},
+        {"tensor", F::RGBA32F, S, "structure tensor (E, F, G) of Lab; smoothed, then edge-stopped"},
+        {"tensorTmp", F::RGBA32F, S, "horizontal half of the separable tensor smoothings"},
+        {"flow", F::RGBA32F, S, "tangent flow: RG unit tangent, B anisotropy (adaptive flow after it)"},
+        {"flowEdges", F::R16F, S, "Sobel edges smoothed along the tangent flow (sigma 1)"},
+        {"noiseCoords", F::RGBA32F, S,
+         "noise-space position of each pixel's surface point, advected from the previous frame: RG px, B 1"},
+        {"brushNoise", F::RG16F, S, "brush noise at the advected coordinates, pre-smoothed: R noise, G 1"},
+        {"paint", F::RGBA16F, S,
+         "paint over the canvas, then smoothed along the flow: RGB colour, A brush noise"},
+        {"impasto", F::RGBA16F, S, "paint relief: RG height slope x bump scale, B height, A paint mask"},
+    };
+    const std::string o = "oil/";
+    s.passes = {
+        pass("gapsOverlaps", "Gaps and overlaps (paint mask)", o + "gaps_overlaps.frag",
+             {"stylization", "edges", "edgeCtrl"}, {"stylization", "paintMask"}),
+        pass("pigmentDensity", "Pigment density", o + "pigment_density.frag",
+             {"stylization", "pigmentCtrl", "paintMask"}, {"stylization", "paintMask"}),
+        pass("bilateralH", "Bilateral smoothing H", o + "bilateral.frag", {"stylization"}, {"bilateral"},
+             {"HORIZONTAL"}),
+        pass("bilateralV", "Bilateral smoothing V", o + "bilateral.frag", {"bilateral"}, {"stylization"},
+             {"VERTICAL"}),
+        pass("rgbToLab", "RGB to Lab", o + "rgb_to_lab.frag", {"stylization"}, {"lab"}),
+        pass("structureTensor", "Structure tensor", o + "structure_tensor.frag", {"lab"}, {"tensor"}),
+        pass("tensorSmoothH", "Tensor smoothing H", o + "tensor_smooth.frag", {"tensor", "abstractionCtrl"},
+             {"tensorTmp"}, {"HORIZONTAL"}),
+        pass("tensorSmoothV", "Tensor smoothing V", o + "tensor_smooth.frag",
+             {"tensorTmp", "abstractionCtrl"}, {"tensor"}, {"VERTICAL"}),
+        pass("tangentFlow", "Tangent flow", o + "tangent_flow.frag", {"tensor"}, {"flow"}),
+        pass("edgeFlowSmoothing", "Flow-aligned smoothing of edges", o + "edge_flow_smoothing.frag",
+             {"edges", "flow"}, {"flowEdges"}),
+        pass("adaptiveSmoothH", "Edge-stopped tensor smoothing H", o + "adaptive_smooth.frag",
+             {"tensor", "lab", "abstractionCtrl"}, {"tensorTmp"}, {"HORIZONTAL"}),
+        pass("adaptiveSmoothV", "Edge-stopped tensor smoothing V", o + "adaptive_smooth.frag",
+             {"tensorTmp", "lab", "abstractionCtrl"}, {"tensor"}, {"VERTICAL"}),
+        pass("adaptiveFlow", "Adaptive tangent flow", o + "tangent_flow.frag", {"tensor"}, {"flow"}),
+        pass("noiseAdvection", "Coherent noise advection", o + "noise_advection.frag",
+             {"noiseCoords", "velocity", "linearDepth"}, {"noiseCoords"}),
+        pass("noiseSynthesis", "Brush noise", o + "noise_synthesis.frag",
+             {"noiseCoords", "linearDepth", "pigmentCtrl", "abstractionCtrl"}, {"brushNoise"}),
+        pass("noisePresmooth", "Noise pre-smoothing", o + "noise_presmooth.frag", {"brushNoise"},
+             {"brushNoise"}),
+        pass("pigmentApplication", "Pigment application (dry brush)", o + "pigment_application.frag",
+             {"stylization", "brushNoise", "substrate", "pigmentCtrl", "paintMask"}, {"paint", "paintMask"}),
+        pass("flowSmoothing", "Flow-aligned smoothing of colour and noise", o + "flow_smoothing.frag",
+             {"paint", "flow", "abstractionCtrl"}, {"paint"}),
+        pass("impasto", "Impasto", o + "impasto.frag", {"paint", "paintMask"}, {"impasto"}),
+        pass("compose", "Compose", o + "compose.frag", {"stylization", "paint"}, {"stylization"}),
+        pass("substrateDistortion", "Substrate distortion at edges", o + "substrate_distortion.frag",
+             {"stylization", "substrate", "substrateCtrl", "flowEdges", "linearDepth"}, {"stylization"}),
+    };
+    PassDecl lighting = pass("impastoLighting", "Impasto lighting", o + "impasto_lighting.frag",
+                             {"output", "substrate", "impasto"}, {"output"});
+    lighting.replaces = "substrateLighting";
+    s.passes.push_back(lighting);
+
+    const std::string g = "Oil paint";
+    s.params = ParamSet({
+        number("paintStrokeLength", "Stroke length", 8.0, 0.1, 20.0, 0.1, 20.0, "px", true, g),
+        number("paintStrokeWidth", "Stroke width", 2.5, 1.2, 20.0, 1.2, 20.0, "px", true, g),
+        number("paintStrokeFidelity", "Stroke fidelity", 1.2, 0.0, 1.2, 0.0, 1.2, "", false, g),
+        number("impasto", "Impasto (bump scale)", 60.0, 0.0, 200.0, 0.0, 200.0, "", false, g),
+        number("brushScale", "Brush scale", 0.75, 0.1, 4.0, 0.25, 2.0, "", false, g),
+        number("brushMicro", "Brush bristles", 2.0, 0.0, 8.0, 0.0, 4.0, "", false, g),
+        number("paintSmoothing", "Colour smoothing", 0.1, 0.0, 1.0, 0.0, 0.3, "", false, g),
+        number("gapsOverlapsWidth", "Gaps and overlaps width", 3.0, 1.0, 10.0, 1.0, 10.0, "px", true, g),
+        number("drybrushThreshold", "Dry-brush threshold", 12.0, 0.0, 20.0, 0.0, 20.0, "", false, g),
+        number("substrateDistortion", "Substrate distortion", 1.5, 0.0, 100.0, 0.0, 10.0, "px", true, g),
+    });
+    s.effects = {
+        {"Pigment variation (hue shift)", {ControlMap::Pigment, 0}},
+        {"Dry brush / paint load (application)", {ControlMap::Pigment, 1}},
+        {"Paint density (thick / thin paint)", {ControlMap::Pigment, 2}},
+        {"Canvas distortion at stroke edges", {ControlMap::Substrate, 0}},
+        {"Substrate U inclination", {ControlMap::Substrate, 1}, false},
+        {"Substrate V inclination", {ControlMap::Substrate, 2}, false},
+        {"Edge intensity", {ControlMap::Edge, 0}, false},
+        {"Edge width", {ControlMap::Edge, 1}, false},
+        {"Gaps and overlaps", {ControlMap::Edge, 2}},
+        {"Stroke width", {ControlMap::Abstraction, 0}},
+        {"Stroke fidelity (looser where positive)", {ControlMap::Abstraction, 1}},
+        {"Stroke length", {ControlMap::Abstraction, 2}},
+    };
+    return s;
+}
+
+} // namespace easel

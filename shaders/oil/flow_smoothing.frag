@@ -1,0 +1,47 @@
+// Oil 18/21, flow-aligned smoothing of colour and brush noise (a line integral convolution): a Gaussian of
+// sigma = paintStrokeLength (x render scale) x max(1 + abstraction.B, 0) (0..80 px) along the streamline of
+// the adaptive tangent flow through the pixel, out to 2 sigma each way in at most 6 steps a side (at least
+// 1.5 px each, bilinear taps). The streamline follows the flow texel it reaches (Euler steps, the tangent's
+// sign kept continuous), so strokes bend with the image structure. sigma < 0.3 px leaves the paint as is.
+#include "../common/common.glsl"
+#include "oil_common.glsl"
+
+uniform sampler2D u_paint;
+uniform sampler2D u_flow;
+uniform sampler2D u_abstractionCtrl;
+uniform float u_paintStrokeLength; // px, x render scale
+
+layout(location = 0) out vec4 o_paint;
+
+void main() {
+    ivec2 p = pixelCoord();
+    vec4 centre = finiteOr0(texelFetch(u_paint, p, 0));
+    float len = controlAt(u_abstractionCtrl, p).b;
+    float sigma = clamp(sane(u_paintStrokeLength, 0.0, 1e3) * max(1.0 + len, 0.0), 0.0, 80.0);
+    if (sigma < 0.3) {
+        o_paint = centre;
+        return;
+    }
+    float reach = 2.0 * sigma;
+    int steps = int(clamp(ceil(reach / 1.5), 1.0, 6.0));
+    float h = reach / float(steps);
+    vec2 t0 = finiteOr0(texelFetch(u_flow, p, 0)).xy;
+    ivec2 size = textureSize(u_flow, 0);
+    vec4 sum = centre;
+    float wsum = 1.0;
+    for (int s = -1; s <= 1; s += 2) {
+        vec2 x = vec2(p) + 0.5;
+        vec2 t = float(s) * t0;
+        for (int i = 1; i <= steps; ++i) {
+            x += t * h;
+            float w = gaussian(float(i) * h, sigma);
+            sum += w * finiteOr0(texture(u_paint, x / u_targetSize));
+            wsum += w;
+            if (i < steps) {
+                vec2 tn = finiteOr0(texelFetch(u_flow, clamp(ivec2(floor(x)), ivec2(0), size - 1), 0)).xy;
+                t = dot(tn, t) < 0.0 ? -tn : tn;
+            }
+        }
+    }
+    o_paint = finiteOr0(sum / wsum);
+}

@@ -1,0 +1,48 @@
+// Oil 1/21, gaps and overlaps (edge.B), and the paint mask. The mask starts as the painted coverage (colour
+// alpha): 0 bare canvas, 1 a full layer of paint. Along the Sobel edges, within the reach
+// w = gapsOverlapsWidth x |edge.B| px (x render scale) measured along the edge gradient:
+//  * gaps (edge.B < 0): where the strongest edge within the reach exceeds 0.2, the canvas shows through:
+//    the colour goes to the canvas and the mask to 0, fully at edge.B <= -0.25;
+//  * overlaps (edge.B > 0): the stroke from across the edge (the pixel w px up the edge gradient) lies over
+//    this one: the colour moves toward it by up to 0.6, and the mask thickens by as much (a double layer).
+#include "../common/common.glsl"
+#include "oil_common.glsl"
+
+uniform sampler2D u_stylization;
+uniform sampler2D u_edges;
+uniform sampler2D u_edgeCtrl;
+uniform vec3 u_substrateColor;
+uniform float u_gapsOverlapsWidth; // px, x render scale
+
+layout(location = 0) out vec4 o_stylization;
+layout(location = 1) out vec4 o_paintMask;
+
+float edgeAt(vec2 q) { return sane(texture(u_edges, q / u_targetSize).r, 0.0, 1e3); }
+
+void main() {
+    ivec2 p = pixelCoord();
+    vec4 c = finiteOr0(texelFetch(u_stylization, p, 0));
+    float mask = clamp(c.a, 0.0, 1.0);
+    float ctrl = controlAt(u_edgeCtrl, p).b;
+    float reach = sane(u_gapsOverlapsWidth, 0.0, 80.0) * min(abs(ctrl), 4.0);
+    if (mask > 0.01 && reach >= 0.5) {
+        vec2 x = vec2(p) + 0.5;
+        float e = edgeAt(x);
+        vec2 grad = vec2(edgeAt(x + vec2(1, 0)) - edgeAt(x - vec2(1, 0)),
+                         edgeAt(x + vec2(0, 1)) - edgeAt(x - vec2(0, 1)));
+        vec2 dir = dot(grad, grad) > 1e-12 ? normalize(grad) : vec2(0.0);
+        if (ctrl < 0.0) {
+            float strongest = max(e, max(edgeAt(x + dir * reach), edgeAt(x - dir * reach)));
+            float t = smoothstep(0.2, 0.35, strongest) * clamp(-ctrl * 4.0, 0.0, 1.0);
+            c.rgb = mix(c.rgb, clamp(u_substrateColor, 0.0, 1.0), t);
+            mask *= 1.0 - t;
+        } else if (e > 0.05 && dir != vec2(0.0)) {
+            vec4 other = finiteOr0(texture(u_stylization, (x + dir * reach) / u_targetSize));
+            float t = 0.6 * smoothstep(0.05, 0.3, e) * clamp(ctrl * 4.0, 0.0, 1.0) * clamp(other.a, 0.0, 1.0);
+            c.rgb = mix(c.rgb, other.rgb, t);
+            mask += t;
+        }
+    }
+    o_stylization = finiteOr0(vec4(clamp(c.rgb, 0.0, 1.0), c.a));
+    o_paintMask = vec4(mask, 0.0, 0.0, 1.0);
+}
