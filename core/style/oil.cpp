@@ -27,7 +27,7 @@ StyleDecl makeOilStyle() {
         {"brushNoise", F::RG16F, S, "brush noise at the advected coordinates, pre-smoothed: R noise, G 1"},
         {"paint", F::RGBA16F, S,
          "paint over the canvas, then smoothed along the flow: RGB colour, A brush noise"},
-        {"impasto", F::RGBA16F, S, "paint relief: RG height slope x bump scale, B height, A paint mask"},
+        {"paintRelief", F::RGBA16F, S, "paint relief: RG height slope x bump scale, B height, A paint mask"},
     };
     const std::string o = "oil/";
     s.passes = {
@@ -63,13 +63,13 @@ StyleDecl makeOilStyle() {
              {"stylization", "brushNoise", "substrate", "pigmentCtrl", "paintMask"}, {"paint", "paintMask"}),
         pass("flowSmoothing", "Flow-aligned smoothing of colour and noise", o + "flow_smoothing.frag",
              {"paint", "flow", "abstractionCtrl"}, {"paint"}),
-        pass("impasto", "Impasto", o + "impasto.frag", {"paint", "paintMask"}, {"impasto"}),
+        pass("impasto", "Impasto", o + "impasto.frag", {"paint", "paintMask"}, {"paintRelief"}),
         pass("compose", "Compose", o + "compose.frag", {"stylization", "paint"}, {"stylization"}),
         pass("substrateDistortion", "Substrate distortion at edges", o + "substrate_distortion.frag",
              {"stylization", "substrate", "substrateCtrl", "flowEdges", "linearDepth"}, {"stylization"}),
     };
     PassDecl lighting = pass("impastoLighting", "Impasto lighting", o + "impasto_lighting.frag",
-                             {"output", "substrate", "impasto"}, {"output"});
+                             {"output", "substrate", "paintRelief"}, {"output"});
     lighting.replaces = "substrateLighting";
     s.passes.push_back(lighting);
 

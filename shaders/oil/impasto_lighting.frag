@@ -8,7 +8,7 @@
 
 uniform sampler2D u_output;
 uniform sampler2D u_substrate; // internal size: sampled by uv
-uniform sampler2D u_impasto;   // internal size: sampled by uv
+uniform sampler2D u_paintRelief; // internal size: sampled by uv
 
 uniform float u_substrateLightDir;  // degrees
 uniform float u_substrateLightTilt; // degrees, 0..89
@@ -29,7 +29,7 @@ void main() {
     float s = clamp(1.0 - pow(1.0 - clamp(dot(Nc, Lc), -1.0, 1.0), 2.0) * shading, 0.0, 1.0);
     vec3 canvas = c * s;
 
-    vec4 imp = finiteOr0(texture(u_impasto, v_uv));
+    vec4 imp = finiteOr0(texture(u_paintRelief, v_uv));
     float paint = clamp(imp.a, 0.0, 1.0);
     vec3 rgb = canvas;
     if (paint > 0.0) {

@@ -23,9 +23,19 @@ void main() {
     vec2 src = here - v;
     vec2 coords = here;
     if (depth < 1.0 && all(greaterThanEqual(src, vec2(0.5))) && all(lessThanEqual(src, u_targetSize - 0.5))) {
-        vec2 uv = src / u_targetSize;
-        vec4 prev = finiteOr0(texture(u_noiseCoords, uv));
-        float prevDepth = finiteOr0(texture(u_linearDepth, uv)).g;
+        // On a texel centre (no motion, or a whole-pixel one) the texel itself: a bilinear fetch there may
+        // still mix in 1/256 of a neighbour, which would make still coordinates creep frame after frame.
+        vec2 f = src - 0.5, r = floor(f + 0.5);
+        vec4 prev;
+        float prevDepth;
+        if (all(lessThan(abs(f - r), vec2(1e-3)))) {
+            prev = finiteOr0(texelFetch(u_noiseCoords, ivec2(r), 0));
+            prevDepth = finiteOr0(texelFetch(u_linearDepth, ivec2(r), 0)).g;
+        } else {
+            vec2 uv = src / u_targetSize;
+            prev = finiteOr0(texture(u_noiseCoords, uv));
+            prevDepth = finiteOr0(texture(u_linearDepth, uv)).g;
+        }
         if (prev.b > 0.999 && abs(prevDepth - depth) < 0.02) coords = prev.rg;
     }
     o_noiseCoords = vec4(clamp(coords, vec2(-1e7), vec2(1e7)), 1.0, 1.0);

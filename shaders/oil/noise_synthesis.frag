@@ -1,7 +1,7 @@
 // Oil 15/21, brush-noise synthesis at the advected noise coordinates: value noise of cell size brushScale x
 // stroke width (paintStrokeWidth x render scale x max(1 + abstraction.R, 0.1), at least 0.5 px), a second
-// octave at half the size (weight 0.35), and a bristle grain (one lattice cell per pixel) of amplitude
-// 0.12 x brushMicro. Denser paint (pigment.B > 0) has a stronger texture: contrast x (1 + 0.5 min(density,
+// octave at half the size (weight 0.35), and a bristle grain: brushMicro grooves per stroke cell (cell /
+// brushMicro, at least 0.75 px), amplitude 0.15 x min(brushMicro, 4) (0: no grain). Denser paint (pigment.B > 0) has a stronger texture: contrast x (1 + 0.5 min(density,
 // 2)). R noise (about 0..1), G 1. Bare background: 0.5.
 #include "../common/common.glsl"
 #include "oil_common.glsl"
@@ -30,7 +30,9 @@ void main() {
     cell = clamp(cell, 0.5, 400.0);
     vec2 x = q / cell;
     float n = 0.65 * valueNoise01(x, 1u) + 0.35 * valueNoise01(2.03 * x + 17.0, 2u);
-    n += 0.12 * sane(u_brushMicro, 0.0, 100.0) * (valueNoise01(q, 3u) - 0.5);
+    float micro = sane(u_brushMicro, 0.0, 8.0);
+    float grain = max(cell / max(micro, 1.0), 0.75);
+    n += 0.15 * min(micro, 4.0) * (valueNoise01(q / grain, 3u) - 0.5);
     n = 0.5 + (n - 0.5) * (1.0 + 0.5 * clamp(density, 0.0, 2.0));
     o_brushNoise = vec4(clamp(n, -4.0, 5.0), 1.0, 0.0, 1.0);
 }
