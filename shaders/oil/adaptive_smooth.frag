@@ -1,10 +1,11 @@
 // Oil 11-12/21, structure-tensor smoothing adapted to the image, edge-stopped, separable (HORIZONTAL, then
 // VERTICAL): a Gaussian of sigma = 2 x paintStrokeWidth x max(1 + abstraction.R, 0.1) (x render scale,
 // 0.5..40 px) over the smoothed tensor, read at 4 evenly spaced bilinear taps a side out to 2 sigma. Walking
-// out from the pixel, a side stops at the first tap whose Lab colour differs from the pixel's by more than
-// tau = 0.1 / f, f = paintStrokeFidelity x (1 - abstraction.G) (0..2.4): at high fidelity the flow of one
-// region does not leak into its neighbour, so strokes stop at edges; at 0 nothing stops (loose strokes that
-// cross edges). Positive abstraction.G loosens, negative tightens.
+// out from the pixel, a side stops at the first tap whose lightness (Lab L/100, carried in the tensor's A)
+// differs from the pixel's by more than tau = 0.1 / f, f = paintStrokeFidelity x (1 - abstraction.G)
+// (0..2.4): at high fidelity the flow of one region does not leak into its neighbour, so strokes stop at
+// edges; at 0 nothing stops (loose strokes that cross edges). Positive abstraction.G loosens, negative
+// tightens. A is passed through.
 #include "../common/common.glsl"
 #include "oil_common.glsl"
 
@@ -21,7 +22,6 @@ const vec2 kAxis = vec2(0.0, 1.0);
 layout(location = 0) out vec4 o_tensor;
 #define RESULT o_tensor
 #endif
-uniform sampler2D u_lab;
 uniform sampler2D u_abstractionCtrl;
 uniform float u_paintStrokeWidth; // px, x render scale
 uniform float u_paintStrokeFidelity;
@@ -33,20 +33,19 @@ void main() {
     float fidelity = clamp(sane(u_paintStrokeFidelity, 0.0, 1.2) * (1.0 - clamp(ctrl.g, -1.0, 1.0)), 0.0, 2.4);
     float tau = fidelity > 1e-3 ? 0.1 / fidelity : 1e9;
     vec2 x = vec2(p) + 0.5;
-    vec3 lab0 = finiteOr0(texelFetch(u_lab, p, 0)).rgb;
-    vec4 sum = finiteOr0(texelFetch(SOURCE, p, 0));
+    vec4 centre = finiteOr0(texelFetch(SOURCE, p, 0));
+    vec3 sum = centre.rgb;
     float wsum = 1.0;
     const int kTaps = 4;
     float step = 2.0 * sigma / float(kTaps);
     for (int s = -1; s <= 1; s += 2) {
         for (int i = 1; i <= kTaps; ++i) {
-            vec2 uv = (x + float(s) * float(i) * step * kAxis) / u_targetSize;
-            vec3 lab = finiteOr0(texture(u_lab, uv)).rgb;
-            if (length(lab - lab0) > tau) break;
+            vec4 t = finiteOr0(texture(SOURCE, (x + float(s) * float(i) * step * kAxis) / u_targetSize));
+            if (abs(t.a - centre.a) > tau) break;
             float w = gaussian(float(i) * step, sigma);
-            sum += w * finiteOr0(texture(SOURCE, uv));
+            sum += w * t.rgb;
             wsum += w;
         }
     }
-    RESULT = finiteOr0(sum / wsum);
+    RESULT = finiteOr0(vec4(sum / wsum, centre.a));
 }

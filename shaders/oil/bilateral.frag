@@ -1,5 +1,5 @@
 // Oil 3-4/21, separable bilateral smoothing of the colour (HORIZONTAL, then VERTICAL): a Gaussian of
-// sigma_d = 1.5 px (x render scale, at most 4 taps a side) whose taps are weighted by
+// sigma_d = 1 px (x render scale, at most 2 taps a side at scale 1, 4 at scale 2) whose taps are weighted by
 // exp(-|delta rgba|^2 / 2 sigma_r^2), sigma_r = paintSmoothing (RGB units; 0 keeps the colour as it is).
 // Alpha (coverage) takes part in the range weight, so paint and bare canvas do not blend into each other;
 // the centre's alpha is kept.
@@ -30,7 +30,7 @@ void main() {
         RESULT = centre;
         return;
     }
-    float sigmaD = 1.5 * sane(u_renderScale, 0.25, 2.0);
+    float sigmaD = sane(u_renderScale, 0.25, 2.0);
     int radius = int(clamp(ceil(2.0 * sigmaD), 1.0, 4.0));
     float inv2r2 = 0.5 / (sigmaR * sigmaR);
     vec3 sum = centre.rgb;

@@ -1,6 +1,6 @@
 // Oil 18/21, flow-aligned smoothing of colour and brush noise (a line integral convolution): a Gaussian of
 // sigma = paintStrokeLength (x render scale) x max(1 + abstraction.B, 0) (0..80 px) along the streamline of
-// the adaptive tangent flow through the pixel, out to 2 sigma each way in at most 8 steps a side (at least
+// the adaptive tangent flow through the pixel, out to 2 sigma each way in at most 6 steps a side (at least
 // 1.5 px each, bilinear taps). The streamline follows the flow texel it reaches (Euler steps, the tangent's
 // sign kept continuous), so strokes bend with the image structure. sigma < 0.3 px leaves the paint as is.
 #include "../common/common.glsl"
@@ -23,7 +23,7 @@ void main() {
         return;
     }
     float reach = 2.0 * sigma;
-    int steps = int(clamp(ceil(reach / 1.5), 1.0, 8.0));
+    int steps = int(clamp(ceil(reach / 1.5), 1.0, 6.0));
     float h = reach / float(steps);
     vec2 t0 = finiteOr0(texelFetch(u_flow, p, 0)).xy;
     ivec2 size = textureSize(u_flow, 0);

@@ -1,5 +1,6 @@
 // Oil 6/21, structure tensor of the Lab image: Sobel derivatives (divided by 4) of the three stored Lab
-// channels, gx and gy; E = gx.gx, F = gx.gy, G = gy.gy (RGB), A = 1. Clamp addressing.
+// channels, gx and gy; E = gx.gx, F = gx.gy, G = gy.gy (RGB), A = the Lab L of the pixel (L/100; the edge-stopped smoothing
+// stops on it without a second fetch). Clamp addressing.
 #include "../common/common.glsl"
 
 uniform sampler2D u_lab;
@@ -15,5 +16,6 @@ void main() {
     vec3 g = at(p + ivec2(-1, 1)), h = at(p + ivec2(0, 1)), i = at(p + ivec2(1, 1));
     vec3 gx = (c + 2.0 * f + i - a - 2.0 * d - g) / 4.0;
     vec3 gy = (g + 2.0 * h + i - a - 2.0 * b - c) / 4.0;
-    o_tensor = finiteOr0(vec4(dot(gx, gx), dot(gx, gy), dot(gy, gy), 1.0));
+    vec3 centre = at(p);
+    o_tensor = finiteOr0(vec4(dot(gx, gx), dot(gx, gy), dot(gy, gy), centre.x));
 }

@@ -1,7 +1,7 @@
 // Oil 7-8/21, Gaussian smoothing of the structure tensor, separable (HORIZONTAL, then VERTICAL), sigma =
 // paintStrokeWidth (x render scale) x max(1 + abstraction.R, 0.1), within 0.5..40 px, over 2 sigma a side.
 // Pairs of taps are read with one bilinear fetch at their weighted centre (exact for a linear filter), so
-// the default width costs 6 fetches a pass.
+// the default width costs 6 fetches a pass. A (the pixel's Lab L) is passed through unsmoothed.
 #include "../common/common.glsl"
 #include "oil_common.glsl"
 
@@ -41,5 +41,6 @@ void main() {
                     finiteOr0(texture(SOURCE, (x - o * kAxis) / u_targetSize)));
         wsum += 2.0 * w;
     }
-    RESULT = finiteOr0(sum / wsum);
+    vec4 centre = finiteOr0(texelFetch(SOURCE, p, 0));
+    RESULT = finiteOr0(vec4(sum.rgb / wsum, centre.a)); // A (the pixel's Lab L) is not smoothed
 }

@@ -3,6 +3,7 @@
 #include "render/pass_graph.h"
 
 #include <algorithm>
+#include <stdexcept>
 
 using namespace easel;
 using namespace easel::render;
@@ -149,4 +150,79 @@ TEST_F(PassGraphTest, EveryPassIsTimed) {
         EXPECT_GE(t.cpuMs, 0.0);
         EXPECT_FALSE(t.gpuHistory.empty()) << t.name; // GPU timer results arrive a frame or two later
     }
+}
+
+TEST_F(PassGraphTest, AReadWriteTargetHoldsThePreviousFrameForItsFirstReader) {
+    // "advect" reads and writes "history" and is its only writer: what it samples is what it wrote the frame
+    // before (a previous-frame input: oil's advected noise coordinates), zeros on the first frame.
+    std::vector<float> seen;
+    int frame = 0;
+    GraphPass advect;
+    advect.decl.name = advect.decl.label = "advect";
+    advect.decl.inputs = {"history"};
+    advect.decl.outputs = {"history"};
+    advect.execute = [&](PassContext& ctx) {
+        seen.push_back(ctx.inputs.at("history")->readRGBA()[0]);
+        const float v[4] = {static_cast<float>(++frame), 0, 0, 0};
+        glClearBufferfv(GL_COLOR, 0, v);
+    };
+    PassGraph g;
+    std::vector<GraphPass> passes;
+    passes.push_back(std::move(advect));
+    g.build(std::move(passes), {target("history", TargetFormat::RGBA32F)}, {4, 4}, {4, 4});
+    for (int i = 0; i < 3; ++i) g.execute();
+    EXPECT_EQ(seen, (std::vector<float>{0.0f, 1.0f, 2.0f}));
+}
+
+TEST_F(PassGraphTest, FloatTargetsKeep32BitPrecision) {
+    // 1 + 2^-20 survives a 32-bit float target; a half float (11-bit mantissa) rounds it to 1.
+    const float v = 1.0f + 1.0f / 1048576.0f;
+    for (TargetFormat f : {TargetFormat::RGBA32F, TargetFormat::RGBA16F}) {
+        std::vector<std::string> log;
+        PassGraph g;
+        std::vector<GraphPass> passes;
+        passes.push_back(fill("write", {}, {"x"}, v, log));
+        g.build(std::move(passes), {target("x", f)}, {2, 2}, {2, 2});
+        g.execute();
+        float got = g.target("x")->readRGBA()[0];
+        if (f == TargetFormat::RGBA32F) {
+            EXPECT_EQ(got, v);
+        } else {
+            EXPECT_EQ(got, 1.0f);
+        }
+    }
+}
+
+TEST(FramePasses, AStylePassThatReplacesAFrameworkPassRunsInItsPlace) {
+    StyleDecl s;
+    s.name = "test";
+    PassDecl a;
+    a.name = "styleA";
+    PassDecl lit;
+    lit.name = "myLighting";
+    lit.replaces = "substrateLighting";
+    PassDecl b;
+    b.name = "styleB";
+    s.passes = {a, lit, b};
+    std::vector<std::string> names;
+    for (const auto& p : framePasses(s)) names.push_back(p.name);
+    std::vector<std::string> expected;
+    for (const auto& p : frameworkDecl().before) expected.push_back(p.name);
+    expected.push_back("styleA");
+    expected.push_back("styleB");
+    for (const auto& p : frameworkDecl().after)
+        expected.push_back(p.name == "substrateLighting" ? "myLighting" : p.name);
+    EXPECT_EQ(names, expected);
+    // The oil style: impasto lighting instead of substrate lighting, last.
+    const StyleDecl* oil = findStyle("oil");
+    ASSERT_NE(oil, nullptr);
+    auto oilPasses = framePasses(*oil);
+    EXPECT_EQ(oilPasses.back().name, "impastoLighting");
+    for (const auto& p : oilPasses) EXPECT_NE(p.name, "substrateLighting");
+
+    s.passes[1].replaces = "noSuchPass";
+    EXPECT_THROW(framePasses(s), std::invalid_argument);
+    s.passes[1].replaces = "substrateLighting";
+    s.passes[2].replaces = "substrateLighting";
+    EXPECT_THROW(framePasses(s), std::invalid_argument);
 }
