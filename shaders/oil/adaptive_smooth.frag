@@ -1,6 +1,6 @@
 // Oil 11-12/21, structure-tensor smoothing adapted to the image, edge-stopped, separable (HORIZONTAL, then
 // VERTICAL): a Gaussian of sigma = 2 x paintStrokeWidth x max(1 + abstraction.R, 0.1) (x render scale,
-// 0.5..40 px) over the smoothed tensor, read at 4 evenly spaced bilinear taps a side out to 2 sigma. Walking
+// 0.5..40 px) over the smoothed tensor, read at 3 evenly spaced bilinear taps a side out to 2 sigma. Walking
 // out from the pixel, a side stops at the first tap whose lightness (Lab L/100, carried in the tensor's A)
 // differs from the pixel's by more than tau = 0.1 / f, f = paintStrokeFidelity x (1 - abstraction.G)
 // (0..2.4): at high fidelity the flow of one region does not leak into its neighbour, so strokes stop at
@@ -36,11 +36,11 @@ void main() {
     vec4 centre = finiteOr0(texelFetch(SOURCE, p, 0));
     vec3 sum = centre.rgb;
     float wsum = 1.0;
-    const int kTaps = 4;
+    const int kTaps = 3;
     float step = 2.0 * sigma / float(kTaps);
     for (int s = -1; s <= 1; s += 2) {
         for (int i = 1; i <= kTaps; ++i) {
-            vec4 t = finiteOr0(texture(SOURCE, (x + float(s) * float(i) * step * kAxis) / u_targetSize));
+            vec4 t = finiteOr0(textureLod(SOURCE, (x + float(s) * float(i) * step * kAxis) / u_targetSize, 0.0));
             if (abs(t.a - centre.a) > tau) break;
             float w = gaussian(float(i) * step, sigma);
             sum += w * t.rgb;

@@ -1,8 +1,10 @@
 // Oil 18/21, flow-aligned smoothing of colour and brush noise (a line integral convolution): a Gaussian of
 // sigma = paintStrokeLength (x render scale) x max(1 + abstraction.B, 0) (0..80 px) along the streamline of
-// the adaptive tangent flow through the pixel, out to 2 sigma each way in at most 6 steps a side (at least
-// 1.5 px each, bilinear taps). The streamline follows the flow texel it reaches (Euler steps, the tangent's
-// sign kept continuous), so strokes bend with the image structure. sigma < 0.3 px leaves the paint as is.
+// the adaptive tangent flow through the pixel, out to 1.5 sigma each way in steps of at most 2.5 px
+// (bilinear taps; longer steps would skip over the brush noise's cells and break the strokes into beads), at
+// most 12 a side. The streamline is two straight segments a side: along the pixel's tangent,
+// then, from half-way, along the tangent of the flow texel reached there (its sign kept continuous), so
+// strokes bend with the image structure at 3 flow fetches a pixel. sigma < 0.3 px leaves the paint as is.
 #include "../common/common.glsl"
 #include "oil_common.glsl"
 
@@ -22,8 +24,8 @@ void main() {
         o_paint = centre;
         return;
     }
-    float reach = 2.0 * sigma;
-    int steps = int(clamp(ceil(reach / 1.5), 1.0, 6.0));
+    float reach = 1.5 * sigma;
+    int steps = int(clamp(ceil(reach / 2.5), 1.0, 12.0));
     float h = reach / float(steps);
     vec2 t0 = finiteOr0(texelFetch(u_flow, p, 0)).xy;
     ivec2 size = textureSize(u_flow, 0);
@@ -35,9 +37,9 @@ void main() {
         for (int i = 1; i <= steps; ++i) {
             x += t * h;
             float w = gaussian(float(i) * h, sigma);
-            sum += w * finiteOr0(texture(u_paint, x / u_targetSize));
+            sum += w * finiteOr0(textureLod(u_paint, x / u_targetSize, 0.0));
             wsum += w;
-            if (i < steps) {
+            if (i == steps / 2) {
                 vec2 tn = finiteOr0(texelFetch(u_flow, clamp(ivec2(floor(x)), ivec2(0), size - 1), 0)).xy;
                 t = dot(tn, t) < 0.0 ? -tn : tn;
             }

@@ -17,7 +17,7 @@ uniform float u_gapsOverlapsWidth; // px, x render scale
 layout(location = 0) out vec4 o_stylization;
 layout(location = 1) out vec4 o_paintMask;
 
-float edgeAt(vec2 q) { return sane(texture(u_edges, q / u_targetSize).r, 0.0, 1e3); }
+float edgeAt(vec2 q) { return sane(textureLod(u_edges, q / u_targetSize, 0.0).r, 0.0, 1e3); }
 
 void main() {
     ivec2 p = pixelCoord();
@@ -37,7 +37,7 @@ void main() {
             c.rgb = mix(c.rgb, clamp(u_substrateColor, 0.0, 1.0), t);
             mask *= 1.0 - t;
         } else if (e > 0.05 && dir != vec2(0.0)) {
-            vec4 other = finiteOr0(texture(u_stylization, (x + dir * reach) / u_targetSize));
+            vec4 other = finiteOr0(textureLod(u_stylization, (x + dir * reach) / u_targetSize, 0.0));
             float t = 0.6 * smoothstep(0.05, 0.3, e) * clamp(ctrl * 4.0, 0.0, 1.0) * clamp(other.a, 0.0, 1.0);
             c.rgb = mix(c.rgb, other.rgb, t);
             mask += t;

@@ -22,14 +22,14 @@ void main() {
     float tilt = sane(u_substrateLightTilt, 0.0, 89.0) / 89.0;
 
     // The canvas: the framework's substrate shading.
-    vec2 slope = texture(u_substrate, v_uv).rg;
+    vec2 slope = textureLod(u_substrate, v_uv, 0.0).rg;
     vec3 Lc = vec3(sin(th), cos(th), tilt);
     vec3 Nc = vec3(-(slope - 0.5), 1.0);
     float shading = sane(u_substrateShading, 0.0, 1e4);
     float s = clamp(1.0 - pow(1.0 - clamp(dot(Nc, Lc), -1.0, 1.0), 2.0) * shading, 0.0, 1.0);
     vec3 canvas = c * s;
 
-    vec4 imp = finiteOr0(texture(u_paintRelief, v_uv));
+    vec4 imp = finiteOr0(textureLod(u_paintRelief, v_uv, 0.0));
     float paint = clamp(imp.a, 0.0, 1.0);
     vec3 rgb = canvas;
     if (paint > 0.0) {

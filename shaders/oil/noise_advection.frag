@@ -33,8 +33,8 @@ void main() {
             prevDepth = finiteOr0(texelFetch(u_linearDepth, ivec2(r), 0)).g;
         } else {
             vec2 uv = src / u_targetSize;
-            prev = finiteOr0(texture(u_noiseCoords, uv));
-            prevDepth = finiteOr0(texture(u_linearDepth, uv)).g;
+            prev = finiteOr0(textureLod(u_noiseCoords, uv, 0.0));
+            prevDepth = finiteOr0(textureLod(u_linearDepth, uv, 0.0)).g;
         }
         if (prev.b > 0.999 && abs(prevDepth - depth) < 0.02) coords = prev.rg;
     }

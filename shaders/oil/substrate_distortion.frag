@@ -27,8 +27,8 @@ void main() {
         vec2 n = clamp(finiteOr0(texelFetch(u_substrate, p, 0)).rg, 0.0, 1.0) * 2.0 - 1.0;
         vec2 uv = (vec2(p) + 0.5 + n * amount) / u_targetSize;
         float dHere = finiteOr0(texelFetch(u_linearDepth, p, 0)).r;
-        float dThere = finiteOr0(texture(u_linearDepth, uv)).r;
-        if (dThere >= dHere - 0.01) c = finiteOr0(texture(u_stylization, uv));
+        float dThere = finiteOr0(textureLod(u_linearDepth, uv, 0.0)).r;
+        if (dThere >= dHere - 0.01) c = finiteOr0(textureLod(u_stylization, uv, 0.0));
     }
     o_stylization = c;
 }

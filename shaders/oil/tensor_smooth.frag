@@ -1,7 +1,8 @@
 // Oil 7-8/21, Gaussian smoothing of the structure tensor, separable (HORIZONTAL, then VERTICAL), sigma =
-// paintStrokeWidth (x render scale) x max(1 + abstraction.R, 0.1), within 0.5..40 px, over 2 sigma a side.
+// paintStrokeWidth (x render scale) x max(1 + abstraction.R, 0.1), within 0.5..40 px, over 1.5 sigma a side (the
+// truncated Gaussian is renormalised; a smoother tensor gains nothing visible from the tails).
 // Pairs of taps are read with one bilinear fetch at their weighted centre (exact for a linear filter), so
-// the default width costs 6 fetches a pass. A (the pixel's Lab L) is passed through unsmoothed.
+// the default width costs 5 fetches a pass. A (the pixel's Lab L) is passed through unsmoothed.
 #include "../common/common.glsl"
 #include "oil_common.glsl"
 
@@ -29,7 +30,7 @@ void main() {
     ivec2 p = pixelCoord();
     float width = controlAt(u_abstractionCtrl, p).r;
     float sigma = clamp(sane(u_paintStrokeWidth, 0.0, 1e3) * max(1.0 + width, 0.1), 0.5, 40.0);
-    int radius = int(ceil(2.0 * sigma));
+    int radius = int(ceil(1.5 * sigma));
     vec2 x = vec2(p) + 0.5;
     vec4 sum = finiteOr0(texelFetch(SOURCE, p, 0));
     float wsum = 1.0;
@@ -37,8 +38,8 @@ void main() {
         float w1 = gaussian(float(i), sigma), w2 = i + 1 <= radius ? gaussian(float(i + 1), sigma) : 0.0;
         float w = w1 + w2;
         float o = float(i) + w2 / w;
-        sum += w * (finiteOr0(texture(SOURCE, (x + o * kAxis) / u_targetSize)) +
-                    finiteOr0(texture(SOURCE, (x - o * kAxis) / u_targetSize)));
+        sum += w * (finiteOr0(textureLod(SOURCE, (x + o * kAxis) / u_targetSize, 0.0)) +
+                    finiteOr0(textureLod(SOURCE, (x - o * kAxis) / u_targetSize, 0.0)));
         wsum += 2.0 * w;
     }
     vec4 centre = finiteOr0(texelFetch(SOURCE, p, 0));

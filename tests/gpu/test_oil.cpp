@@ -251,7 +251,7 @@ TEST_F(Oil, StructureTensorItsSmoothingAndTheFlowMatchCpuReferences) {
     EXPECT_GT(maxVal, 1e-3);
     EXPECT_LT(maxErr, 1e-5 + 1e-5 * maxVal);
 
-    // Gaussian smoothing (sigma = paintStrokeWidth, separable, 2 sigma a side, clamp addressing).
+    // Gaussian smoothing (sigma = paintStrokeWidth, separable, 1.5 sigma a side, clamp addressing).
     enableUpTo("tensorSmoothV");
     renderFrame(scene, w, h);
     Image smooth = renderer->readTarget("tensor");
@@ -262,7 +262,7 @@ TEST_F(Oil, StructureTensorItsSmoothingAndTheFlowMatchCpuReferences) {
     Image adapted = renderer->readTarget("tensor"), flow = renderer->readTarget("flow");
     GlView S{smooth}, A{adapted}, Fl{flow};
     const double sigma = 2.0;
-    const int radius = 4;
+    const int radius = 3; // 1.5 sigma
     std::vector<double> tmp(static_cast<size_t>(w * h * 3));
     auto gw = [&](int i) { return std::exp(-0.5 * i * i / (sigma * sigma)); };
     for (int y = 0; y < h; ++y)
@@ -320,8 +320,8 @@ TEST_F(Oil, FlowAlignedSmoothingMatchesCpuReference) {
     renderFrame(scene, w, h);
     Image out = renderer->readTarget("paint");
     GlView I{in}, F{flow}, O{out};
-    const float sigma = 4.0f, reach = 8.0f;
-    const int steps = 6;
+    const float sigma = 4.0f, reach = 6.0f;
+    const int steps = 3; // ceil(reach / 2.5)
     const float hstep = reach / steps;
     double maxErr = 0.0, sumErr = 0.0, change = 0.0;
     int n = 0, over = 0;
@@ -338,7 +338,7 @@ TEST_F(Oil, FlowAlignedSmoothingMatchesCpuReference) {
                     float wgt = std::exp(-0.5f * (i * hstep) * (i * hstep) / (sigma * sigma));
                     for (int c = 0; c < 4; ++c) sum[c] += wgt * I.bilinear(p.x, p.y, c);
                     ws += wgt;
-                    if (i < steps) {
+                    if (i == steps / 2) {
                         int fx = std::clamp(static_cast<int>(std::floor(p.x)), 0, w - 1);
                         int fy = std::clamp(static_cast<int>(std::floor(p.y)), 0, h - 1);
                         glm::vec2 tn(F.at(fx, fy, 0), F.at(fx, fy, 1));
