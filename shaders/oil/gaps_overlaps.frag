@@ -25,7 +25,12 @@ void main() {
     float mask = clamp(c.a, 0.0, 1.0);
     float ctrl = controlAt(u_edgeCtrl, p).b;
     float reach = sane(u_gapsOverlapsWidth, 0.0, 80.0) * min(abs(ctrl), 4.0);
-    if (mask > 0.01 && reach >= 0.5) {
+    if (mask <= 0.01 || reach < 0.5) { // nothing to do: most pixels of most frames
+        o_stylization = vec4(clamp(c.rgb, 0.0, 1.0), c.a);
+        o_paintMask = vec4(mask, 0.0, 0.0, 1.0);
+        return;
+    }
+    {
         vec2 x = vec2(p) + 0.5;
         float e = edgeAt(x);
         vec2 grad = vec2(edgeAt(x + vec2(1, 0)) - edgeAt(x - vec2(1, 0)),
