@@ -101,9 +101,7 @@ void Renderer::ensureGraph(const StyleDecl& style, Extent scaled, Extent output)
             p.execute = [this, d](PassContext& ctx) { runFullscreen(d, ctx); };
         passes.push_back(std::move(p));
     };
-    for (const auto& d : frameworkDecl().before) add(d);
-    for (const auto& d : style.passes) add(d);
-    for (const auto& d : frameworkDecl().after) add(d);
+    for (const auto& d : framePasses(style)) add(d);
     graph_.build(std::move(passes), allTargets(style, quality_.precision), scaled, output);
     styleName_ = style.name;
     builtPrecision_ = quality_.precision;

@@ -66,7 +66,7 @@ TargetFormat targetFormatFor(const TargetDecl& decl, TargetPrecision precision) 
     case TargetPrecision::Low:
         return decl.unbounded || f != TargetFormat::RGBA16F ? f : TargetFormat::RGBA8;
     case TargetPrecision::Half:
-        return f == TargetFormat::RGBA8 || f == TargetFormat::RGBA32F ? TargetFormat::RGBA16F : f;
+        return f == TargetFormat::RGBA8 ? TargetFormat::RGBA16F : f;
     case TargetPrecision::Full:
         return TargetFormat::RGBA32F;
     }

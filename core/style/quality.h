@@ -14,7 +14,8 @@ namespace easel {
 // Precision of the render targets, per target class (TargetDecl::unbounded):
 //   Declared: the formats the declarations give.
 //   Low:      targets of 0..1 values (unbounded = false) in 8 bits; unbounded ones as declared.
-//   Half:     every colour target 16-bit float.
+//   Half:     every colour target at least 16-bit float (8-bit ones raised; a declared 32-bit float target,
+//             such as oil's Lab and structure tensor, keeps its precision).
 //   Full:     every colour target 32-bit float (RG16F/R16F become RGBA32F: the reference only).
 // Depth stays 32-bit float in every case.
 enum class TargetPrecision { Declared, Low, Half, Full };
