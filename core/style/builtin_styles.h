@@ -6,5 +6,6 @@
 namespace easel {
 
 StyleDecl makeWatercolorStyle();
+StyleDecl makeCharcoalStyle();
 
 } // namespace easel

@@ -97,7 +97,8 @@ const FrameworkDecl& frameworkDecl() {
 }
 
 const std::vector<StyleDecl>& styleDecls() {
-    static const std::vector<StyleDecl> styles = {makeFrameworkOnly(), makeWatercolorStyle()};
+    static const std::vector<StyleDecl> styles = {makeFrameworkOnly(), makeWatercolorStyle(),
+                                                  makeCharcoalStyle()};
     return styles;
 }
 

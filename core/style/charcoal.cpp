@@ -1,0 +1,74 @@
+// The charcoal style (reference section 3, "Charcoal"): its targets, passes, parameters and effect names.
+// Shaders: shaders/charcoal/. docs/charcoal.md describes every pass and the reference's quirks fixed here.
+#include "style/builtin_styles.h"
+#include "style/decl_builders.h"
+
+namespace easel {
+
+using decl::number;
+using decl::pass;
+
+StyleDecl makeCharcoalStyle() {
+    StyleDecl s;
+    s.name = "charcoal";
+    s.label = "Charcoal";
+    using F = TargetFormat;
+    s.targets = {
+        {"offset", F::RGBA16F, TargetSize::Scaled,
+         "R: mixing, G: smudging (depth-aware spread); B, A: abstraction / edge controls in reach (flags)"},
+        {"blend", F::RGBA16F, TargetSize::Scaled, "wide Gaussian of the stylized image (mixing, smudging)"},
+        {"edgeBlur", F::RGBA16F, TargetSize::Scaled, "15-tap Gaussian of the stylized image"},
+        {"edgeBlurControl", F::RGBA16F, TargetSize::Scaled, "R: edge softening mask, G: contour"},
+    };
+    s.passes = {
+        pass("offset", "Offset controls", "charcoal/offset.frag", {"abstractionCtrl", "edgeCtrl"},
+             {"offset"}),
+        pass("offsetH", "Offset spread H", "charcoal/offset_spread.frag", {"offset", "linearDepth"},
+             {"offset"}, {"HORIZONTAL"}),
+        pass("offsetV", "Offset spread V", "charcoal/offset_spread.frag", {"offset", "linearDepth"},
+             {"offset"}, {"VERTICAL"}),
+        pass("blurH", "Blend blur H", "charcoal/blur.frag", {"stylization", "offset"}, {"blend"},
+             {"HORIZONTAL"}),
+        pass("blurV", "Blend blur V", "charcoal/blur.frag", {"blend", "stylization", "offset"}, {"blend"},
+             {"VERTICAL"}),
+        pass("mixing", "Mixing", "charcoal/mixing.frag", {"stylization", "blend", "offset"}, {"stylization"}),
+        pass("edgeBlurH", "Edge blur H", "charcoal/edge_blur.frag",
+             {"stylization", "edges", "edgeCtrl", "offset"}, {"edgeBlur", "edgeBlurControl"}, {"HORIZONTAL"}),
+        pass("edgeBlurV", "Edge blur V", "charcoal/edge_blur.frag",
+             {"edgeBlur", "edgeBlurControl", "edgeCtrl", "offset"}, {"edgeBlur", "edgeBlurControl"},
+             {"VERTICAL"}),
+        pass("edgeFilter", "Edge filter", "charcoal/edge_filter.frag",
+             {"stylization", "edgeBlur", "edgeBlurControl"}, {"stylization"}),
+        pass("dryMedia", "Dry media", "charcoal/dry_media.frag", {"stylization", "substrate", "pigmentCtrl"},
+             {"stylization"}),
+        pass("smudging", "Smudging", "charcoal/smudging.frag",
+             {"stylization", "blend", "edgeBlur", "offset", "abstractionCtrl"}, {"stylization"}),
+        pass("pigmentDensity", "Pigment density", "charcoal/pigment_density.frag",
+             {"stylization", "pigmentCtrl"}, {"stylization"}),
+    };
+    const std::string g = "Charcoal";
+    s.params = ParamSet({
+        number("dryMediaThreshold", "Dry-media threshold", 0.5, 0.0, 1.0, 0.0, 1.0, "", false, g),
+        number("mixingRadius", "Mixing blur radius", 30.0, 2.0, 60.0, 5.0, 60.0, "px", true, g),
+        number("smudgeSpread", "Smudge spread", 15.0, 1.0, 40.0, 2.0, 30.0, "px", true, g),
+        number("contourWidth", "Contour width", 10.0, 0.0, 20.0, 0.0, 20.0, "px", true, g),
+        number("contourDarkness", "Contour darkness", 0.85, 0.0, 1.0, 0.0, 1.0, "", false, g),
+    });
+    s.effects = {
+        {"Pigment variation", {ControlMap::Pigment, 0}, false},
+        {"Pressure (dry media)", {ControlMap::Pigment, 1}},
+        {"Pigment density", {ControlMap::Pigment, 2}},
+        {"Substrate distortion", {ControlMap::Substrate, 0}, false},
+        {"Substrate U inclination", {ControlMap::Substrate, 1}, false},
+        {"Substrate V inclination", {ControlMap::Substrate, 2}, false},
+        {"Edge softening", {ControlMap::Edge, 0}},
+        {"Contour", {ControlMap::Edge, 1}},
+        {"Edge transition", {ControlMap::Edge, 2}, false},
+        {"Smudging", {ControlMap::Abstraction, 0}},
+        {"Abstraction shape", {ControlMap::Abstraction, 1}, false},
+        {"Mixing", {ControlMap::Abstraction, 2}},
+    };
+    return s;
+}
+
+} // namespace easel
