@@ -1,7 +1,7 @@
 // Charcoal 4/12 and 5/12, the wide Gaussian of the stylized image into `blend` (HORIZONTAL, then VERTICAL):
 // radius r = (2 - saturate(offset.r)) x mixingRadius (x render scale; the reference's 30 px), sigma = r / 2,
-// so more mixing blends over a shorter distance. At most 31 taps per direction: taps lie `step` pixels apart
-// (step = max(1, ceil(r / 15))) and, when step > 1, each one is a bilinear fetch halfway between two texels
+// so more mixing blends over a shorter distance. At most 25 taps per direction: taps lie `step` pixels apart
+// (step = max(1, ceil(r / 12))) and, when step > 1, each one is a bilinear fetch halfway between two texels
 // (the average of a pair), weighted by the Gaussian at its centre; the error against the full Gaussian is
 // measured in tests/gpu/test_charcoal.cpp. The V pass runs only where mixing or smudging is set within the
 // offset reach (offset.b after the spread; the only places that read `blend`); elsewhere `blend` holds the
@@ -35,7 +35,7 @@ void main() {
 #endif
     float r = (2.0 - clamp(off.r, 0.0, 1.0)) * sane(u_mixingRadius, 0.5, 120.0);
     float sigma = 0.5 * r;
-    int step = max(1, int(ceil(r / 15.0)));
+    int step = max(1, int(ceil(r / 12.0)));
     int n = int(floor(r / float(step)));
     vec2 size = vec2(textureSize(SOURCE, 0));
     vec2 centre = vec2(p) + 0.5;

@@ -29,7 +29,7 @@ void main() {
     ivec2 last = textureSize(u_offset, 0) - 1;
     int reach = spreadReach();
     vec4 dst = finiteOr0(texelFetch(u_offset, p, 0));
-    vec2 flags = scanFlags(u_offset, p, kDir, reach);
+    vec2 flags = scanFlags(u_offset, p, kDir.x == 1, reach);
     if (flags.x <= 0.0) { // no mixing or smudging in reach: every tap is the destination's own (zero)
         o_offset = vec4(0.0, 0.0, flags);
         return;
