@@ -4,13 +4,14 @@
 // (step = max(1, ceil(r / 12))) and, when step > 1, each one is a bilinear fetch halfway between two texels
 // (the average of a pair), weighted by the Gaussian at its centre; the error against the full Gaussian is
 // measured in tests/gpu/test_charcoal.cpp. The V pass runs only where mixing or smudging is set within the
-// offset reach (offset.b after the spread; the only places that read `blend`); elsewhere `blend` holds the
-// unblurred image.
+// offset reach (offset.b after the spread; the only places that read `blend`), the H pass only where it is
+// within that reach plus the V pass's radius (the tile grid's R); elsewhere `blend` is the unblurred image.
 #include "../common/common.glsl"
 #include "charcoal_common.glsl"
 
 #if defined(HORIZONTAL)
 uniform sampler2D u_stylization;
+uniform sampler2D u_offsetTiles;
 #define SOURCE u_stylization
 const vec2 kDir = vec2(1.0, 0.0);
 #else
@@ -27,12 +28,14 @@ layout(location = 0) out vec4 o_blend;
 void main() {
     ivec2 p = pixelCoord();
     vec4 off = finiteOr0(texelFetch(u_offset, p, 0));
-#if defined(VERTICAL)
+#if defined(HORIZONTAL)
+    if (tileFlags(u_offsetTiles, p, textureSize(u_stylization, 0)).r <= 0.0) {
+#else
     if (off.b <= 0.0) {
+#endif
         o_blend = finiteOr0(texelFetch(u_stylization, p, 0));
         return;
     }
-#endif
     float r = (2.0 - clamp(off.r, 0.0, 1.0)) * sane(u_mixingRadius, 0.5, 120.0);
     float sigma = 0.5 * r;
     int step = max(1, int(ceil(r / 12.0)));

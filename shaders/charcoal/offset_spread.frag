@@ -6,13 +6,17 @@
 // in linear depth: a near object's smudge spreads over what lies behind it, a far one's never over a near
 // object); otherwise it takes the destination's own, so nothing changes where nobody painted. (The
 // reference kept a "blend" flag that was set by one tap and never reset, so every later tap of the pixel
-// blended; here each tap decides for itself.) B and A carry the flags: after H, whether any abstraction /
-// edge control is set within the reach along the row; after V, within the reach box around the pixel.
+// blended; here each tap decides for itself.) B and A carry the flags of the tile grid (an abstraction /
+// edge control is set within the reach box around the pixel, charcoal_common.glsl): where B is 0, every tap
+// would be the destination's own zero, so the loop is skipped.
 #include "../common/common.glsl"
 #include "charcoal_common.glsl"
 
 uniform sampler2D u_offset;
 uniform sampler2D u_linearDepth;
+#if defined(HORIZONTAL)
+uniform sampler2D u_offsetTiles;
+#endif
 uniform float u_smudgeSpread; // x render scale
 
 layout(location = 0) out vec4 o_offset;
@@ -29,7 +33,11 @@ void main() {
     ivec2 last = textureSize(u_offset, 0) - 1;
     int reach = spreadReach();
     vec4 dst = finiteOr0(texelFetch(u_offset, p, 0));
-    vec2 flags = scanFlags(u_offset, p, kDir.x == 1, reach);
+#if defined(HORIZONTAL)
+    vec2 flags = tileFlags(u_offsetTiles, p, last + 1).ba;
+#else
+    vec2 flags = dst.ba; // the H pass's copy of the tile flags
+#endif
     if (flags.x <= 0.0) { // no mixing or smudging in reach: every tap is the destination's own (zero)
         o_offset = vec4(0.0, 0.0, flags);
         return;

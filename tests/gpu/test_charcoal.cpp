@@ -18,9 +18,9 @@ using namespace easel::testing;
 
 namespace {
 
-const char* const kCharcoalPasses[] = {"offset",     "offsetH",  "offsetV",   "blurH",
-                                       "blurV",      "mixing",   "edgeBlurH", "edgeBlurV",
-                                       "edgeFilter", "dryMedia", "smudging",  "pigmentDensity"};
+const char* const kCharcoalPasses[] = {"offset",    "offsetTiles", "tilesH",   "tilesV",   "offsetH",
+                                       "offsetV",   "blurH",       "blurV",    "mixing",   "edgeBlurH",
+                                       "edgeBlurV", "edgeFilter",  "dryMedia", "smudging", "pigmentDensity"};
 
 void paint(Scene& scene, int node, ControlMap map, glm::vec3 value) {
     Mesh& mesh = scene.meshes[static_cast<size_t>(scene.nodes[static_cast<size_t>(node)].mesh)];
@@ -114,10 +114,9 @@ class Charcoal : public GpuTest {
     bool front = false;
 };
 
-
 } // namespace
 
-TEST_F(Charcoal, AllTwelvePassesRunInOrderAndEveryTargetIsFinite) {
+TEST_F(Charcoal, AllPassesRunInOrderAndEveryTargetIsFinite) {
     Scene scene = makeDemoScene();
     scene.stylization.style = "charcoal";
     renderFrame(scene, 96, 64);
@@ -131,7 +130,7 @@ TEST_F(Charcoal, AllTwelvePassesRunInOrderAndEveryTargetIsFinite) {
         EXPECT_EQ(*it, p);
     }
     EXPECT_EQ(*++it, "antiAliasing");
-    for (const char* t : {"offset", "blend", "edgeBlur", "edgeBlurControl"})
+    for (const char* t : {"offset", "offsetTiles", "blend", "edgeBlur", "edgeBlurControl"})
         EXPECT_NE(renderer->graph().target(t), nullptr) << t;
     for (const auto& t : renderer->graph().targets())
         EXPECT_TRUE(allFinite(renderer->readTarget(t.name))) << t.name;
@@ -155,7 +154,7 @@ TEST_F(Charcoal, OffsetSpreadMatchesCpuReferenceAndTheScansMissNothing) {
         float smudge = name == "Box" ? 0.2f + 0.8f * static_cast<float>(k % 5) / 4.0f : 0.0f;
         return glm::vec3(smudge, 0.0f, name == "Sphere" ? 0.6f : 0.0f);
     });
-    const int W = 120, H = 72;
+    const int W = 300, H = 168; // tile cells of 3 px: the grid's reduce and dilation are exercised
     enableUpTo("offset");
     renderFrame(scene, W, H);
     Image off0 = renderer->readTarget("offset"), depth = renderer->readTarget("linearDepth");
