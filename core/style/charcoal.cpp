@@ -20,7 +20,7 @@ StyleDecl makeCharcoalStyle() {
          "tile grid (one texel per block) of the offset flags, dilated to the passes' reach", 128, 128},
         {"blend", F::RGBA16F, TargetSize::Scaled, "wide Gaussian of the stylized image (mixing, smudging)"},
         {"edgeBlur", F::RGBA16F, TargetSize::Scaled, "15-tap Gaussian of the stylized image"},
-        {"edgeBlurControl", F::RGBA16F, TargetSize::Scaled, "R: edge softening mask, G: contour"},
+        {"edgeBlurControl", F::RG16F, TargetSize::Scaled, "R: edge softening mask, G: contour"},
     };
     s.passes = {
         pass("offset", "Offset controls", "charcoal/offset.frag", {"abstractionCtrl", "edgeCtrl"},
