@@ -8,8 +8,8 @@ vec3 saneRgb(vec3 c) {
     return clamp(finiteOr0(vec4(c, 0.0)).rgb, 0.0, 1.0);
 }
 
-// The offset spread's reach in pixels (the reference's 81 taps at render scale 1), also the reach of every
-// flag scan: 40 px x render scale, at most 80.
+// The offset spread's reach in pixels (the reference's 81 taps at render scale 1), also the reach of the
+// tile grid's B and A flags: 40 px x render scale, at most 80.
 int spreadReach() {
     return clamp(int(floor(40.0 * sane(u_renderScale, 0.25, 2.0) + 0.5)), 1, 80);
 }

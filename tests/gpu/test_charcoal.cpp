@@ -144,9 +144,9 @@ TEST_F(Charcoal, AllPassesRunInOrderAndEveryTargetIsFinite) {
 }
 
 // The offset spread (H then V) against a CPU version of the full 81-tap loop on the read-back offset pass
-// output: the flag scans that skip the loop where nothing is in reach must never skip a pixel that the full
+// output: the tile grid that skips the loop where nothing is in reach must never skip a pixel that the full
 // loop would change.
-TEST_F(Charcoal, OffsetSpreadMatchesCpuReferenceAndTheScansMissNothing) {
+TEST_F(Charcoal, OffsetSpreadMatchesCpuReferenceAndTheTileGridMissesNothing) {
     Scene scene = makeDemoScene();
     scene.stylization.style = "charcoal";
     // Mixing on the sphere only, smudging varied on the box: small painted islands with wide empty margins.
