@@ -7,5 +7,6 @@ namespace easel {
 
 StyleDecl makeWatercolorStyle();
 StyleDecl makeOilStyle();
+StyleDecl makeCharcoalStyle();
 
 } // namespace easel

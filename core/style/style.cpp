@@ -155,7 +155,8 @@ std::vector<PassDecl> framePasses(const StyleDecl& style) {
 }
 
 const std::vector<StyleDecl>& styleDecls() {
-    static const std::vector<StyleDecl> styles = {makeFrameworkOnly(), makeWatercolorStyle(), makeOilStyle()};
+    static const std::vector<StyleDecl> styles = {makeFrameworkOnly(), makeWatercolorStyle(), makeOilStyle(),
+                                                  makeCharcoalStyle()};
     return styles;
 }
 
