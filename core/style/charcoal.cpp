@@ -56,10 +56,20 @@ StyleDecl makeCharcoalStyle() {
     const std::string g = "Charcoal";
     s.params = ParamSet({
         number("dryMediaThreshold", "Dry-media threshold", 0.5, 0.0, 1.0, 0.0, 1.0, "", false, g),
-        number("mixingRadius", "Mixing blur radius", 30.0, 2.0, 60.0, 5.0, 60.0, "px", true, g),
+        decl::costKnob(
+            number("mixingRadius", "Mixing blur radius", 30.0, 2.0, 60.0, 5.0, 60.0, "px", true, g),
+            {5.0, 10.0, 20.0, 30.0, 60.0}),
         number("smudgeSpread", "Smudge spread", 15.0, 1.0, 40.0, 2.0, 30.0, "px", true, g),
         number("contourWidth", "Contour width", 10.0, 0.0, 20.0, 0.0, 20.0, "px", true, g),
         number("contourDarkness", "Contour darkness", 0.85, 0.0, 1.0, 0.0, 1.0, "", false, g),
+    });
+    s.params.describe({
+        {"dryMediaThreshold",
+         "How much paper shows through the charcoal: lower values leave more of the tooth white."},
+        {"mixingRadius", "How far dark tones are rubbed into their surroundings where mixing is painted."},
+        {"smudgeSpread", "How far a smudge reaches from where it is painted."},
+        {"contourWidth", "How wide the drawn contour lines along edges are."},
+        {"contourDarkness", "How dark the contour lines are."},
     });
     s.effects = {
         {"Pigment variation", {ControlMap::Pigment, 0}, false},

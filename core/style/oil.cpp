@@ -76,8 +76,10 @@ StyleDecl makeOilStyle() {
 
     const std::string g = "Oil paint";
     s.params = ParamSet({
-        number("paintStrokeLength", "Stroke length", 8.0, 0.1, 20.0, 0.1, 20.0, "px", true, g),
-        number("paintStrokeWidth", "Stroke width", 2.5, 1.2, 20.0, 1.2, 20.0, "px", true, g),
+        decl::costKnob(number("paintStrokeLength", "Stroke length", 8.0, 0.1, 20.0, 0.1, 20.0, "px", true, g),
+                       {2.0, 4.0, 8.0, 14.0, 20.0}),
+        decl::costKnob(number("paintStrokeWidth", "Stroke width", 2.5, 1.2, 20.0, 1.2, 20.0, "px", true, g),
+                       {1.2, 2.5, 5.0, 10.0, 20.0}),
         number("paintStrokeFidelity", "Stroke fidelity", 1.2, 0.0, 1.2, 0.0, 1.2, "", false, g),
         number("impasto", "Impasto (bump scale)", 60.0, 0.0, 200.0, 0.0, 200.0, "", false, g),
         number("brushScale", "Brush scale", 0.75, 0.1, 4.0, 0.25, 2.0, "", false, g),
@@ -86,6 +88,20 @@ StyleDecl makeOilStyle() {
         number("gapsOverlapsWidth", "Gaps and overlaps width", 3.0, 1.0, 10.0, 1.0, 10.0, "px", true, g),
         number("drybrushThreshold", "Dry-brush threshold", 12.0, 0.0, 20.0, 0.0, 20.0, "", false, g),
         number("substrateDistortion", "Substrate distortion", 1.5, 0.0, 100.0, 0.0, 10.0, "px", true, g),
+    });
+    s.params.describe({
+        {"paintStrokeLength", "How long each brush stroke is, drawn along the forms of the picture."},
+        {"paintStrokeWidth", "How wide the strokes are: wider strokes lose more detail across the forms."},
+        {"paintStrokeFidelity",
+         "How closely the strokes keep to edges: high keeps outlines, low paints over them."},
+        {"impasto",
+         "How thick the paint stands off the canvas: the height of the strokes' ridges and highlights."},
+        {"brushScale", "The size of the brush marks inside each stroke."},
+        {"brushMicro", "How strongly the bristle texture shows inside the strokes."},
+        {"paintSmoothing", "Smooths the colour before the strokes are laid, merging small colour changes."},
+        {"gapsOverlapsWidth", "How far strokes leave canvas gaps or overlap at the edges of shapes."},
+        {"drybrushThreshold", "How readily a dry brush skips over the canvas weave, leaving it bare."},
+        {"substrateDistortion", "How much the canvas weave breaks up the outlines of the paint."},
     });
     s.effects = {
         {"Pigment variation (hue shift)", {ControlMap::Pigment, 0}},

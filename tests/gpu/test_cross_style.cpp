@@ -64,7 +64,7 @@ struct Row {
 };
 
 // The table. Shared semantics first (density, application, edge intensity, blending / abstraction), then
-// each style's other used channels. Oil: add its rows when it is merged.
+// each style's other used channels.
 const Row kTable[] = {
     {"watercolor", "pigment.density", Expect::Darker, Expect::Lighter},
     {"watercolor", "pigment.application", Expect::Darker, Expect::MorePaper}, // granulation / dry brush
@@ -75,6 +75,14 @@ const Row kTable[] = {
     {"watercolor", "edge.width", Expect::Changed, Expect::Changed},
     {"watercolor", "edge.transition", Expect::Changed, Expect::MorePaper}, // overlaps / gaps
     {"watercolor", "abstraction.shape", Expect::Changed, Expect::Changed}, // hand tremor; -1: none
+    {"oil", "pigment.density", Expect::Darker, Expect::Lighter},           // thick / thin paint
+    {"oil", "pigment.application", Expect::Unchanged, Expect::MorePaper},  // full load already / dry brush
+    {"oil", "pigment.variation", Expect::Changed, Expect::Changed},        // hue shift
+    {"oil", "substrate.distortion", Expect::Changed, Expect::Changed},     // canvas distortion
+    {"oil", "edge.transition", Expect::Changed, Expect::MorePaper},        // overlaps / gaps
+    {"oil", "abstraction.detail", Expect::Changed, Expect::Changed},       // stroke width
+    {"oil", "abstraction.shape", Expect::Changed, Expect::Changed},        // stroke fidelity
+    {"oil", "abstraction.blending", Expect::Changed, Expect::Changed},     // stroke length
     {"charcoal", "pigment.density", Expect::Darker, Expect::Lighter},
     {"charcoal", "pigment.application", Expect::Darker, Expect::MorePaper},          // pressure
     {"charcoal", "edge.intensity", Expect::SofterEdges, Expect::SharperEdges},       // edge softening
@@ -320,6 +328,6 @@ TEST_F(CrossStyle, EveryDeclaredChannelHasItsStyleMeaningOnTwinsPaintedPlusAndMi
             checkedUsed += used;
         }
     }
-    EXPECT_GE(checkedStyles, 2); // watercolor and charcoal (oil adds a third)
+    EXPECT_GE(checkedStyles, 3); // watercolor, oil and charcoal
     EXPECT_GE(checkedUsed, 15);
 }
