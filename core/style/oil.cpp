@@ -30,6 +30,8 @@ StyleDecl makeOilStyle() {
          "paint over the canvas, then smoothed along the flow: RGB colour, A brush noise"},
         {"paintRelief", F::RGBA16F, S, "paint relief: RG height slope x bump scale, B height, A paint mask"},
     };
+    // Signed or beyond 0..1: never stored in 8 bits by the Low precision setting (the relief's slopes).
+    decl::markUnbounded(s.targets, {"paintRelief"});
     const std::string o = "oil/";
     s.passes = {
         pass("gapsOverlaps", "Gaps and overlaps (paint mask)", o + "gaps_overlaps.frag",

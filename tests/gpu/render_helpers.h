@@ -4,6 +4,7 @@
 #include "render/renderer.h"
 #include "scene/scene.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -18,6 +19,15 @@ inline ViewCamera framedView(const Scene& scene, int w, int h) {
     float radius = 1.0f;
     if (auto b = scene.bounds()) radius = glm::length(b->max - b->min) * 0.5f;
     return orbit.view(w, h, radius);
+}
+
+// Paints every vertex of a node's primitives with `value` in one control map.
+inline void paint(Scene& scene, int node, ControlMap map, glm::vec3 value) {
+    Mesh& mesh = scene.meshes[static_cast<size_t>(scene.nodes[static_cast<size_t>(node)].mesh)];
+    for (Primitive& prim : mesh.primitives) {
+        auto& values = prim.painted.ensure(map, prim.vertexCount());
+        std::fill(values.begin(), values.end(), value);
+    }
 }
 
 inline bool allFinite(const Image& img) {

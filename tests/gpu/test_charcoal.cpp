@@ -22,14 +22,6 @@ const char* const kCharcoalPasses[] = {"offset",    "offsetTiles", "tilesH",   "
                                        "offsetV",   "blurH",       "blurV",    "mixing",   "edgeBlurH",
                                        "edgeBlurV", "edgeFilter",  "dryMedia", "smudging", "pigmentDensity"};
 
-void paint(Scene& scene, int node, ControlMap map, glm::vec3 value) {
-    Mesh& mesh = scene.meshes[static_cast<size_t>(scene.nodes[static_cast<size_t>(node)].mesh)];
-    for (Primitive& prim : mesh.primitives) {
-        auto& values = prim.painted.ensure(map, prim.vertexCount());
-        std::fill(values.begin(), values.end(), value);
-    }
-}
-
 // Paints every object of the scene with a per-vertex pattern in one map.
 template <class F> void paintAll(Scene& scene, ControlMap map, F valueOf) {
     for (size_t i = 0; i < scene.nodes.size(); ++i) {
@@ -434,49 +426,4 @@ TEST_F(Charcoal, DryMediaShowsMorePaperAsTheThresholdDropsOnRoughPaper) {
         previous = share;
     }
     EXPECT_GT(previous, 0.5); // threshold 0: mostly paper
-}
-
-TEST_F(Charcoal, ExtremeControlsAndParametersStayFinite) {
-    Scene scene = makeDemoScene();
-    scene.stylization.style = "charcoal";
-    int k = 0;
-    for (size_t i = 0; i < scene.nodes.size(); ++i) {
-        if (scene.nodes[i].mesh < 0) continue;
-        float v = (k++ % 2) ? 10.0f : -10.0f;
-        for (int m = 0; m < kControlMapCount; ++m)
-            paint(scene, static_cast<int>(i), static_cast<ControlMap>(m), glm::vec3(v, -v, v));
-    }
-    auto check = [&](const std::string& what, float scale) {
-        renderFrame(scene, 48, 32, scale);
-        for (const auto& t : renderer->graph().targets())
-            EXPECT_TRUE(allFinite(renderer->readTarget(t.name))) << t.name << " with " << what;
-    };
-    check("defaults", 1.0f);
-    const StyleDecl* ch = findStyle("charcoal");
-    ASSERT_NE(ch, nullptr);
-    for (const auto& d : ch->params.decls()) {
-        const double span = d.hardMax - d.hardMin;
-        for (double v :
-             {d.hardMin, d.hardMax, d.hardMin - span - 1.0, d.hardMax + 10.0 * span + 1.0, 1e30, -1e30}) {
-            ParamValues saved = scene.stylization.params;
-            scene.stylization.params[d.name] = v;
-            check(d.name + "=" + std::to_string(v), 1.0f);
-            scene.stylization.params = saved;
-        }
-    }
-    for (bool atMax : {true, false}) {
-        for (const auto& d : ch->params.decls())
-            scene.stylization.params[d.name] = atMax ? d.hardMax : d.hardMin;
-        check(atMax ? "all at max" : "all at min", atMax ? 2.0f : 0.25f);
-    }
-    scene.stylization.params["substrateColor"] = glm::vec3(0.0f);
-    check("black paper", 1.0f);
-    // Controls of +10 / -10 everywhere at once (each sign on every object).
-    for (float v : {10.0f, -10.0f}) {
-        for (size_t i = 0; i < scene.nodes.size(); ++i)
-            if (scene.nodes[i].mesh >= 0)
-                for (int m = 0; m < kControlMapCount; ++m)
-                    paint(scene, static_cast<int>(i), static_cast<ControlMap>(m), glm::vec3(v));
-        check("all controls " + std::to_string(v), 1.0f);
-    }
 }

@@ -97,7 +97,7 @@ TEST_F(ExtremesMatrix, ParametersAtAndBeyondTheirLimits) {
         }
         // Each parameter alone beyond both limits (a lone extreme can hit a division the others hide).
         for (const ParamDecl* d : params)
-            for (double v : {d->hardMin - 1e6, d->hardMax + 1e6}) {
+            for (double v : {d->hardMin - 1e6, d->hardMax + 1e6, 1e30, -1e30}) {
                 Scene scene = demoIn(style.name);
                 scene.stylization.params[d->name] = v;
                 std::ostringstream what;
@@ -116,6 +116,23 @@ TEST_F(ExtremesMatrix, ControlsAtPlusMinus10And1000) {
             scene.stylization.controls.offset.fill(v);
             expectFinite(renderer, shaders, scene, 48, 27, 1.0f, "every control at " + std::to_string(v));
         }
+        // Painted per object with alternating signs (+10 / -10 / +10 across a map's channels, flipped on the
+        // next object), so that neighbours pull in opposite directions; then on black paper lit from the
+        // horizon (colours driven to 0, the paper's shading at its steepest).
+        Scene scene = demoIn(style.name);
+        int k = 0;
+        for (size_t i = 0; i < scene.nodes.size(); ++i) {
+            if (scene.nodes[i].mesh < 0) continue;
+            const float v = (k++ % 2) ? 10.0f : -10.0f;
+            for (int m = 0; m < kControlMapCount; ++m)
+                paint(scene, static_cast<int>(i), static_cast<ControlMap>(m), glm::vec3(v, -v, v));
+        }
+        expectFinite(renderer, shaders, scene, 48, 27, 1.0f, "painted +-10 per object");
+        expectFinite(renderer, shaders, scene, 48, 27, 2.0f, "painted +-10 per object, scale 2");
+        scene.stylization.params["substrateColor"] = glm::vec3(0.0f);
+        scene.stylization.params["substrateLightTilt"] = 0.0;
+        expectFinite(renderer, shaders, scene, 48, 27, 1.0f,
+                     "painted +-10 on black paper, light at the horizon");
     }
 }
 

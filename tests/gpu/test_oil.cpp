@@ -27,14 +27,6 @@ const char* const kOilPasses[] = {
     "noisePresmooth",     "pigmentApplication", "flowSmoothing", "impasto",        "compose",
     "substrateDistortion"};
 
-void paint(Scene& scene, int node, ControlMap map, glm::vec3 value) {
-    Mesh& mesh = scene.meshes[static_cast<size_t>(scene.nodes[static_cast<size_t>(node)].mesh)];
-    for (Primitive& prim : mesh.primitives) {
-        auto& values = prim.painted.ensure(map, prim.vertexCount());
-        std::fill(values.begin(), values.end(), value);
-    }
-}
-
 void dump(const Image& img, const std::string& name) {
     if (const char* dir = std::getenv("EASEL_TEST_DUMP")) {
         Image rgb = img;
@@ -670,43 +662,6 @@ TEST_F(Oil, EveryDeclaredChannelChangesTheRenderAndTheUnusedOnesAreListed) {
                 EXPECT_EQ(diff, 0.0) << effectLabel(*oil, ch) << " painted " << v;
         }
     }
-}
-
-TEST_F(Oil, ExtremeControlsAndParametersStayFinite) {
-    Scene scene = demoOil();
-    int k = 0;
-    for (size_t i = 0; i < scene.nodes.size(); ++i) {
-        if (scene.nodes[i].mesh < 0) continue;
-        float v = (k++ % 2) ? 10.0f : -10.0f;
-        for (int m = 0; m < kControlMapCount; ++m)
-            paint(scene, static_cast<int>(i), static_cast<ControlMap>(m), glm::vec3(v, -v, v));
-    }
-    auto check = [&](const std::string& what, float scale) {
-        renderFrame(scene, 40, 28, scale);
-        for (const auto& t : renderer->graph().targets())
-            EXPECT_TRUE(allFinite(renderer->readTarget(t.name))) << t.name << " with " << what;
-    };
-    check("defaults", 1.0f);
-    const StyleDecl* oil = findStyle("oil");
-    ASSERT_NE(oil, nullptr);
-    for (const auto& d : oil->params.decls()) {
-        const double span = d.hardMax - d.hardMin;
-        for (double v :
-             {d.hardMin, d.hardMax, d.hardMin - span - 1.0, d.hardMax + 10.0 * span + 1.0, 1e30, -1e30}) {
-            ParamValues saved = scene.stylization.params;
-            scene.stylization.params[d.name] = v;
-            check(d.name + "=" + std::to_string(v), 1.0f);
-            scene.stylization.params = saved;
-        }
-    }
-    for (bool atMax : {true, false}) {
-        for (const auto& d : oil->params.decls())
-            scene.stylization.params[d.name] = atMax ? d.hardMax : d.hardMin;
-        check(atMax ? "all at max" : "all at min", atMax ? 2.0f : 0.25f);
-    }
-    scene.stylization.params["substrateColor"] = glm::vec3(0.0f);
-    scene.stylization.params["substrateLightTilt"] = 0.0;
-    check("black canvas, light at the horizon", 1.0f);
 }
 
 TEST_F(Oil, ShippedOilPresetsLoadRenderAndDiffer) {

@@ -22,15 +22,6 @@ const char* const kWatercolorPasses[] = {"pigmentDensity",     "separableH",    
                                          "bleeding",           "edgeDarkening",      "gapsOverlaps",
                                          "pigmentApplication", "substrateDistortion"};
 
-// Paints every vertex of a node's primitives with `value` in one control map.
-void paint(Scene& scene, int node, ControlMap map, glm::vec3 value) {
-    Mesh& mesh = scene.meshes[static_cast<size_t>(scene.nodes[static_cast<size_t>(node)].mesh)];
-    for (Primitive& prim : mesh.primitives) {
-        auto& values = prim.painted.ensure(map, prim.vertexCount());
-        std::fill(values.begin(), values.end(), value);
-    }
-}
-
 // Three identical spheres side by side on bare paper (left, middle, right); returns their node indices.
 std::array<int, 3> threeSpheres(Scene& scene, glm::vec3 colour) {
     std::array<int, 3> n{};
@@ -259,8 +250,11 @@ struct SeparableRef {
                     src.a = std::clamp(src.a, 0.0f, 1.0f);
                     bool bleed = false;
                     if (std::max(src.a, dst.a) >= std::abs(static_cast<float>(a)) / reach) {
-                        bool behind = depthAt(a) - tau > depthAt(0);
-                        bleed = (dst.a > 0.0f && behind) || (src.a > 0.0f && !behind);
+                        // The reference's roles: the centre (dst here) is MNPR's source, the tap its
+                        // destination; the centre takes the tap when the tap bleeds and the centre is
+                        // behind it, or the centre bleeds and is not behind.
+                        bool centreBehind = depthAt(0) - tau > depthAt(a);
+                        bleed = (src.a > 0.0f && centreBehind) || (dst.a > 0.0f && !centreBehind);
                     }
                     sum += wt * (bleed ? src : dst);
                     wsum += wt;
@@ -733,45 +727,6 @@ TEST_F(Watercolor, RenderScaleHalfAndDoubleStayCloseToScaleOne) {
         std::printf("render scale %.1f vs 1: PSNR %.2f dB\n", s, p);
         EXPECT_GT(p, minPsnr[i++]) << "scale " << s;
     }
-}
-
-TEST_F(Watercolor, ExtremeControlsAndParametersStayFinite) {
-    Scene scene = makeDemoScene();
-    scene.stylization.style = "watercolor";
-    int k = 0;
-    for (size_t i = 0; i < scene.nodes.size(); ++i) {
-        if (scene.nodes[i].mesh < 0) continue;
-        float v = (k++ % 2) ? 10.0f : -10.0f;
-        for (int m = 0; m < kControlMapCount; ++m)
-            paint(scene, static_cast<int>(i), static_cast<ControlMap>(m), glm::vec3(v, -v, v));
-    }
-    auto check = [&](const std::string& what, float scale) {
-        renderFrame(scene, 48, 32, scale);
-        for (const auto& t : renderer->graph().targets())
-            EXPECT_TRUE(allFinite(renderer->readTarget(t.name))) << t.name << " with " << what;
-    };
-    check("defaults", 1.0f);
-    const StyleDecl* wc = findStyle("watercolor");
-    ASSERT_NE(wc, nullptr);
-    for (const auto& d : wc->params.decls()) {
-        const double span = d.hardMax - d.hardMin;
-        for (double v :
-             {d.hardMin, d.hardMax, d.hardMin - span - 1.0, d.hardMax + 10.0 * span + 1.0, 1e30, -1e30}) {
-            ParamValues saved = scene.stylization.params;
-            scene.stylization.params[d.name] = v;
-            check(d.name + "=" + std::to_string(v), 1.0f);
-            scene.stylization.params = saved;
-        }
-    }
-    // Every parameter at its maximum at once, at the largest render scale; then all at their minimum.
-    for (bool atMax : {true, false}) {
-        for (const auto& d : wc->params.decls())
-            scene.stylization.params[d.name] = atMax ? d.hardMax : d.hardMin;
-        check(atMax ? "all at max" : "all at min", atMax ? 2.0f : 0.25f);
-    }
-    // Controls of +-10 on uniform colour fields: pigment density of +10 drives colours to 0.
-    scene.stylization.params["substrateColor"] = glm::vec3(0.0f);
-    check("black paper", 1.0f);
 }
 
 // ---- issue 11: watercolor that reads as watercolor ---------------------------------------------------

@@ -279,10 +279,12 @@ TEST(CliSequence, AovsAreLayersOfOneMultiPartExr) {
             EXPECT_EQ(spec.format, OIIO::TypeDesc::FLOAT);
             std::vector<float> px(static_cast<size_t>(spec.width) * spec.height * 4);
             ASSERT_TRUE(in->read_image(s, 0, 0, 4, OIIO::TypeDesc::FLOAT, px.data()));
-            // The sphere's density was flooded with -1 (x 0.5) at frame 1: the signed value survives.
+            // The sphere's density was flooded with -1 (x 0.5) at frame 1: the signed value survives. The
+            // demo's default look adds pigment-density turbulence of intensity 0.25 on top.
             float lo = 0.0f;
             for (size_t i = 2; i < px.size(); i += 4) lo = std::min(lo, px[i]);
-            EXPECT_NEAR(lo, -0.5f, 0.02f);
+            EXPECT_LE(lo, -0.5f + 0.02f);
+            EXPECT_GE(lo, -0.5f - 0.25f - 0.02f);
             negativeDensity = lo < -0.4f;
         }
     }
