@@ -3,15 +3,16 @@
 namespace easel {
 namespace {
 constexpr std::array<std::string_view, kControlChannelCount> kChannelNames = {
-    "pigment.variation",    "pigment.application",    "pigment.density",
-    "substrate.distortion", "substrate.uInclination", "substrate.vInclination",
-    "edge.intensity",       "edge.width",             "edge.transition",
-    "abstraction.detail",   "abstraction.shape",      "abstraction.blending"};
+    "pigment.variation",      "pigment.application",    "pigment.density",   "substrate.distortion",
+    "substrate.uInclination", "substrate.vInclination", "edge.intensity",    "edge.width",
+    "edge.transition",        "abstraction.detail",     "abstraction.shape", "abstraction.blending"};
 constexpr std::array<std::string_view, kControlMapCount> kMapNames = {"pigment", "substrate", "edge",
                                                                       "abstraction"};
 } // namespace
 
-std::string_view controlChannelName(ControlChannel c) { return kChannelNames[static_cast<size_t>(c.index())]; }
+std::string_view controlChannelName(ControlChannel c) {
+    return kChannelNames[static_cast<size_t>(c.index())];
+}
 
 std::optional<ControlChannel> parseControlChannel(std::string_view name) {
     for (int i = 0; i < kControlChannelCount; ++i)
@@ -19,7 +20,9 @@ std::optional<ControlChannel> parseControlChannel(std::string_view name) {
     return std::nullopt;
 }
 
-std::string_view controlMapName(ControlMap m) { return kMapNames[static_cast<size_t>(m)]; }
+std::string_view controlMapName(ControlMap m) {
+    return kMapNames[static_cast<size_t>(m)];
+}
 
 std::optional<ControlMap> parseControlMap(std::string_view name) {
     for (int i = 0; i < kControlMapCount; ++i)

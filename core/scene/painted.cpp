@@ -24,7 +24,9 @@ size_t PaintedChannels::bytes() const {
     return n;
 }
 
-bool PaintKeys::empty() const { return keyCount() == 0; }
+bool PaintKeys::empty() const {
+    return keyCount() == 0;
+}
 
 size_t PaintKeys::keyCount() const {
     size_t n = 0;
@@ -35,7 +37,8 @@ size_t PaintKeys::keyCount() const {
 size_t PaintKeys::bytes() const {
     size_t n = 0;
     for (const auto& m : maps)
-        for (const auto& k : m) n += k.vertices.capacity() * sizeof(uint32_t) + k.values.capacity() * sizeof(glm::vec3);
+        for (const auto& k : m)
+            n += k.vertices.capacity() * sizeof(uint32_t) + k.values.capacity() * sizeof(glm::vec3);
     return n;
 }
 

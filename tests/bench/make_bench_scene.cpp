@@ -13,7 +13,8 @@ int main(int argc, char** argv) {
     easel::Scene s = easel::makeDemoScene();
     for (int i = 0; i < 72; ++i) {
         float x = -3.0f + static_cast<float>(i % 9) * 0.75f, z = 2.2f + static_cast<float>(i / 9) * 0.6f;
-        glm::vec3 colour(0.3f + 0.08f * static_cast<float>(i % 7), 0.35f + 0.05f * static_cast<float>(i % 5), 0.7f);
+        glm::vec3 colour(0.3f + 0.08f * static_cast<float>(i % 7), 0.35f + 0.05f * static_cast<float>(i % 5),
+                         0.7f);
         easel::addObject(s, "Sphere" + std::to_string(i), easel::makeSphere(0.25f, 64, 32), colour,
                          glm::vec3(x, 0.25f, z));
     }
