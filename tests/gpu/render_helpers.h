@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <string>
 
 namespace easel::testing {
@@ -27,6 +28,36 @@ inline void paint(Scene& scene, int node, ControlMap map, glm::vec3 value) {
     for (Primitive& prim : mesh.primitives) {
         auto& values = prim.painted.ensure(map, prim.vertexCount());
         std::fill(values.begin(), values.end(), value);
+    }
+}
+
+// A straight-on view (no yaw or pitch) that fits the scene's width, so side-by-side objects fill the frame.
+inline ViewCamera frontView(const Scene& scene, int w, int h) {
+    auto b = scene.bounds();
+    glm::vec3 lo = b ? b->min : glm::vec3(-1.0f), hi = b ? b->max : glm::vec3(1.0f);
+    OrbitCamera orbit;
+    orbit.target = 0.5f * (lo + hi);
+    orbit.yaw = 0.0f;
+    orbit.pitch = 0.0f;
+    float aspect = static_cast<float>(w) / static_cast<float>(h);
+    float tanHalfY = std::tan(0.5f * orbit.yfov), tanHalfX = tanHalfY * aspect;
+    glm::vec3 half = 0.5f * (hi - lo);
+    orbit.distance = std::max(half.x * 1.08f / tanHalfX, half.y * 1.08f / tanHalfY) + half.z;
+    return orbit.view(w, h, glm::length(half));
+}
+
+inline float lumaOf(glm::vec3 c) {
+    return glm::dot(c, glm::vec3(0.241f, 0.691f, 0.068f));
+}
+
+// EASEL_TEST_DUMP=dir writes the images a test looks at (for judging the look by eye), alpha made opaque.
+inline void dumpImage(const Image& img, const std::string& name) {
+    if (const char* dir = std::getenv("EASEL_TEST_DUMP")) {
+        Image rgb = img;
+        if (rgb.channels > 3)
+            for (size_t i = 3; i < rgb.pixels.size(); i += static_cast<size_t>(rgb.channels))
+                rgb.pixels[i] = 1.0f;
+        writeImage(std::string(dir) + "/" + name + ".png", rgb);
     }
 }
 

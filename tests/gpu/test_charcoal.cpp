@@ -34,32 +34,7 @@ template <class F> void paintAll(Scene& scene, ControlMap map, F valueOf) {
 }
 
 void dump(const Image& img, const std::string& name) {
-    if (const char* dir = std::getenv("EASEL_TEST_DUMP")) {
-        Image rgb = img;
-        if (rgb.channels > 3)
-            for (size_t i = 3; i < rgb.pixels.size(); i += static_cast<size_t>(rgb.channels))
-                rgb.pixels[i] = 1.0f;
-        writeImage(std::string(dir) + "/charcoal-" + name + ".png", rgb);
-    }
-}
-
-float lumaOf(glm::vec3 c) {
-    return glm::dot(c, glm::vec3(0.241f, 0.691f, 0.068f));
-}
-
-// A straight-on view that fits the scene's width.
-ViewCamera frontView(const Scene& scene, int w, int h) {
-    auto b = scene.bounds();
-    glm::vec3 lo = b ? b->min : glm::vec3(-1.0f), hi = b ? b->max : glm::vec3(1.0f);
-    OrbitCamera orbit;
-    orbit.target = 0.5f * (lo + hi);
-    orbit.yaw = 0.0f;
-    orbit.pitch = 0.0f;
-    float aspect = static_cast<float>(w) / static_cast<float>(h);
-    float tanHalfY = std::tan(0.5f * orbit.yfov), tanHalfX = tanHalfY * aspect;
-    glm::vec3 half = 0.5f * (hi - lo);
-    orbit.distance = std::max(half.x * 1.08f / tanHalfX, half.y * 1.08f / tanHalfY) + half.z;
-    return orbit.view(w, h, glm::length(half));
+    dumpImage(img, "charcoal-" + name);
 }
 
 // Three identical spheres side by side (left, middle, right) in charcoal, greyscale like the preset.

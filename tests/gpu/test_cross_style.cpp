@@ -116,17 +116,7 @@ std::array<int, 3> twins(Scene& scene) {
 }
 
 ViewCamera frontView(const Scene& scene) {
-    auto b = scene.bounds();
-    glm::vec3 lo = b ? b->min : glm::vec3(-1.0f), hi = b ? b->max : glm::vec3(1.0f);
-    OrbitCamera orbit;
-    orbit.target = 0.5f * (lo + hi);
-    orbit.yaw = 0.0f;
-    orbit.pitch = 0.0f;
-    float aspect = static_cast<float>(kW) / static_cast<float>(kH);
-    float tanHalfY = std::tan(0.5f * orbit.yfov), tanHalfX = tanHalfY * aspect;
-    glm::vec3 half = 0.5f * (hi - lo);
-    orbit.distance = std::max(half.x * 1.08f / tanHalfX, half.y * 1.08f / tanHalfY) + half.z;
-    return orbit.view(kW, kH, glm::length(half));
+    return easel::testing::frontView(scene, kW, kH);
 }
 
 void paint(Scene& scene, int node, ControlChannel ch, float v) {

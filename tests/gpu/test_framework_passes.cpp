@@ -30,10 +30,6 @@ class FrameworkPasses : public GpuTest {
     std::unique_ptr<render::Renderer> renderer;
 };
 
-float lumaOf(glm::vec3 c) {
-    return glm::dot(c, glm::vec3(0.241f, 0.691f, 0.068f));
-}
-
 } // namespace
 
 TEST_F(FrameworkPasses, EveryTargetIsFiniteAndTheSceneIsVisible) {

@@ -27,35 +27,6 @@ const char* const kOilPasses[] = {
     "noisePresmooth",     "pigmentApplication", "flowSmoothing", "impasto",        "compose",
     "substrateDistortion"};
 
-void dump(const Image& img, const std::string& name) {
-    if (const char* dir = std::getenv("EASEL_TEST_DUMP")) {
-        Image rgb = img;
-        if (rgb.channels > 3)
-            for (size_t i = 3; i < rgb.pixels.size(); i += static_cast<size_t>(rgb.channels))
-                rgb.pixels[i] = 1.0f;
-        writeImage(std::string(dir) + "/" + name + ".png", rgb);
-    }
-}
-
-float lumaOf(glm::vec3 c) {
-    return glm::dot(c, glm::vec3(0.241f, 0.691f, 0.068f));
-}
-
-// A straight-on camera (no yaw or pitch) that fits the scene's width.
-ViewCamera frontView(const Scene& scene, int w, int h) {
-    auto b = scene.bounds();
-    glm::vec3 lo = b ? b->min : glm::vec3(-1.0f), hi = b ? b->max : glm::vec3(1.0f);
-    OrbitCamera orbit;
-    orbit.target = 0.5f * (lo + hi);
-    orbit.yaw = 0.0f;
-    orbit.pitch = 0.0f;
-    float aspect = static_cast<float>(w) / static_cast<float>(h);
-    float tanHalfY = std::tan(0.5f * orbit.yfov), tanHalfX = tanHalfY * aspect;
-    glm::vec3 half = 0.5f * (hi - lo);
-    orbit.distance = std::max(half.x * 1.08f / tanHalfX, half.y * 1.08f / tanHalfY) + half.z;
-    return orbit.view(w, h, glm::length(half));
-}
-
 // Reads image rows bottom-up as GL does (the Images are top-down): texel (x, y) of a GL texture of height h
 // is img.at(x, h - 1 - y). CPU references work in GL coordinates so that they match the shaders' offsets.
 struct GlView {
@@ -384,7 +355,7 @@ TEST_F(Oil, StrokesBlurAlongStripesAndKeepThemAcross) {
     renderFrame(scene, 128, 128);
     Image paintImg = renderer->readTarget("paint"), flow = renderer->readTarget("flow");
     Image cov = renderer->readTarget("colour"), before = renderer->readTarget("colour");
-    dump(renderer->readTarget("output"), "oil_stripes");
+    dumpImage(renderer->readTarget("output"), "oil_stripes");
     auto inside = [&](int x, int y) { return x > 8 && x < 120 && cov.at(x, y, 3) > 0.5f; };
     double along = correlationLength(paintImg, 3, 1, 0, inside);
     double across = correlationLength(paintImg, 3, 0, 1, inside);
@@ -485,7 +456,7 @@ TEST_F(Oil, ImpastoHighlightsOnlyOverPaintAndNoneAtZero) {
     const int w = 160, h = 96;
     renderFrame(scene, w, h);
     Image lit = renderer->readTarget("output"), imp = renderer->readTarget("paintRelief");
-    dump(lit, "oil_impasto");
+    dumpImage(lit, "oil_impasto");
     ASSERT_TRUE(renderer->graph().setEnabled("impastoLighting", false));
     renderFrame(scene, w, h);
     Image unlit = renderer->readTarget("output");
@@ -589,7 +560,7 @@ TEST_F(Oil, DensityPlusOneIsDenserAndMinusOneThinnerInWatercolorAndOil) {
         renderFrame(scene, w, h);
         Image out = renderer->readTarget("output"), cov = renderer->readTarget("colour");
         Image imp = std::string(style) == "oil" ? renderer->readTarget("paintRelief") : Image{};
-        dump(out, std::string("density_twins_") + style);
+        dumpImage(out, std::string("density_twins_") + style);
         double luma[3] = {0, 0, 0}, dist[3] = {0, 0, 0}, relief[3] = {0, 0, 0};
         int cnt[3] = {0, 0, 0};
         for (int y = 0; y < h; ++y)

@@ -34,21 +34,6 @@ std::array<int, 3> threeSpheres(Scene& scene, glm::vec3 colour) {
     return n;
 }
 
-// EASEL_TEST_DUMP=dir writes the images a test looks at (for judging the look by eye).
-void dump(const Image& img, const std::string& name) {
-    if (const char* dir = std::getenv("EASEL_TEST_DUMP")) {
-        Image rgb = img;
-        if (rgb.channels > 3)
-            for (size_t i = 3; i < rgb.pixels.size(); i += static_cast<size_t>(rgb.channels))
-                rgb.pixels[i] = 1.0f;
-        writeImage(std::string(dir) + "/" + name + ".png", rgb);
-    }
-}
-
-float lumaOf(glm::vec3 c) {
-    return glm::dot(c, glm::vec3(0.241f, 0.691f, 0.068f));
-}
-
 double psnr(const Image& a, const Image& b) {
     double se = 0.0;
     size_t n = 0;
@@ -61,21 +46,6 @@ double psnr(const Image& a, const Image& b) {
             }
     double mse = se / static_cast<double>(n);
     return mse <= 0.0 ? 99.0 : 10.0 * std::log10(1.0 / mse);
-}
-
-// A straight-on view (no yaw or pitch) that fits the scene's width, so side-by-side objects fill the frame.
-ViewCamera frontView(const Scene& scene, int w, int h) {
-    auto b = scene.bounds();
-    glm::vec3 lo = b ? b->min : glm::vec3(-1.0f), hi = b ? b->max : glm::vec3(1.0f);
-    OrbitCamera orbit;
-    orbit.target = 0.5f * (lo + hi);
-    orbit.yaw = 0.0f;
-    orbit.pitch = 0.0f;
-    float aspect = static_cast<float>(w) / static_cast<float>(h);
-    float tanHalfY = std::tan(0.5f * orbit.yfov), tanHalfX = tanHalfY * aspect;
-    glm::vec3 half = 0.5f * (hi - lo);
-    orbit.distance = std::max(half.x * 1.08f / tanHalfX, half.y * 1.08f / tanHalfY) + half.z;
-    return orbit.view(w, h, glm::length(half));
 }
 
 class Watercolor : public GpuTest {
@@ -161,7 +131,7 @@ TEST_F(Watercolor, PigmentDensityDarkensPositiveAndDilutesNegativeTowardPaper) {
     paint(scene, n[2], ControlMap::Pigment, glm::vec3(0.0f, 0.0f, -1.0f));
     renderFrame(scene, 150, 50);
     Image cov = renderer->readTarget("colour"), styl = renderer->readTarget("stylization");
-    dump(styl, "density");
+    dumpImage(styl, "density");
     auto lum = [&](int x, int y) { return static_cast<double>(lumaOf(glm::vec3(pixel(styl, x, y)))); };
     auto paperDist = [&](int x, int y) {
         return static_cast<double>(glm::length(glm::vec3(pixel(styl, x, y)) - paper));
@@ -479,7 +449,7 @@ TEST_F(Watercolor, BleedingOnlyWherePaintedAndReachesTheRadius) {
     renderFrame(scene, 128, 64);
     Image cov = renderer->readTarget("colour"), styl = renderer->readTarget("stylization");
     Image mask = renderer->readTarget("bleeding");
-    dump(styl, "bleeding");
+    dumpImage(styl, "bleeding");
     // Distance from each uncovered pixel to the nearest covered one (brute force: small image).
     auto distToCover = [&](int x, int y, int x0, int x1) {
         float best = 1e9f;
@@ -584,7 +554,7 @@ TEST_F(Watercolor, BleedingOnCoplanarSurfacesFlowsIntoThePaintedWash) {
     renderer->invalidateScene();
     renderFrame(scene, 128, 64);
     Image after = renderer->readTarget("stylization");
-    dump(after, "bleeding-coplanar");
+    dumpImage(after, "bleeding-coplanar");
     int redTookBlue = 0, blueTookRed = 0, redPixels = 0, bluePixels = 0;
     for (int y = 0; y < before.height; ++y)
         for (int x = 0; x < before.width; ++x) {
@@ -614,7 +584,7 @@ TEST_F(Watercolor, DryBrushShowsPaperWhereApplicationIsNegativeOnRoughPaper) {
     paint(scene, n[0], ControlMap::Pigment, glm::vec3(0.0f, -0.6f, 0.0f));
     renderFrame(scene, 150, 50);
     Image cov = renderer->readTarget("colour"), styl = renderer->readTarget("stylization");
-    dump(styl, "drybrush");
+    dumpImage(styl, "drybrush");
     auto isPaper = [&](int x, int y) {
         return glm::length(glm::vec3(pixel(styl, x, y)) - glm::vec3(1.0f)) < 0.05f ? 1.0 : 0.0;
     };
@@ -673,7 +643,7 @@ TEST_F(Watercolor, GapsShowPaperAndOverlapsDarkenAlongEdges) {
         renderer->graph().setEnabled("gapsOverlaps", true);
         renderFrame(scene, 96, 64);
         Image after = renderer->readTarget("stylization"), cov = renderer->readTarget("colour");
-        dump(after, ctrl < 0 ? "gaps" : "overlaps");
+        dumpImage(after, ctrl < 0 ? "gaps" : "overlaps");
         paperPixels = 0;
         changed = 0;
         lumaChange = 0.0;
@@ -758,7 +728,7 @@ TEST_F(Watercolor, SubstrateLightingOnlyDarkensAndTheReliefIsGentleOnTheDefaultD
     Scene scene = makeDemoScene(); // every value at its default: shading 0.5, light from 180 deg
     renderFrame(scene, 200, 112);
     Image lit = renderer->readTarget("output"), cov = renderer->readTarget("colour");
-    dump(lit, "default_demo");
+    dumpImage(lit, "default_demo");
     ASSERT_TRUE(renderer->graph().setEnabled("substrateLighting", false));
     renderFrame(scene, 200, 112);
     Image unlit = renderer->readTarget("output");
@@ -884,7 +854,7 @@ TEST_F(Watercolor, HandTremorWobblesOutlinesAndAbstractionShapeScalesIt) {
     paint(scene, n[2], ControlMap::Abstraction, glm::vec3(0.0f, -1.0f, 0.0f));
     renderFrame(scene, 240, 80);
     Image moved = renderer->readTarget("stylization"), cov = renderer->readTarget("colour");
-    dump(moved, "tremor");
+    dumpImage(moved, "tremor");
     renderer->graph().setEnabled("substrateDistortion", false);
     renderFrame(scene, 240, 80);
     Image still = renderer->readTarget("stylization");
@@ -920,7 +890,7 @@ TEST_F(Watercolor, EdgeDarkeningIsCappedAndStaysInsideTheNearWash) {
     enableUpTo("edgeDarkening");
     renderFrame(scene, 128, 64);
     Image after = renderer->readTarget("stylization");
-    dump(after, "edge_darkening_capped");
+    dumpImage(after, "edge_darkening_capped");
     float sphereDepth = 1.0f;
     for (int y = 0; y < depth.height; ++y)
         for (int x = 0; x < depth.width; ++x) sphereDepth = std::min(sphereDepth, depth.at(x, y, 0));
@@ -964,7 +934,7 @@ TEST_F(Watercolor, DryBrushCurveShowsPaperOverAUsableSpan) {
         renderer->invalidateScene();
         renderFrame(scene, 150, 50);
         Image cov = renderer->readTarget("colour"), styl = renderer->readTarget("stylization");
-        if (i == 5) dump(styl, "drybrush_half");
+        if (i == 5) dumpImage(styl, "drybrush_half");
         share.push_back(meanOverThird(cov, 1, [&](int x, int y) {
             return glm::length(glm::vec3(pixel(styl, x, y)) - glm::vec3(1.0f)) < 0.05f ? 1.0 : 0.0;
         }));
