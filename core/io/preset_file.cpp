@@ -264,6 +264,54 @@ std::string lower(std::string s) {
     return s;
 }
 
+// The value of the required string field `key`; nullopt after a refusal ("missing; expected <expected>" or
+// the wrong type).
+std::optional<std::string> requiredString(Reader& r, const ojson& root, const char* key,
+                                          const std::string& expected) {
+    auto it = root.find(key);
+    if (it == root.end()) {
+        r.fail(key, "missing; expected " + expected);
+        return std::nullopt;
+    }
+    if (!it->is_string()) {
+        r.fail(key, "expected a string, found " + typeName(*it));
+        return std::nullopt;
+    }
+    return it->get<std::string>();
+}
+
+// What parsing a preset of type T returns on a refusal: the reader's error, no warnings.
+template <class T> PresetLoad<T> refusal(const Reader& r) {
+    PresetLoad<T> out;
+    out.error = r.error;
+    return out;
+}
+
+// Reads `path` and parses it with `parse` (a read error is the refusal).
+template <class T>
+PresetLoad<T> loadPresetFile(const std::string& path,
+                             PresetLoad<T> (*parse)(const std::string&, const std::string&,
+                                                    const std::string&)) {
+    std::string text;
+    try {
+        text = readFileText(path);
+    } catch (const std::exception& e) {
+        PresetLoad<T> out;
+        out.error = e.what();
+        return out;
+    }
+    return parse(text, path, absoluteDir(path));
+}
+
+// The fields every preset file starts with.
+ojson presetHeader(const std::string& name, const std::string& description) {
+    ojson root = ojson::object();
+    root["version"] = kFormatVersion;
+    root["name"] = name;
+    if (!description.empty()) root["description"] = description;
+    return root;
+}
+
 } // namespace
 
 // ---- style presets ---------------------------------------------------------------------------------
@@ -272,25 +320,14 @@ PresetLoad<StylePreset> parseStylePreset(const std::string& text, const std::str
                                          const std::string& baseDir) {
     PresetLoad<StylePreset> out;
     Reader r{source, {}, {}};
-    auto refuse = [&] {
-        out.error = r.error;
-        out.warnings.clear();
-        return out;
-    };
+    auto refuse = [&] { return refusal<StylePreset>(r); };
     ojson root;
     if (!parseRoot(r, text, root)) return refuse();
     StylePreset p;
     if (!readHeader(r, root, p.name, p.description)) return refuse();
-    auto styleIt = root.find("style");
-    if (styleIt == root.end()) {
-        r.fail("style", "missing; expected one of " + styleNames());
-        return refuse();
-    }
-    if (!styleIt->is_string()) {
-        r.fail("style", "expected a string, found " + typeName(*styleIt));
-        return refuse();
-    }
-    p.style = styleIt->get<std::string>();
+    std::optional<std::string> styleName = requiredString(r, root, "style", "one of " + styleNames());
+    if (!styleName) return refuse();
+    p.style = *styleName;
     const StyleDecl* style = findStyle(p.style);
     if (!style) {
         r.fail("style", "unknown style '" + p.style + "'; expected one of " + styleNames());
@@ -332,15 +369,7 @@ PresetLoad<StylePreset> parseStylePreset(const std::string& text, const std::str
 }
 
 PresetLoad<StylePreset> loadStylePreset(const std::string& path) {
-    PresetLoad<StylePreset> out;
-    std::string text;
-    try {
-        text = readFileText(path);
-    } catch (const std::exception& e) {
-        out.error = e.what();
-        return out;
-    }
-    return parseStylePreset(text, path, absoluteDir(path));
+    return loadPresetFile<StylePreset>(path, parseStylePreset);
 }
 
 std::string stylePresetToJson(const StylePreset& preset, const std::string& baseDir) {
@@ -348,10 +377,7 @@ std::string stylePresetToJson(const StylePreset& preset, const std::string& base
     if (!style)
         throw std::invalid_argument("style preset '" + preset.name + "': unknown style '" + preset.style +
                                     "'");
-    ojson root = ojson::object();
-    root["version"] = kFormatVersion;
-    root["name"] = preset.name;
-    if (!preset.description.empty()) root["description"] = preset.description;
+    ojson root = presetHeader(preset.name, preset.description);
     root["style"] = preset.style;
     for (const auto& s : kStyleSections) root[s] = ojson::object();
     for (const ParamDecl* d : stylePresetDecls(*style)) {
@@ -389,27 +415,16 @@ PresetLoad<MaterialPreset> parseMaterialPreset(const std::string& text, const st
                                                const std::string& baseDir) {
     PresetLoad<MaterialPreset> out;
     Reader r{source, {}, {}};
-    auto refuse = [&] {
-        out.error = r.error;
-        out.warnings.clear();
-        return out;
-    };
+    auto refuse = [&] { return refusal<MaterialPreset>(r); };
     ojson root;
     if (!parseRoot(r, text, root)) return refuse();
     MaterialPreset p;
     if (!readHeader(r, root, p.name, p.description)) return refuse();
-    auto kindIt = root.find("kind");
-    if (kindIt == root.end()) {
-        r.fail("kind", "missing; expected \"painterly\" or \"proxy\"");
-        return refuse();
-    }
-    if (!kindIt->is_string()) {
-        r.fail("kind", "expected a string, found " + typeName(*kindIt));
-        return refuse();
-    }
-    if (!parseMaterialKind(kindIt->get<std::string>(), p.kind)) {
-        r.fail("kind",
-               "unknown kind '" + kindIt->get<std::string>() + "'; expected \"painterly\" or \"proxy\"");
+    const std::string kinds = "\"painterly\" or \"proxy\"";
+    std::optional<std::string> kindName = requiredString(r, root, "kind", kinds);
+    if (!kindName) return refuse();
+    if (!parseMaterialKind(*kindName, p.kind)) {
+        r.fail("kind", "unknown kind '" + *kindName + "'; expected " + kinds);
         return refuse();
     }
     const ParamSet& decls = materialParams(p.kind);
@@ -476,24 +491,13 @@ PresetLoad<MaterialPreset> parseMaterialPreset(const std::string& text, const st
 }
 
 PresetLoad<MaterialPreset> loadMaterialPreset(const std::string& path) {
-    PresetLoad<MaterialPreset> out;
-    std::string text;
-    try {
-        text = readFileText(path);
-    } catch (const std::exception& e) {
-        out.error = e.what();
-        return out;
-    }
-    return parseMaterialPreset(text, path, absoluteDir(path));
+    return loadPresetFile<MaterialPreset>(path, parseMaterialPreset);
 }
 
 void saveMaterialPreset(const MaterialPreset& preset, const std::string& path) {
     const std::string base = absoluteDir(path);
     const std::string stem = fs::path(path).stem().string();
-    ojson root = ojson::object();
-    root["version"] = kFormatVersion;
-    root["name"] = preset.name;
-    if (!preset.description.empty()) root["description"] = preset.description;
+    ojson root = presetHeader(preset.name, preset.description);
     root["kind"] = materialKindName(preset.kind);
     ojson params = ojson::object();
     for (const auto& d : materialParams(preset.kind).decls()) {
