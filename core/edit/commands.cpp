@@ -56,13 +56,8 @@ size_t PaintCommand::bytes() const {
     return n;
 }
 
-void StylizationCommand::apply(Scene& scene, SceneChanges& changes) {
-    scene.stylization = after_;
-    changes.markStylization();
-}
-
-void StylizationCommand::revert(Scene& scene, SceneChanges& changes) {
-    scene.stylization = before_;
+void StylizationCommand::put(Scene& scene, SceneChanges& changes, const Stylization& s) {
+    scene.stylization = s;
     changes.markStylization();
 }
 
@@ -71,15 +66,9 @@ size_t StylizationCommand::bytes() const {
            paramValuesBytes(after_.params);
 }
 
-void MaterialCommand::apply(Scene& scene, SceneChanges& changes) {
+void MaterialCommand::put(Scene& scene, SceneChanges& changes, const Material& m) {
     if (index_ < 0 || static_cast<size_t>(index_) >= scene.materials.size()) return;
-    scene.materials[static_cast<size_t>(index_)] = after_;
-    changes.markMaterial(index_);
-}
-
-void MaterialCommand::revert(Scene& scene, SceneChanges& changes) {
-    if (index_ < 0 || static_cast<size_t>(index_) >= scene.materials.size()) return;
-    scene.materials[static_cast<size_t>(index_)] = before_;
+    scene.materials[static_cast<size_t>(index_)] = m;
     changes.markMaterial(index_);
 }
 
@@ -88,19 +77,11 @@ size_t MaterialCommand::bytes() const {
            paramValuesBytes(after_.painterly);
 }
 
-void NodeCommand::apply(Scene& scene, SceneChanges& changes) {
+void NodeCommand::put(Scene& scene, SceneChanges& changes, const State& state) {
     if (node_ < 0 || static_cast<size_t>(node_) >= scene.nodes.size()) return;
     auto& n = scene.nodes[static_cast<size_t>(node_)];
-    n.transform = after_.transform;
-    n.visible = after_.visible;
-    changes.markTransforms();
-}
-
-void NodeCommand::revert(Scene& scene, SceneChanges& changes) {
-    if (node_ < 0 || static_cast<size_t>(node_) >= scene.nodes.size()) return;
-    auto& n = scene.nodes[static_cast<size_t>(node_)];
-    n.transform = before_.transform;
-    n.visible = before_.visible;
+    n.transform = state.transform;
+    n.visible = state.visible;
     changes.markTransforms();
 }
 
@@ -173,17 +154,10 @@ size_t AddNodeCommand::bytes() const {
     return n;
 }
 
-void NodeTreeCommand::apply(Scene& scene, SceneChanges& changes) {
-    scene.nodes = after_.nodes;
-    scene.roots = after_.roots;
-    scene.animations = after_.animations;
-    changes.markStructure();
-}
-
-void NodeTreeCommand::revert(Scene& scene, SceneChanges& changes) {
-    scene.nodes = before_.nodes;
-    scene.roots = before_.roots;
-    scene.animations = before_.animations;
+void NodeTreeCommand::put(Scene& scene, SceneChanges& changes, const Tree& tree) {
+    scene.nodes = tree.nodes;
+    scene.roots = tree.roots;
+    scene.animations = tree.animations;
     changes.markStructure();
 }
 
@@ -206,12 +180,8 @@ void putTimeline(Scene& scene, SceneChanges& changes, const Timeline& t) {
 }
 } // namespace
 
-void TimelineCommand::apply(Scene& scene, SceneChanges& changes) {
-    putTimeline(scene, changes, after_);
-}
-
-void TimelineCommand::revert(Scene& scene, SceneChanges& changes) {
-    putTimeline(scene, changes, before_);
+void TimelineCommand::put(Scene& scene, SceneChanges& changes, const Timeline& t) {
+    putTimeline(scene, changes, t);
 }
 
 void CompositeCommand::apply(Scene& scene, SceneChanges& changes) {

@@ -27,92 +27,88 @@ class PaintCommand : public Command {
     std::vector<PaintDelta> deltas_;
 };
 
-// The whole stylization (style name and global values): a parameter set, a style switch or a preset.
-class StylizationCommand : public Command {
+// An edit between two whole states of something: apply puts `after`, revert puts `before`. A derived
+// command says how a state is put (and what else it names: an index, a track).
+template <class State> class StateCommand : public Command {
   public:
-    StylizationCommand(std::string label, Stylization before, Stylization after)
+    StateCommand(std::string label, State before, State after)
         : label_(std::move(label)), before_(std::move(before)), after_(std::move(after)) {}
-    void apply(Scene& scene, SceneChanges& changes) override;
-    void revert(Scene& scene, SceneChanges& changes) override;
-    size_t bytes() const override;
+    void apply(Scene& scene, SceneChanges& changes) final { put(scene, changes, after_); }
+    void revert(Scene& scene, SceneChanges& changes) final { put(scene, changes, before_); }
     std::string label() const override { return label_; }
 
-  private:
+  protected:
+    virtual void put(Scene& scene, SceneChanges& changes, const State& state) = 0;
     std::string label_;
-    Stylization before_, after_;
-};
-
-class MaterialCommand : public Command {
-  public:
-    MaterialCommand(std::string label, int index, Material before, Material after)
-        : label_(std::move(label)), index_(index), before_(std::move(before)), after_(std::move(after)) {}
-    void apply(Scene& scene, SceneChanges& changes) override;
-    void revert(Scene& scene, SceneChanges& changes) override;
-    size_t bytes() const override;
-    std::string label() const override { return label_; }
-
-  private:
-    std::string label_;
-    int index_;
-    Material before_, after_;
-};
-
-// A node's transform and visibility.
-class NodeCommand : public Command {
-  public:
-    struct State {
-        Transform transform;
-        bool visible = true;
-    };
-    NodeCommand(std::string label, int node, State before, State after)
-        : label_(std::move(label)), node_(node), before_(before), after_(after) {}
-    void apply(Scene& scene, SceneChanges& changes) override;
-    void revert(Scene& scene, SceneChanges& changes) override;
-    size_t bytes() const override { return sizeof(*this) + label_.capacity(); }
-    std::string label() const override { return label_; }
-
-  private:
-    std::string label_;
-    int node_;
     State before_, after_;
 };
 
+// The whole stylization (style name and global values): a parameter set, a style switch or a preset.
+class StylizationCommand : public StateCommand<Stylization> {
+  public:
+    using StateCommand::StateCommand;
+    size_t bytes() const override;
+
+  private:
+    void put(Scene& scene, SceneChanges& changes, const Stylization& s) override;
+};
+
+class MaterialCommand : public StateCommand<Material> {
+  public:
+    MaterialCommand(std::string label, int index, Material before, Material after)
+        : StateCommand(std::move(label), std::move(before), std::move(after)), index_(index) {}
+    size_t bytes() const override;
+
+  private:
+    void put(Scene& scene, SceneChanges& changes, const Material& m) override;
+    int index_;
+};
+
+// A node's transform and visibility.
+struct NodeState {
+    Transform transform;
+    bool visible = true;
+};
+class NodeCommand : public StateCommand<NodeState> {
+  public:
+    using State = NodeState;
+    NodeCommand(std::string label, int node, State before, State after)
+        : StateCommand(std::move(label), before, after), node_(node) {}
+    size_t bytes() const override { return sizeof(*this) + label_.capacity(); }
+
+  private:
+    void put(Scene& scene, SceneChanges& changes, const State& state) override;
+    int node_;
+};
+
 // Sets, replaces or deletes one paint key (nullopt = no key at that time).
-class PaintKeyCommand : public Command {
+class PaintKeyCommand : public StateCommand<std::optional<PaintKey>> {
   public:
     PaintKeyCommand(int mesh, int primitive, ControlMap map, double time, std::optional<PaintKey> before,
                     std::optional<PaintKey> after)
-        : mesh_(mesh), primitive_(primitive), map_(map), time_(time), before_(std::move(before)),
-          after_(std::move(after)) {}
-    void apply(Scene& scene, SceneChanges& changes) override { put(scene, changes, after_); }
-    void revert(Scene& scene, SceneChanges& changes) override { put(scene, changes, before_); }
+        : StateCommand(after ? "Set paint key" : "Delete paint key", std::move(before), std::move(after)),
+          mesh_(mesh), primitive_(primitive), map_(map), time_(time) {}
     size_t bytes() const override;
-    std::string label() const override { return after_ ? "Set paint key" : "Delete paint key"; }
 
   private:
-    void put(Scene& scene, SceneChanges& changes, const std::optional<PaintKey>& key);
+    void put(Scene& scene, SceneChanges& changes, const std::optional<PaintKey>& key) override;
     int mesh_, primitive_;
     ControlMap map_;
     double time_;
-    std::optional<PaintKey> before_, after_;
 };
 
 // Replaces one parameter track (nullopt = no track) - setting or deleting a parameter key.
-class ParamTrackCommand : public Command {
+class ParamTrackCommand : public StateCommand<std::optional<ParamTrack>> {
   public:
     ParamTrackCommand(std::string label, std::string target, std::string param,
                       std::optional<ParamTrack> before, std::optional<ParamTrack> after)
-        : label_(std::move(label)), target_(std::move(target)), param_(std::move(param)),
-          before_(std::move(before)), after_(std::move(after)) {}
-    void apply(Scene& scene, SceneChanges& changes) override { put(scene, changes, after_); }
-    void revert(Scene& scene, SceneChanges& changes) override { put(scene, changes, before_); }
+        : StateCommand(std::move(label), std::move(before), std::move(after)), target_(std::move(target)),
+          param_(std::move(param)) {}
     size_t bytes() const override;
-    std::string label() const override { return label_; }
 
   private:
-    void put(Scene& scene, SceneChanges& changes, const std::optional<ParamTrack>& track);
-    std::string label_, target_, param_;
-    std::optional<ParamTrack> before_, after_;
+    void put(Scene& scene, SceneChanges& changes, const std::optional<ParamTrack>& track) override;
+    std::string target_, param_;
 };
 
 // Adds a node (a root) with its own mesh and material; undo removes them. They are appended at the end of
@@ -137,36 +133,29 @@ class AddNodeCommand : public Command {
 // The node hierarchy (nodes, roots and the animations that target nodes) as a whole: deleting nodes, which
 // renumbers the ones after them. Meshes, materials and everything else stay, so undo restores the exact
 // scene.
-class NodeTreeCommand : public Command {
+struct NodeTree {
+    std::vector<Node> nodes;
+    std::vector<int> roots;
+    std::vector<Animation> animations; // channels name nodes by index: renumbered with them
+};
+class NodeTreeCommand : public StateCommand<NodeTree> {
   public:
-    struct Tree {
-        std::vector<Node> nodes;
-        std::vector<int> roots;
-        std::vector<Animation> animations; // channels name nodes by index: renumbered with them
-    };
-    NodeTreeCommand(std::string label, Tree before, Tree after)
-        : label_(std::move(label)), before_(std::move(before)), after_(std::move(after)) {}
-    void apply(Scene& scene, SceneChanges& changes) override;
-    void revert(Scene& scene, SceneChanges& changes) override;
+    using Tree = NodeTree;
+    using StateCommand::StateCommand;
     size_t bytes() const override;
-    std::string label() const override { return label_; }
 
   private:
-    std::string label_;
-    Tree before_, after_;
+    void put(Scene& scene, SceneChanges& changes, const Tree& tree) override;
 };
 
 // The timeline's range and rate (the current time is not an edit and is left alone).
-class TimelineCommand : public Command {
+class TimelineCommand : public StateCommand<Timeline> {
   public:
-    TimelineCommand(Timeline before, Timeline after) : before_(before), after_(after) {}
-    void apply(Scene& scene, SceneChanges& changes) override;
-    void revert(Scene& scene, SceneChanges& changes) override;
+    TimelineCommand(Timeline before, Timeline after) : StateCommand("Timeline range", before, after) {}
     size_t bytes() const override { return sizeof(*this); }
-    std::string label() const override { return "Timeline range"; }
 
   private:
-    Timeline before_, after_;
+    void put(Scene& scene, SceneChanges& changes, const Timeline& t) override;
 };
 
 // Several commands as one step (applied in order, reverted in reverse).
