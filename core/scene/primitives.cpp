@@ -32,9 +32,11 @@ Primitive makePrimitive(const std::vector<glm::vec3>& positions, const std::vect
     for (const auto& t : triangles) {
         if (t[0] >= positions.size() || t[1] >= positions.size() || t[2] >= positions.size()) continue;
         std::array<uint32_t, 3> omTri{};
-        auto f = m.add_face(handles[t[0]], handles[t[1]], handles[t[2]]);
+        // A triangle that names a vertex twice never reaches add_face (OpenMesh asserts on it).
+        const bool repeated = t[0] == t[1] || t[1] == t[2] || t[0] == t[2];
+        auto f = repeated ? TriMesh::FaceHandle() : m.add_face(handles[t[0]], handles[t[1]], handles[t[2]]);
         if (!f.is_valid()) {
-            // Non-manifold: give this face its own copies of the vertices so OpenMesh accepts it.
+            // Non-manifold or repeated: give this face its own copies of the vertices so it is kept.
             auto a = addVertex(t[0]), b = addVertex(t[1]), c = addVertex(t[2]);
             f = m.add_face(a, b, c);
             omTri = {static_cast<uint32_t>(a.idx()), static_cast<uint32_t>(b.idx()),

@@ -57,3 +57,20 @@ TEST(Primitives, WindingFacesOutward) {
         EXPECT_EQ(p.triangles.size(), p.sourceTriangles.size()) << name;
     }
 }
+
+// A triangle that names a vertex twice (or three times) is kept with its own vertices, beside a normal
+// one and a non-manifold fourth face on the same edge; nothing asserts inside OpenMesh.
+TEST(Primitives, RepeatedIndicesAndNonManifoldFacesAreKept) {
+    const std::vector<glm::vec3> pos = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 1, 1}};
+    const std::vector<std::array<uint32_t, 3>> tris = {{0, 1, 2}, {3, 3, 3}, {0, 0, 1},
+                                                       {0, 1, 3}, {0, 1, 4}, {1, 0, 2}};
+    Primitive p = makePrimitive(pos, {}, {}, tris);
+    ASSERT_EQ(p.triangles.size(), tris.size());
+    EXPECT_EQ(p.sourceTriangles, tris);
+    EXPECT_EQ(p.mesh.n_faces(), tris.size());
+    EXPECT_GT(p.mesh.n_vertices(), pos.size()); // the refused faces got copies
+    for (size_t i = 0; i < p.triangles.size(); ++i)
+        for (int k = 0; k < 3; ++k)
+            EXPECT_EQ(p.sourceVertex[p.triangles[i][static_cast<size_t>(k)]],
+                      tris[i][static_cast<size_t>(k)]);
+}
