@@ -12,7 +12,9 @@
 #include <imgui_impl_opengl3.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <stdexcept>
 
 namespace easel::app {
 
@@ -237,24 +239,43 @@ int EditorApp::run() {
     return exitCode;
 }
 
-void EditorApp::saveWindowImage(const std::string& path) {
+Image EditorApp::windowImage(bool viewportOnly) const {
     // The window image as the user sees it (read from the back buffer before it is swapped).
     int fw = 0, fh = 0;
     window_.framebufferSize(fw, fh);
-    std::vector<unsigned char> px(static_cast<size_t>(fw) * static_cast<size_t>(fh) * 4);
+    int x0 = 0, y0 = 0, w = fw, h = fh; // top-left origin
+    if (viewportOnly) {
+        // The viewport's pixels: where frame() drew the presented image, in framebuffer pixels.
+        float sx = 1.0f, sy = 1.0f;
+        glfwGetWindowContentScale(window_.window(), &sx, &sy);
+        const float fx = viewportOrigin_.x * sx, fy = viewportOrigin_.y * sy;
+        x0 = static_cast<int>(std::lround(fx));
+        y0 = static_cast<int>(std::lround(fy));
+        w = viewportW_;
+        h = viewportH_;
+        if (std::abs(fx - static_cast<float>(x0)) > 1e-3f || std::abs(fy - static_cast<float>(y0)) > 1e-3f)
+            throw std::runtime_error("the viewport does not start on a whole pixel");
+        if (w <= 0 || h <= 0 || x0 < 0 || y0 < 0 || x0 + w > fw || y0 + h > fh)
+            throw std::runtime_error("the viewport is empty or not inside the window");
+    }
+    std::vector<unsigned char> px(static_cast<size_t>(w) * static_cast<size_t>(h) * 4);
     glReadBuffer(GL_BACK);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, fw, fh, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
+    glReadPixels(x0, fh - y0 - h, w, h, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
     Image img;
-    img.width = fw;
-    img.height = fh;
+    img.width = w;
+    img.height = h;
     img.channels = 4;
     img.pixels.resize(px.size());
-    const size_t row = static_cast<size_t>(fw) * 4;
-    for (size_t y = 0; y < static_cast<size_t>(fh); ++y)
+    const size_t row = static_cast<size_t>(w) * 4;
+    for (size_t y = 0; y < static_cast<size_t>(h); ++y)
         for (size_t i = 0; i < row; ++i)
-            img.pixels[y * row + i] = px[(static_cast<size_t>(fh) - 1 - y) * row + i] / 255.0f;
-    writeImage(path, img);
+            img.pixels[y * row + i] = px[(static_cast<size_t>(h) - 1 - y) * row + i] / 255.0f;
+    return img;
+}
+
+void EditorApp::saveWindowImage(const std::string& path) {
+    writeImage(path, windowImage(false));
 }
 
 int runEditor(const Options& options) {

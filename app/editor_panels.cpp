@@ -2,6 +2,7 @@
 
 #include "edit/rename_command.h"
 #include "gizmo_overlay.h"
+#include "headless.h"
 #include "style/material_decl.h"
 
 #define GLFW_INCLUDE_NONE
@@ -77,23 +78,35 @@ void EditorApp::drawMenu() {
     ImGui::EndMainMenuBar();
 }
 
-void EditorApp::drawQualityMenu() {
-    if (qualityStyle_ != scene_.stylization.style) {
-        qualityStyle_ = scene_.stylization.style;
-        qualityLevels_.reset();
-        qualityError_.clear();
-        try {
-            qualityLevels_ = loadQualityLevels(qualityPresetDir(), qualityStyle_, &qualityFile_);
-        } catch (const std::exception& e) {
-            qualityError_ = e.what();
-        }
+void EditorApp::loadQualityLevelsForStyle() {
+    if (qualityStyle_ == scene_.stylization.style) return;
+    qualityStyle_ = scene_.stylization.style;
+    qualityLevels_.reset();
+    qualityError_.clear();
+    try {
+        qualityLevels_ = loadQualityLevels(qualityPresetDir(), qualityStyle_, &qualityFile_);
+    } catch (const std::exception& e) {
+        qualityError_ = e.what();
     }
-    if (!ImGui::BeginMenu("Quality")) return;
-    if (ImGui::MenuItem("Scene settings", nullptr, qualityLevel_.empty())) {
+}
+
+EditError EditorApp::chooseQuality(const QualityLevel* l) {
+    sceneDirty_ = true;
+    if (!l) {
         renderer_.setQuality(RenderQuality{});
         qualityLevel_.clear();
-        sceneDirty_ = true;
+        return std::nullopt;
     }
+    if (auto err = editor_.setParam("renderScale", static_cast<double>(l->settings.renderScale))) return err;
+    renderer_.setQuality(withSceneLights(l->settings, sceneLightCount(scene_)));
+    qualityLevel_ = l->name;
+    return std::nullopt;
+}
+
+void EditorApp::drawQualityMenu() {
+    loadQualityLevelsForStyle();
+    if (!ImGui::BeginMenu("Quality")) return;
+    if (ImGui::MenuItem("Scene settings", nullptr, qualityLevel_.empty())) chooseQuality(nullptr);
     if (!qualityLevels_) {
         ImGui::TextDisabled("%s", qualityError_.empty() ? "(no measured levels for this style)"
                                                         : qualityError_.c_str());
@@ -101,17 +114,8 @@ void EditorApp::drawQualityMenu() {
         for (const QualityLevel& l : qualityLevels_->levels) {
             char label[160];
             std::snprintf(label, sizeof label, "%s  (%.0f ms, %.1f dB)", l.name.c_str(), l.ms, l.psnrDb);
-            if (ImGui::MenuItem(label, nullptr, qualityLevel_ == l.name)) {
-                if (auto err = editor_.setParam("renderScale", static_cast<double>(l.settings.renderScale))) {
-                    setMessage(*err);
-                } else {
-                    int lights = 0;
-                    for (const auto& node : scene_.nodes) lights += node.light >= 0 ? 1 : 0;
-                    renderer_.setQuality(withSceneLights(l.settings, lights));
-                    qualityLevel_ = l.name;
-                    sceneDirty_ = true;
-                }
-            }
+            if (ImGui::MenuItem(label, nullptr, qualityLevel_ == l.name))
+                if (auto err = chooseQuality(&l)) setMessage(*err);
             if (ImGui::IsItemHovered())
                 ImGui::SetTooltip("render scale %g, %s targets, anti-aliasing %s, shadow maps %d, %d lights",
                                   static_cast<double>(l.settings.renderScale),
@@ -332,6 +336,9 @@ void EditorApp::drawViewport(float left, float top, float width, float height) {
     ImGui::SetNextWindowPos(ImVec2(left, top));
     ImGui::SetNextWindowSize(ImVec2(width, height));
     ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
+    // No border: it would be drawn over the render's outermost pixels (the viewport shows the final render
+    // edge to edge, tests/ui/test_viewport_render.cpp).
+    ImGui::PushStyleVar(ImGuiStyleVar_WindowBorderSize, 0.0f);
     ImGui::Begin("Viewport", nullptr,
                  ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove |
                      ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoScrollWithMouse);
@@ -377,7 +384,7 @@ void EditorApp::drawViewport(float left, float top, float width, float height) {
     ImGui::SetCursorPos(ImVec2(8, 8));
     ui::drawShaderErrors(report());
     ImGui::End();
-    ImGui::PopStyleVar();
+    ImGui::PopStyleVar(2);
 }
 
 void EditorApp::drawModals() {

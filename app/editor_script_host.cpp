@@ -60,13 +60,9 @@ class AppScriptHost : public ScriptHost {
                 }
                 return std::nullopt;
             }
-            if (op == "screenshot") {
-                std::string p = path();
-                app_.sceneDirty_ = true;
-                app_.renderSceneIfNeeded(app_.viewportW_, app_.viewportH_);
-                writeImage(p, app_.renderer_.readPresented());
-                return std::nullopt;
-            }
+            if (op == "screenshot") return screenshot(path(), command.value("region", std::string("image")));
+            if (op == "look") return look(command);
+            if (op == "quality") return quality(command);
             if (op == "close") {
                 // As the window manager's close button: with unsaved changes the prompt opens and the
                 // editor stays; otherwise the window closes and the script ends.
@@ -97,6 +93,59 @@ class AppScriptHost : public ScriptHost {
     }
 
   private:
+    // {"op":"screenshot","path":P,"region":"image"|"viewport"|"window"}: the presented image (with the
+    // editor's overlays), the viewport's pixels as the window shows them, or the whole window.
+    EditError screenshot(const std::string& p, const std::string& region) {
+        if (region != "image" && region != "viewport" && region != "window")
+            return "field 'region': '" + region + "' is not image, viewport or window";
+        app_.sceneDirty_ = true;
+        if (region == "image") {
+            app_.renderSceneIfNeeded(app_.viewportW_, app_.viewportH_);
+            writeImage(p, app_.renderer_.readPresented());
+            return std::nullopt;
+        }
+        glfwPollEvents();
+        app_.frame(); // renders the scene and draws the window into the back buffer
+        writeImage(p, app_.windowImage(region == "viewport"));
+        return std::nullopt;
+    }
+
+    // {"op":"look","node":NAME}: View > Look through that camera node; "" = the editor camera.
+    EditError look(const nlohmann::json& command) {
+        if (!command.contains("node") || !command["node"].is_string())
+            return std::string(
+                "missing string field 'node' (a camera node's name, or \"\" for the editor camera)");
+        const std::string name = command["node"].get<std::string>();
+        if (name.empty()) {
+            app_.leaveLookThrough();
+            app_.sceneDirty_ = true;
+            return std::nullopt;
+        }
+        const auto& nodes = app_.scene_.nodes;
+        for (size_t n = 0; n < nodes.size(); ++n)
+            if (nodes[n].name == name) {
+                if (nodes[n].camera < 0) return "node '" + name + "' has no camera";
+                app_.setLookThrough(static_cast<int>(n));
+                return std::nullopt;
+            }
+        return "no node named '" + name + "'";
+    }
+
+    // {"op":"quality","level":NAME}: View > Quality; "scene" = the scene's settings.
+    EditError quality(const nlohmann::json& command) {
+        if (!command.contains("level") || !command["level"].is_string())
+            return std::string("missing string field 'level' (a measured level, or \"scene\")");
+        const std::string level = command["level"].get<std::string>();
+        if (level == "scene") return app_.chooseQuality(nullptr);
+        app_.loadQualityLevelsForStyle();
+        if (!app_.qualityLevels_)
+            return "no measured levels for style '" + app_.scene_.stylization.style + "'" +
+                   (app_.qualityError_.empty() ? "" : ": " + app_.qualityError_);
+        const QualityLevel* l = app_.qualityLevels_->find(level);
+        if (!l) return "field 'level': " + app_.qualityFile_ + " has no level '" + level + "'";
+        return app_.chooseQuality(l);
+    }
+
     // Raw pointer events with the brush tool on, queued as the GLFW callbacks queue them and consumed by the
     // next frame:
     // {"op":"pointer","events":[["press",u,v],["move",u,v],["release",u,v]]}, u v in the viewport (0..1).

@@ -54,6 +54,9 @@ class EditorApp {
     friend class AppScriptHost;
     int runScript();
     void saveWindowImage(const std::string& path);
+    // The window's back buffer as drawn by the last frame(): the whole window, or only the viewport's
+    // pixels (the region the rendered image covers, without panels), row 0 at the top.
+    Image windowImage(bool viewportOnly) const;
     void frame();
     void drawMenu();
     void drawLeftPanel(float top, float height);
@@ -176,6 +179,11 @@ class EditorApp {
     // View > Quality: the measured levels of the scene's style (presets/quality/<style>.json), read once
     // per style. A level sets the renderer's settings (view state) and the scene's render scale (an edit).
     void drawQualityMenu();
+    // Loads the measured levels of the scene's style when the style changed (menu and scripts).
+    void loadQualityLevelsForStyle();
+    // A measured level (renderer settings and the scene's render scale), or nullptr: the scene's settings.
+    // Returns the error when the render scale cannot be set.
+    EditError chooseQuality(const QualityLevel* level);
     std::string qualityStyle_ = "<none>";
     std::optional<QualityLevels> qualityLevels_;
     std::string qualityFile_, qualityError_;

@@ -1,0 +1,144 @@
+// The editor's viewport is the final render: the viewport's pixels as the window shows them (a script
+// screenshot of the viewport region, under Xvfb) equal `easel render` of the same scene at the viewport's
+// pixel size, with the same camera, time and quality, within 1/255 per channel.
+#include "io/image.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string easel() {
+    return std::string(EASEL_BINARY_DIR) + "/app/easel";
+}
+
+int shell(const std::string& cmd) {
+    int rc = std::system(cmd.c_str());
+    return WIFEXITED(rc) ? WEXITSTATUS(rc) : 128;
+}
+
+fs::path freshDir(const std::string& name) {
+    fs::path dir = fs::temp_directory_path() / name;
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    return dir;
+}
+
+// Runs the editor on the demo scene with a script (its own state folder: no recovery offers).
+int runEditor(const fs::path& dir, const std::string& lines) {
+    const fs::path script = dir / "script.jsonl";
+    std::ofstream(script) << lines;
+    return shell("XDG_STATE_HOME=" + (dir / "state").string() + " " + easel() + " --script " +
+                 script.string() + " > " + (dir / "editor.log").string() + " 2>&1");
+}
+
+int runRender(const fs::path& dir, const std::string& args) {
+    return shell(easel() + " render " + args + " > " + (dir / "render.log").string() + " 2>&1");
+}
+
+std::string slurp(const fs::path& p) {
+    std::ifstream in(p);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+struct Difference {
+    int maxLevels = 0;       // the largest difference of a colour channel, in 1/255 steps
+    size_t overOne = 0;      // channels that differ by more than 1/255
+    double meanLevels = 0.0; // the mean difference, in 1/255 steps
+};
+
+Difference compareRgb(const easel::Image& a, const easel::Image& b) {
+    Difference d;
+    size_t n = 0;
+    for (int y = 0; y < a.height; ++y)
+        for (int x = 0; x < a.width; ++x)
+            for (int c = 0; c < 3; ++c) {
+                const int la = static_cast<int>(std::lround(a.at(x, y, c) * 255.0f));
+                const int lb = static_cast<int>(std::lround(b.at(x, y, c) * 255.0f));
+                const int e = std::abs(la - lb);
+                d.maxLevels = std::max(d.maxLevels, e);
+                d.overOne += e > 1;
+                d.meanLevels += e;
+                ++n;
+            }
+    d.meanLevels /= static_cast<double>(std::max<size_t>(n, 1));
+    return d;
+}
+
+// The viewport screenshot after `setup` (script lines), and the render of `renderScene` with `renderArgs`
+// at the screenshot's size: they must agree within 1/255 per channel. Returns the viewport image.
+easel::Image expectViewportEqualsRender(const std::string& name, const std::string& setup,
+                                        const std::string& renderScene, const std::string& renderArgs) {
+    const fs::path dir = freshDir(name);
+    const fs::path shot = dir / "viewport.png", still = dir / "render.png";
+    EXPECT_EQ(runEditor(dir, setup + "{\"op\":\"screenshot\",\"path\":\"" + shot.string() +
+                                 "\",\"region\":\"viewport\"}\n{\"op\":\"quit\"}\n"),
+              0)
+        << slurp(dir / "editor.log");
+    if (!fs::exists(shot)) return {};
+    const easel::Image viewport = easel::readImage(shot.string());
+    EXPECT_GT(viewport.width, 400);
+    EXPECT_GT(viewport.height, 300);
+    const std::string size =
+        " --size " + std::to_string(viewport.width) + "x" + std::to_string(viewport.height);
+    EXPECT_EQ(runRender(dir, renderScene + " --output " + still.string() + size + " " + renderArgs), 0)
+        << slurp(dir / "render.log");
+    if (!fs::exists(still)) return {};
+    const easel::Image render = easel::readImage(still.string());
+    EXPECT_EQ(render.width, viewport.width);
+    EXPECT_EQ(render.height, viewport.height);
+    if (render.width != viewport.width || render.height != viewport.height) return {};
+    const Difference d = compareRgb(viewport, render);
+    ::testing::Test::RecordProperty("maxLevels", d.maxLevels);
+    std::printf("%s: %dx%d, max difference %d/255, mean %.4f/255, %zu channels over 1/255\n", name.c_str(),
+                viewport.width, viewport.height, d.maxLevels, d.meanLevels, d.overOne);
+    EXPECT_LE(d.maxLevels, 1) << d.overOne << " channels differ by more than 1/255 (mean " << d.meanLevels
+                              << "/255); see " << shot << " and " << still;
+    return viewport;
+}
+
+} // namespace
+
+// The demo scene through the editor camera (it frames the scene as `easel render` does for a scene
+// without a camera), with the scene's own settings on both sides.
+TEST(ViewportRender, SceneSettingsEqualTheHeadlessRender) {
+    ASSERT_NE(std::getenv("DISPLAY"), nullptr) << "the viewport test needs a display (xvfb-run)";
+    expectViewportEqualsRender("easel_viewport_scene", "{\"op\":\"quality\",\"level\":\"scene\"}\n", "",
+                               "--quality none");
+}
+
+// A measured quality level (render scale 0.5: the output is resampled to the viewport on both sides), a
+// parameter animated by keys and a time between the keys.
+TEST(ViewportRender, QualityLevelAndKeyedTimeEqualTheHeadlessRender) {
+    ASSERT_NE(std::getenv("DISPLAY"), nullptr) << "the viewport test needs a display (xvfb-run)";
+    const fs::path dir = freshDir("easel_viewport_keyed_scene");
+    const std::string keyed = (dir / "keyed.gltf").string();
+    const std::string setup = "{\"op\":\"frame\",\"frame\":0}\n"
+                              "{\"op\":\"param\",\"name\":\"saturation\",\"value\":0.2}\n"
+                              "{\"op\":\"key\",\"what\":\"param\",\"name\":\"saturation\"}\n"
+                              "{\"op\":\"frame\",\"frame\":10}\n"
+                              "{\"op\":\"param\",\"name\":\"saturation\",\"value\":1.8}\n"
+                              "{\"op\":\"key\",\"what\":\"param\",\"name\":\"saturation\"}\n"
+                              "{\"op\":\"save\",\"path\":\"" +
+                              keyed +
+                              "\"}\n"
+                              "{\"op\":\"frame\",\"frame\":4}\n"
+                              "{\"op\":\"quality\",\"level\":\"Preview\"}\n";
+    const easel::Image at4 =
+        expectViewportEqualsRender("easel_viewport_keyed", setup, keyed, "--frames 4 --quality Preview");
+    ASSERT_GT(at4.width, 0);
+    // The time matters: frame 9 (saturation 1.64 instead of 0.84) is another picture.
+    const std::string at9 = (dir / "frame9.png").string();
+    ASSERT_EQ(runRender(dir, keyed + " --frames 9 --quality Preview --output " + at9 + " --size " +
+                                 std::to_string(at4.width) + "x" + std::to_string(at4.height)),
+              0);
+    EXPECT_GT(compareRgb(at4, easel::readImage(at9)).meanLevels, 2.0);
+}
