@@ -231,6 +231,14 @@ void Renderer::runFullscreen(const PassDecl& pass, PassContext& ctx) {
     prog->set("u_invProjection", glm::inverse(camera_.projection));
     prog->set("u_depthRange", depthRange_);
     prog->set("u_substrateOffset", glm::vec2(0.0f));
+    if (prog->has("u_paperAnchor")) {
+        // Camera-following paper (substrateMotion = camera): pinned to the plane through the world origin.
+        const glm::vec2 size(ctx.extent.width, ctx.extent.height);
+        const PaperPlacement at = cameraPaperPlacement(camera_, size);
+        prog->set("u_paperAnchor", at.valid ? at.anchorPx : 0.5f * size);
+        prog->set("u_paperPixelsPerUnit", at.valid ? at.pixelsPerUnit : 0.0f);
+        prog->set("u_paperTexelsPerUnit", kPaperTexelsPerUnit);
+    }
     setParameters(*prog);
     glBindVertexArray(emptyVao_.id());
     glDrawArrays(GL_TRIANGLES, 0, 3);

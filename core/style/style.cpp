@@ -69,6 +69,7 @@ FrameworkDecl makeFramework() {
         enumParam("substrateKind", "Paper kind", paperKindNames(), "coldPress", substrateG),
         stringParam("substrateTexture", "Paper height map", "", substrateG),
         number("substrateScale", "Paper scale", 1.0, 0.01, 100.0, 0.25, 4.0, "", true, substrateG),
+        enumParam("substrateMotion", "Paper motion", {"screen", "camera"}, "screen", substrateG),
         number("substrateRoughness", "Paper roughness", 1.0, 0.0, 10.0, 0.0, 2.0, "", false, substrateG),
         number("substrateLightDir", "Paper light direction", 180.0, 0.0, 360.0, 0.0, 360.0, "deg", false,
                substrateG),
@@ -94,6 +95,10 @@ FrameworkDecl makeFramework() {
          "The kind of sheet: cold press (medium tooth), hot press (smooth), rough, or canvas."},
         {"substrateTexture", "A grey height map of your own (PNG, JPEG, EXR) to use as the paper instead."},
         {"substrateScale", "Size of the paper's grain on screen; larger is coarser."},
+        {"substrateMotion",
+         "Screen: the paper stays fixed on screen (the picture slides over it when the camera moves). "
+         "Camera: the paper follows the camera, moving with pans and growing with a dolly or zoom while its "
+         "grain keeps its size (two octaves of paper blended)."},
         {"substrateRoughness",
          "How deep the paper's tooth is: more catches more pigment and shows more relief."},
         {"substrateLightDir", "The direction the paper is lit from, as a compass angle on screen."},

@@ -207,4 +207,20 @@ PaperStats measurePaper(const Image& p) {
     return st;
 }
 
+PaperPlacement cameraPaperPlacement(const ViewCamera& camera, glm::vec2 targetSize, glm::vec3 anchor) {
+    PaperPlacement out;
+    const glm::vec4 v = camera.view * glm::vec4(anchor, 1.0f);
+    const glm::vec4 c = camera.projection * v;
+    const float depth = -v.z;
+    if (!(c.w > 0.0f) || (!camera.orthographic && !(depth > 0.0f))) return out;
+    const glm::vec2 ndc = glm::vec2(c) / c.w;
+    out.anchorPx = (ndc * 0.5f + 0.5f) * targetSize;
+    // projection[1][1] = 1 / tan(yfov / 2) (perspective) or 2 / view height (orthographic).
+    const float halfHeight = 0.5f * targetSize.y * camera.projection[1][1];
+    out.pixelsPerUnit = camera.orthographic ? halfHeight : halfHeight / depth;
+    out.valid = std::isfinite(out.anchorPx.x) && std::isfinite(out.anchorPx.y) &&
+                std::isfinite(out.pixelsPerUnit) && out.pixelsPerUnit > 0.0f;
+    return out;
+}
+
 } // namespace easel

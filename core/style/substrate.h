@@ -1,5 +1,6 @@
 #pragma once
 // Paper (substrate) textures: RG = slope (0.5 flat), B = height (valleys low). GL-free.
+#include "scene/camera_view.h"
 #include "scene/image.h"
 
 #include <cstdint>
@@ -33,5 +34,23 @@ struct PaperStats {
     double heightStd = 0.0, slopeStdX = 0.0, slopeStdY = 0.0, meanDSlopeX = 0.0;
 };
 PaperStats measurePaper(const Image& substrate);
+
+// Camera-following paper (the framework's substrateMotion = camera): the paper lies on the plane through a
+// world anchor facing the camera, so a pan moves it with the scene at the anchor's depth and a dolly or zoom
+// scales it. `anchorPx` is the anchor's position in a target of `targetSize` pixels (origin bottom left,
+// as the passes' pixel coordinates), `pixelsPerUnit` the target pixels one world unit covers at the
+// anchor's depth. Invalid (the passes fall back to screen-fixed paper) when the anchor is not in front of
+// the camera or the numbers are not finite.
+struct PaperPlacement {
+    glm::vec2 anchorPx{0.0f};
+    float pixelsPerUnit = 0.0f;
+    bool valid = false;
+};
+PaperPlacement cameraPaperPlacement(const ViewCamera& camera, glm::vec2 targetSize,
+                                    glm::vec3 anchor = glm::vec3(0.0f));
+// Paper texels per world unit at the anchor, before the octave blend: the zoom z = pixelsPerUnit /
+// (kPaperTexelsPerUnit x pixels per texel); the passes blend the paper at z / 2^floor(log2 z) and half
+// that, so the grain on screen stays between 0.5x and 2x the screen-fixed paper's at every zoom.
+inline constexpr float kPaperTexelsPerUnit = 256.0f;
 
 } // namespace easel

@@ -23,6 +23,10 @@ uniform float u_atmosphereAmount;
 uniform float u_substrateScale; // already x render scale
 uniform float u_substrateRoughness;
 uniform vec2 u_substrateOffset;
+uniform int u_substrateMotion;           // 0 screen, 1 camera
+uniform vec2 u_paperAnchor;              // camera: the world anchor's pixel (core/style/substrate.h)
+uniform float u_paperPixelsPerUnit;      // camera: pixels per world unit at the anchor; 0 = screen paper
+uniform float u_paperTexelsPerUnit;
 
 layout(location = 0) out vec4 o_stylization;
 layout(location = 1) out vec4 o_linearDepth;
@@ -66,8 +70,24 @@ void main() {
 
     // Substrate: tiled in screen space, one texel per pixel at scale 1.
     vec2 paperSize = vec2(textureSize(u_paper, 0));
-    vec2 uv = v_uv * (u_targetSize / paperSize) / max(u_substrateScale, 1e-6) + u_substrateOffset;
+    float texelPx = max(u_substrateScale, 1e-6); // pixels per paper texel
+    vec2 uv = v_uv * (u_targetSize / paperSize) / texelPx + u_substrateOffset;
     vec3 paper = texture(u_paper, uv).rgb;
+    if (u_substrateMotion == 1 && u_paperPixelsPerUnit > 0.0) {
+        // Camera: the paper is pinned at the anchor and scaled by the zoom z, blended from two octaves
+        // (pixels per texel texelPx 2^f and texelPx 2^(f-1), f = fract(log2 z), weights 1-f and f) so that
+        // the grain keeps its size; each octave level has its own offset into the tile. The blend is
+        // rescaled to keep the paper's contrast (two uncorrelated layers).
+        float l = clamp(log2(u_paperPixelsPerUnit / (u_paperTexelsPerUnit * texelPx)), -60.0, 60.0);
+        float n = floor(l), f = l - n;
+        vec2 d = v_uv * u_targetSize - u_paperAnchor;
+        vec2 offA = fract(sin(vec2(n, n + 0.5) * vec2(12.9898, 78.233)) * 43758.5453);
+        vec2 offB = fract(sin(vec2(n + 1.0, n + 1.5) * vec2(12.9898, 78.233)) * 43758.5453);
+        vec3 a = texture(u_paper, d / (texelPx * exp2(f)) / paperSize + offA).rgb;
+        vec3 b = texture(u_paper, d / (texelPx * exp2(f - 1.0)) / paperSize + offB).rgb;
+        float wa = 1.0 - f, wb = f;
+        paper = 0.5 + (wa * (a - 0.5) + wb * (b - 0.5)) / sqrt(wa * wa + wb * wb);
+    }
     paper = (paper - 0.5) * u_substrateRoughness + 0.5;
     o_substrate = finiteOr0(vec4(paper, 1.0));
 }
