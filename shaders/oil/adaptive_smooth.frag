@@ -1,11 +1,12 @@
-// Oil 11-12/21, structure-tensor smoothing adapted to the image, edge-stopped, separable (HORIZONTAL, then
+// Oil 7-8/13, structure-tensor smoothing adapted to the image, edge-stopped, separable (HORIZONTAL, then
 // VERTICAL): a Gaussian of sigma = 2 x paintStrokeWidth x max(1 + abstraction.R, 0.1) (x render scale,
 // 0.5..40 px) over the smoothed tensor, read at 3 evenly spaced bilinear taps a side out to 2 sigma. Walking
 // out from the pixel, a side stops at the first tap whose lightness (Lab L/100, carried in the tensor's A)
 // differs from the pixel's by more than tau = 0.1 / f, f = paintStrokeFidelity x (1 - abstraction.G)
 // (0..2.4): at high fidelity the flow of one region does not leak into its neighbour, so strokes stop at
 // edges; at 0 nothing stops (loose strokes that cross edges). Positive abstraction.G loosens, negative
-// tightens. A is passed through.
+// tightens. The HORIZONTAL pass passes A through; the VERTICAL one writes the adaptive tangent flow of the
+// result (tangentFlow in oil_common.glsl: RG tangent, B anisotropy, A 1), the flow the strokes follow.
 #include "../common/common.glsl"
 #include "oil_common.glsl"
 
@@ -14,13 +15,11 @@ uniform sampler2D u_tensor;
 #define SOURCE u_tensor
 const vec2 kAxis = vec2(1.0, 0.0);
 layout(location = 0) out vec4 o_tensorTmp;
-#define RESULT o_tensorTmp
 #else
 uniform sampler2D u_tensorTmp;
 #define SOURCE u_tensorTmp
 const vec2 kAxis = vec2(0.0, 1.0);
-layout(location = 0) out vec4 o_tensor;
-#define RESULT o_tensor
+layout(location = 0) out vec4 o_flow;
 #endif
 uniform sampler2D u_abstractionCtrl;
 uniform float u_paintStrokeWidth; // px, x render scale
@@ -47,5 +46,9 @@ void main() {
             wsum += w;
         }
     }
-    RESULT = finiteOr0(vec4(sum / wsum, centre.a));
+#ifdef HORIZONTAL
+    o_tensorTmp = finiteOr0(vec4(sum / wsum, centre.a));
+#else
+    o_flow = finiteOr0(vec4(tangentFlow(finiteOr0(vec4(sum / wsum, 0.0)).rgb), 1.0));
+#endif
 }

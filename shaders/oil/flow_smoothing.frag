@@ -1,29 +1,29 @@
-// Oil 18/21, flow-aligned smoothing of colour and brush noise (a line integral convolution): a Gaussian of
-// sigma = paintStrokeLength (x render scale) x max(1 + abstraction.B, 0) (0..80 px) along the streamline of
-// the adaptive tangent flow through the pixel, out to 1.5 sigma each way in steps of at most 2.5 px
-// (bilinear taps; longer steps would skip over the brush noise's cells and break the strokes into beads), at
-// most 12 a side. The streamline is two straight segments a side: along the pixel's tangent,
-// then, from half-way, along the tangent of the flow texel reached there (its sign kept continuous), so
-// strokes bend with the image structure at 3 flow fetches a pixel. sigma < 0.3 px leaves the paint as is.
+// Oil 11/13, flow-aligned smoothing of colour and brush noise (a line integral convolution), and the compose
+// of the result. LIC: a Gaussian of sigma = paintStrokeLength (x render scale) x max(1 + abstraction.B, 0)
+// (0..80 px) along the streamline of the adaptive tangent flow through the pixel, out to 1.5 sigma each way
+// in steps of at most 2.5 px (bilinear taps; longer steps would skip over the brush noise's cells and break
+// the strokes into beads), at most 12 a side. The streamline is two straight segments a side: along the
+// pixel's tangent, then, from half-way, along the tangent of the flow texel reached there (its sign kept
+// continuous), so strokes bend with the image structure at 3 flow fetches a pixel. sigma < 0.3 px leaves
+// the paint as is. Compose: the smoothed paint over the painted coverage (colour alpha); the bare background
+// keeps the canvas colour of the stylization, so no paint is smeared over it. Alpha stays the coverage.
 #include "../common/common.glsl"
 #include "oil_common.glsl"
 
 uniform sampler2D u_paint;
 uniform sampler2D u_flow;
 uniform sampler2D u_abstractionCtrl;
+uniform sampler2D u_stylization;
 uniform float u_paintStrokeLength; // px, x render scale
 
 layout(location = 0) out vec4 o_paint;
+layout(location = 1) out vec4 o_stylization;
 
-void main() {
-    ivec2 p = pixelCoord();
+vec4 smoothAlongFlow(ivec2 p) {
     vec4 centre = finiteOr0(texelFetch(u_paint, p, 0));
     float len = controlAt(u_abstractionCtrl, p).b;
     float sigma = clamp(sane(u_paintStrokeLength, 0.0, 1e3) * max(1.0 + len, 0.0), 0.0, 80.0);
-    if (sigma < 0.3) {
-        o_paint = centre;
-        return;
-    }
+    if (sigma < 0.3) return centre;
     float reach = 1.5 * sigma;
     int steps = int(clamp(ceil(reach / 2.5), 1.0, 12.0));
     float h = reach / float(steps);
@@ -45,5 +45,13 @@ void main() {
             }
         }
     }
-    o_paint = finiteOr0(sum / wsum);
+    return finiteOr0(sum / wsum);
+}
+
+void main() {
+    ivec2 p = pixelCoord();
+    vec4 paint = smoothAlongFlow(p);
+    o_paint = paint;
+    vec4 c = finiteOr0(texelFetch(u_stylization, p, 0));
+    o_stylization = vec4(mix(clamp(c.rgb, 0.0, 1.0), clamp(paint.rgb, 0.0, 1.0), clamp(c.a, 0.0, 1.0)), c.a);
 }

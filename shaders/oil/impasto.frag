@@ -1,4 +1,4 @@
-// Oil 19/21, impasto: the paint's relief. Height = the flow-smoothed brush noise (paint.A); its slope by
+// Oil 12/13, impasto: the paint's relief. Height = the flow-smoothed brush noise (paint.A); its slope by
 // central differences, scaled by the bump scale impasto / 10 x render scale (so the relief keeps its look
 // at any render scale) and by the paint's thickness min(mask, 2): no paint, no relief. RG slope (within
 // +-64), B height, A saturate(mask) (where the impasto lighting applies).

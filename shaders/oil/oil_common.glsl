@@ -35,3 +35,20 @@ vec3 overlayBlend(vec3 base, vec3 blend) {
     vec3 hi = 1.0 - 2.0 * (1.0 - base) * (1.0 - blend);
     return mix(lo, hi, step(0.5, base));
 }
+
+// Tangent flow of a structure tensor (E, F, G): the eigenvalues l1,2 = (E + G +- sqrt((E - G)^2 + 4 F^2)) / 2;
+// the tangent is the minor eigenvector, the larger of (l1 - E, -F) and (-F, l1 - G) normalised ((0, 1) where
+// the tensor is isotropic); the anisotropy (l1 - l2) / (l1 + l2) (0 where both are 0). RG tangent, B
+// anisotropy.
+vec3 tangentFlow(vec3 t) {
+    float E = t.x, F = t.y, G = t.z;
+    float root = sqrt(max((E - G) * (E - G) + 4.0 * F * F, 0.0));
+    float l1 = 0.5 * (E + G + root), l2 = 0.5 * (E + G - root);
+    vec2 a = vec2(l1 - E, -F), b = vec2(-F, l1 - G);
+    vec2 v = dot(a, a) >= dot(b, b) ? a : b;
+    float len = length(v);
+    vec2 tangent = len > 1e-12 ? v / len : vec2(0.0, 1.0);
+    float sum = l1 + l2;
+    float anisotropy = sum > 1e-12 ? clamp((l1 - l2) / sum, 0.0, 1.0) : 0.0;
+    return vec3(tangent, anisotropy);
+}

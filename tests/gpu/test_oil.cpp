@@ -21,11 +21,9 @@ using namespace easel::testing;
 namespace {
 
 const char* const kOilPasses[] = {
-    "gapsOverlaps",       "pigmentDensity",     "bilateralH",    "bilateralV",     "rgbToLab",
-    "structureTensor",    "tensorSmoothH",      "tensorSmoothV", "tangentFlow",    "edgeFlowSmoothing",
-    "adaptiveSmoothH",    "adaptiveSmoothV",    "adaptiveFlow",  "noiseAdvection", "noiseSynthesis",
-    "noisePresmooth",     "pigmentApplication", "flowSmoothing", "impasto",        "compose",
-    "substrateDistortion"};
+    "gapsOverlaps",  "bilateralH",      "bilateralV",         "structureTensor", "tensorSmoothH",
+    "tensorSmoothV", "adaptiveSmoothH", "adaptiveSmoothV",    "noiseAdvection",  "pigmentApplication",
+    "flowSmoothing", "impasto",         "substrateDistortion"};
 
 // Reads image rows bottom-up as GL does (the Images are top-down): texel (x, y) of a GL texture of height h
 // is img.at(x, h - 1 - y). CPU references work in GL coordinates so that they match the shaders' offsets.
@@ -152,7 +150,7 @@ TEST_F(Oil, AllPassesRunInOrderImpastoLightingReplacesSubstrateLightingAndEveryT
     EXPECT_EQ(names, expected);
     for (const auto& t : renderer->graph().targets()) {
         EXPECT_TRUE(allFinite(renderer->readTarget(t.name))) << t.name;
-        if (t.name == "lab" || t.name == "tensor" || t.name == "flow") {
+        if (t.name == "lab" || t.name == "tensor" || t.name == "tensorTmp" || t.name == "noiseCoords") {
             EXPECT_EQ(t.format, TargetFormat::RGBA32F) << t.name;
         }
     }
@@ -166,8 +164,12 @@ TEST_F(Oil, AllPassesRunInOrderImpastoLightingReplacesSubstrateLightingAndEveryT
 }
 
 TEST_F(Oil, RgbToLabMatchesCpuReference) {
+    // The bilateral V pass writes the smoothed colour and its Lab. Without colour smoothing the colour it
+    // writes (and the test reads back) is exactly the one converted; with it, the conversion happens before
+    // the colour is rounded to the stylization's format.
     Scene scene = demoOil();
-    enableUpTo("rgbToLab");
+    scene.stylization.params["paintSmoothing"] = 0.0;
+    enableUpTo("bilateralV");
     renderFrame(scene, 64, 40);
     Image in = renderer->readTarget("stylization"), lab = renderer->readTarget("lab");
     float maxErr = 0.0f;
@@ -218,12 +220,14 @@ TEST_F(Oil, StructureTensorItsSmoothingAndTheFlowMatchCpuReferences) {
     enableUpTo("tensorSmoothV");
     renderFrame(scene, w, h);
     Image smooth = renderer->readTarget("tensor");
-    // The flow from the final (edge-stopped) tensor, both read back from one frame. (A disabled pass copies
-    // its first input to its first output, so the flow is checked with every pass up to it on.)
-    enableUpTo("adaptiveFlow");
+    // The adaptive flow: the edge-stopped smoothing of the smoothed tensor and its tangent flow, written by
+    // one pass (adaptiveSmoothV). With fidelity 0 no tap stops, so the reference is the plain separable
+    // Gaussian of sigma 2 x width at 3 bilinear taps a side out to 2 sigma (clamp addressing), then the flow.
+    scene.stylization.params["paintStrokeFidelity"] = 0.0;
+    enableUpTo("adaptiveSmoothV");
     renderFrame(scene, w, h);
-    Image adapted = renderer->readTarget("tensor"), flow = renderer->readTarget("flow");
-    GlView S{smooth}, A{adapted}, Fl{flow};
+    Image flow = renderer->readTarget("flow");
+    GlView S{smooth}, Fl{flow};
     const double sigma = 2.0;
     const int radius = 3; // 1.5 sigma
     std::vector<double> tmp(static_cast<size_t>(w * h * 3));
@@ -238,11 +242,38 @@ TEST_F(Oil, StructureTensorItsSmoothingAndTheFlowMatchCpuReferences) {
                 }
                 tmp[static_cast<size_t>((y * w + x) * 3 + c)] = sum / ws;
             }
+    const double sigmaA = 2.0 * sigma, stepA = 2.0 * sigmaA / 3.0;
+    std::vector<double> adaptH(static_cast<size_t>(w * h * 3));
+    auto at = [&](const std::vector<double>& v, int x, int y, int c) {
+        x = std::clamp(x, 0, w - 1);
+        y = std::clamp(y, 0, h - 1);
+        return v[static_cast<size_t>((y * w + x) * 3 + c)];
+    };
+    // Linear interpolation along one axis at a position in pixels (texel centres at +0.5), clamp-to-edge.
+    auto lerpAt = [&](const std::function<double(int)>& texel, double pos) {
+        double f = pos - 0.5;
+        int i0 = static_cast<int>(std::floor(f));
+        double a = f - i0;
+        return texel(i0) * (1.0 - a) + texel(i0 + 1) * a;
+    };
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x)
+            for (int c = 0; c < 3; ++c) {
+                double sum = S.at(x, y, c), ws = 1.0;
+                for (int sgn = -1; sgn <= 1; sgn += 2)
+                    for (int i = 1; i <= 3; ++i) {
+                        double wt = std::exp(-0.5 * (i * stepA) * (i * stepA) / (sigmaA * sigmaA));
+                        sum += wt * lerpAt([&](int xi) { return static_cast<double>(S.at(xi, y, c)); },
+                                           x + 0.5 + sgn * i * stepA);
+                        ws += wt;
+                    }
+                adaptH[static_cast<size_t>((y * w + x) * 3 + c)] = sum / ws;
+            }
     double smoothErr = 0.0, flowErr = 0.0, anisoErr = 0.0;
     int flowCount = 0;
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) {
-            glm::dvec3 ref(0.0);
+            glm::dvec3 ref(0.0), adapted(0.0);
             for (int c = 0; c < 3; ++c) {
                 double sum = 0, ws = 0;
                 for (int i = -radius; i <= radius; ++i) {
@@ -252,17 +283,27 @@ TEST_F(Oil, StructureTensorItsSmoothingAndTheFlowMatchCpuReferences) {
                 }
                 ref[c] = sum / ws;
                 smoothErr = std::max(smoothErr, std::abs(S.at(x, y, c) - ref[c]));
+                sum = at(adaptH, x, y, c);
+                ws = 1.0;
+                for (int sgn = -1; sgn <= 1; sgn += 2)
+                    for (int i = 1; i <= 3; ++i) {
+                        double wt = std::exp(-0.5 * (i * stepA) * (i * stepA) / (sigmaA * sigmaA));
+                        sum += wt * lerpAt([&](int yi) { return at(adaptH, x, yi, c); },
+                                           y + 0.5 + sgn * i * stepA);
+                        ws += wt;
+                    }
+                adapted[c] = sum / ws;
             }
-            // The flow from the read-back smoothed tensor.
-            glm::vec3 f = cpuFlow(A.at(x, y, 0), A.at(x, y, 1), A.at(x, y, 2));
+            // The flow of the CPU's edge-stopped smoothing of the read-back smoothed tensor.
+            glm::vec3 f = cpuFlow(adapted.x, adapted.y, adapted.z);
             anisoErr = std::max(anisoErr, static_cast<double>(std::abs(Fl.at(x, y, 2) - f.z)));
-            if (f.z > 0.05f && A.at(x, y, 0) + A.at(x, y, 2) > 1e-6f) {
+            if (f.z > 0.05f && adapted.x + adapted.z > 1e-6) {
                 double d = std::abs(Fl.at(x, y, 0) * f.x + Fl.at(x, y, 1) * f.y); // sign is free
                 flowErr = std::max(flowErr, 1.0 - d);
                 ++flowCount;
             }
         }
-    std::printf("tensor smoothing: max error %.2e; flow: %d anisotropic pixels, max 1 - |cos| %.2e, "
+    std::printf("tensor smoothing: max error %.2e; adaptive flow: %d anisotropic pixels, max 1 - |cos| %.2e, "
                 "anisotropy max error %.2e\n",
                 smoothErr, flowCount, flowErr, anisoErr);
     // Bilinear pairs: the filter weights of a GPU have limited sub-texel precision (1/256 on llvmpipe).
