@@ -1,11 +1,16 @@
-// Oil 11/13, flow-aligned smoothing of colour and brush noise (a line integral convolution), and the compose
-// of the result. LIC: a Gaussian of sigma = paintStrokeLength (x render scale) x max(1 + abstraction.B, 0)
+// Oil 11/13, flow-aligned smoothing of colour and brush noise (a line integral convolution), the dry brush,
+// and the compose of the result. LIC: a Gaussian of sigma = paintStrokeLength (x render scale) x max(1 + abstraction.B, 0)
 // (0..80 px) along the streamline of the adaptive tangent flow through the pixel, out to 1.5 sigma each way
 // in steps of at most 2.5 px (bilinear taps; longer steps would skip over the brush noise's cells and break
 // the strokes into beads), at most 12 a side. The streamline is two straight segments a side: along the
 // pixel's tangent, then, from half-way, along the tangent of the flow texel reached there (its sign kept
 // continuous), so strokes bend with the image structure at 3 flow fetches a pixel. sigma < 0.3 px leaves
-// the paint as is. Compose: the smoothed paint over the painted coverage (colour alpha); the bare background
+// the paint as is. Dry brush (pigment.G = a < 0): the brush only touches the high weave of the canvas and
+// the ridges of its bristle noise: with s = (h + n) / 2 (h = canvas height substrate.B, crisp: the weave
+// does not move with the strokes; n = the flow-smoothed brush noise, streaks along them), the paint is kept
+// by k = 1 - saturate(-(s + 0.52 a) x (20 - drybrushThreshold)): the colour goes to the canvas by 1 - k and
+// the mask (the relief) scales by k. At a = -1 paint stays where s > 0.52 (a broken layer on the peaks)
+// and the valleys are bare canvas; far beyond -1 none. Compose: the smoothed paint over the painted coverage (colour alpha); the bare background
 // keeps the canvas colour of the stylization, so no paint is smeared over it. Alpha stays the coverage.
 #include "../common/common.glsl"
 #include "oil_common.glsl"
@@ -14,10 +19,16 @@ uniform sampler2D u_paint;
 uniform sampler2D u_flow;
 uniform sampler2D u_abstractionCtrl;
 uniform sampler2D u_stylization;
+uniform sampler2D u_substrate;
+uniform sampler2D u_pigmentCtrl;
+uniform sampler2D u_paintMask;
+uniform vec3 u_substrateColor;
 uniform float u_paintStrokeLength; // px, x render scale
+uniform float u_drybrushThreshold;
 
 layout(location = 0) out vec4 o_paint;
 layout(location = 1) out vec4 o_stylization;
+layout(location = 2) out vec4 o_paintMask;
 
 vec4 smoothAlongFlow(ivec2 p) {
     vec4 centre = finiteOr0(texelFetch(u_paint, p, 0));
@@ -52,6 +63,18 @@ void main() {
     ivec2 p = pixelCoord();
     vec4 paint = smoothAlongFlow(p);
     o_paint = paint;
+    float mask = sane(texelFetch(u_paintMask, p, 0).r, 0.0, 4.0);
+    float a = controlAt(u_pigmentCtrl, p).g;
+    vec3 rgb = clamp(paint.rgb, 0.0, 1.0);
+    if (a < 0.0 && mask > 0.0) {
+        float h = clamp(finiteOr0(texelFetch(u_substrate, p, 0)).b, 0.0, 1.0);
+        float s = 0.5 * (h + clamp(paint.a, 0.0, 1.0));
+        float sharpness = 20.0 - sane(u_drybrushThreshold, 0.0, 20.0);
+        float keep = 1.0 - clamp(-(s + 0.52 * a) * sharpness, 0.0, 1.0);
+        rgb = mix(clamp(u_substrateColor, 0.0, 1.0), rgb, keep);
+        mask *= keep;
+    }
+    o_paintMask = vec4(mask, 0.0, 0.0, 1.0);
     vec4 c = finiteOr0(texelFetch(u_stylization, p, 0));
-    o_stylization = vec4(mix(clamp(c.rgb, 0.0, 1.0), clamp(paint.rgb, 0.0, 1.0), clamp(c.a, 0.0, 1.0)), c.a);
+    o_stylization = vec4(mix(clamp(c.rgb, 0.0, 1.0), rgb, clamp(c.a, 0.0, 1.0)), c.a);
 }

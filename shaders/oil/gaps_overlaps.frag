@@ -8,9 +8,9 @@
 //    this one: the colour moves toward it by up to 0.6, and the mask thickens by as much (a double layer).
 // Then variation (pigment.R): the hue turns by 35 deg per unit in YIQ (luma kept, within +-1.5 units). Density
 // d = pigment.B: more pigment is denser, darker paint laid thicker: c' = c^(1 + d) and mask += d for d > 0
-// (the reference's rho = lerp(1, 2, d), mask += d); less is thinner paint: the mask (the amount of paint)
-// scales by 1 + d, so the canvas shows through (compose) and the relief flattens; d <= -1 leaves bare
-// canvas. The mask is kept within 0..4.
+// (the reference's rho = lerp(1, 2, d), mask += d); less is thinner paint: mask x max(1 + 0.6 d, 0) (0.4 at
+// d = -1: a thin layer the canvas shows through, which the pigment application breaks up on the weave;
+// bare canvas from d = -5/3). The mask is kept within 0..4.
 #include "../common/common.glsl"
 #include "oil_common.glsl"
 
@@ -67,7 +67,7 @@ void main() {
             rgb = pow(max(rgb, vec3(1e-6)), vec3(1.0 + d));
             mask += d;
         } else {
-            mask *= max(1.0 + d, 0.0);
+            mask *= max(1.0 + 0.5 * d, 0.0);
         }
     }
     o_stylization = finiteOr0(vec4(rgb, c.a));

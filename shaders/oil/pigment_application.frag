@@ -1,11 +1,15 @@
-// Oil 10/13, pigment application (pigment.G = a) and the canvas under thin paint. The brush noise is first
-// pre-smoothed: a Gaussian of sigma 0.5 px (the centre and its four neighbours; the diagonal weights, e^-4,
-// are dropped), so the bristle grain does not alias when the flow smoothing samples it between texels. Dry
-// brush (a < 0): the brush only touches the high weave of the canvas and the ridges of its own bristle noise:
-// d = (h + n) / 2 + a (h = canvas height, n = the smoothed brush noise, both about 0..1); where d < 0 the
-// paint is lowered by t = saturate(-d x (20 - drybrushThreshold)): mask x (1 - t). A heavier load (a > 0)
-// lays more paint: mask + 0.5 a. Then the canvas shows through thin paint: rgb = lerp(canvas, rgb,
-// saturate(mask)). Writes paint = (rgb, smoothed noise) for the flow smoothing, and the mask.
+// Oil 10/13, pigment application: a heavier load (pigment.G = a > 0), thin paint (pigment.B < 0) scumbled
+// on the canvas, and the canvas under thin paint. The brush noise is first pre-smoothed: a Gaussian of sigma
+// 0.5 px (the centre and its four neighbours; the diagonal weights, e^-4, are dropped), so the bristle grain
+// does not alias when the flow smoothing samples it between texels.
+//  * A heavier load (a > 0) lays more paint: mask + 0.5 a. (A dry brush, a < 0, skips the canvas weave's
+//    valleys: that is applied after the flow smoothing, flow_smoothing.frag, so the bare weave stays crisp.)
+//  * Thin paint (density pigment.B = d < 0, the mask thinned in gaps_overlaps.frag) is scumbled: a thin,
+//    dry layer catches on the high weave and bristle ridges and leaves the low ones: with s = (h + n) / 2
+//    (h = canvas height substrate.B, n = the smoothed noise, both about 0..1),
+//    mask x lerp(1, 2 smoothstep(0.25, 0.65, s), saturate(-d)) (about as much paint, redistributed).
+// Then the canvas shows through thin paint: rgb = lerp(canvas, rgb, saturate(mask)). Writes paint = (rgb,
+// smoothed noise) for the flow smoothing, and the mask.
 #include "../common/common.glsl"
 #include "oil_common.glsl"
 
@@ -15,7 +19,6 @@ uniform sampler2D u_substrate;
 uniform sampler2D u_pigmentCtrl;
 uniform sampler2D u_paintMask;
 uniform vec3 u_substrateColor;
-uniform float u_drybrushThreshold;
 
 layout(location = 0) out vec4 o_paint;
 layout(location = 1) out vec4 o_paintMask;
@@ -32,15 +35,14 @@ void main() {
               (1.0 + 4.0 * w);
     n = clamp(n, -4.0, 5.0);
     float mask = sane(texelFetch(u_paintMask, p, 0).r, 0.0, 4.0);
-    float a = controlAt(u_pigmentCtrl, p).g;
-    if (mask > 0.0 && a != 0.0) {
-        if (a < 0.0) {
+    vec4 pigment = controlAt(u_pigmentCtrl, p);
+    float thin = clamp(-pigment.b, 0.0, 1.0);
+    if (mask > 0.0) {
+        mask += 0.5 * max(pigment.g, 0.0);
+        if (thin > 0.0) {
             float h = clamp(finiteOr0(texelFetch(u_substrate, p, 0)).b, 0.0, 1.0);
-            float d = 0.5 * (h + clamp(n, 0.0, 1.0)) + a;
-            float sharpness = 20.0 - sane(u_drybrushThreshold, 0.0, 20.0);
-            mask *= 1.0 - clamp(-d * sharpness, 0.0, 1.0);
-        } else {
-            mask += 0.5 * a;
+            float s = 0.5 * (h + clamp(n, 0.0, 1.0));
+            mask *= mix(1.0, 2.0 * smoothstep(0.25, 0.65, s), thin);
         }
     }
     mask = clamp(mask, 0.0, 4.0);

@@ -9,6 +9,7 @@
 #include "style/style.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -584,53 +585,131 @@ TEST_F(Oil, BrushNoiseMovesWithAnObjectTranslatingByThreePixelsAFrame) {
     run(false);
 }
 
-TEST_F(Oil, DensityPlusOneIsDenserAndMinusOneThinnerInWatercolorAndOil) {
-    front = true;
+namespace {
+
+// Three spheres of one colour side by side, seen from the front; `painted` values on the left and right ones.
+Scene threeTwins(ControlMap map, glm::vec3 left, glm::vec3 right, std::array<int, 3>& n) {
     Scene scene;
-    std::array<int, 3> n{};
     const float xs[3] = {-2.3f, 0.0f, 2.3f};
     for (int i = 0; i < 3; ++i)
         n[static_cast<size_t>(i)] = addObject(scene, "S" + std::to_string(i), makeSphere(1.0f, 48, 24),
                                               glm::vec3(0.75f, 0.45f, 0.3f), glm::vec3(xs[i], 0.0f, 0.0f));
-    paint(scene, n[0], ControlMap::Pigment, glm::vec3(0.0f, 0.0f, 1.0f));
-    paint(scene, n[2], ControlMap::Pigment, glm::vec3(0.0f, 0.0f, -1.0f));
+    paint(scene, n[0], map, left);
+    paint(scene, n[2], map, right);
+    return scene;
+}
+
+// Per third of the image (one twin each), over the object's pixels: mean luma, distance to white paper,
+// distance to the canvas (the mean colour of the background in the same render), chroma (max - min of
+// RGB), relief (slope length), and the share of pixels within 0.05 of the canvas colour.
+struct Thirds {
+    double luma[3] = {}, dist[3] = {}, toCanvas[3] = {}, chroma[3] = {}, relief[3] = {}, canvasShare[3] = {};
+    double canvasChroma = 0.0;
+};
+
+double chromaOf(glm::vec3 c) {
+    return std::max({c.r, c.g, c.b}) - std::min({c.r, c.g, c.b});
+}
+
+Thirds measureThirds(const Image& out, const Image& cov, const Image& relief) {
+    Thirds m;
+    glm::dvec3 canvas(0.0);
+    int nCanvas = 0;
+    for (int y = 0; y < out.height; ++y)
+        for (int x = 0; x < out.width; ++x)
+            if (cov.at(x, y, 3) < 0.01f) {
+                canvas += glm::dvec3(glm::vec3(pixel(out, x, y)));
+                ++nCanvas;
+            }
+    canvas /= std::max(nCanvas, 1);
+    m.canvasChroma = chromaOf(glm::vec3(canvas));
+    int cnt[3] = {0, 0, 0};
+    for (int y = 0; y < out.height; ++y)
+        for (int x = 0; x < out.width; ++x) {
+            if (cov.at(x, y, 3) < 0.5f) continue;
+            int t = std::clamp(x * 3 / out.width, 0, 2);
+            glm::vec3 c = glm::vec3(pixel(out, x, y));
+            double d = glm::length(glm::dvec3(c) - canvas);
+            m.luma[t] += lumaOf(c);
+            m.dist[t] += glm::length(glm::vec3(1.0f) - c);
+            m.toCanvas[t] += d;
+            m.chroma[t] += chromaOf(c);
+            m.canvasShare[t] += d < 0.05;
+            if (!relief.pixels.empty()) m.relief[t] += std::hypot(relief.at(x, y, 0), relief.at(x, y, 1));
+            ++cnt[t];
+        }
+    for (int t = 0; t < 3; ++t)
+        for (double* v : {m.luma, m.dist, m.toCanvas, m.chroma, m.relief, m.canvasShare})
+            v[t] /= std::max(cnt[t], 1);
+    return m;
+}
+
+} // namespace
+
+TEST_F(Oil, DensityPlusOneIsDenserAndMinusOneThinnerInWatercolorAndOil) {
+    front = true;
+    std::array<int, 3> n{};
+    Scene scene =
+        threeTwins(ControlMap::Pigment, glm::vec3(0.0f, 0.0f, 1.0f), glm::vec3(0.0f, 0.0f, -1.0f), n);
     const int w = 192, h = 64;
     for (const char* style : {"watercolor", "oil"}) {
+        const bool oil = std::string(style) == "oil";
         scene.stylization.style = style;
         renderer->invalidateScene();
         renderFrame(scene, w, h);
         Image out = renderer->readTarget("output"), cov = renderer->readTarget("colour");
-        Image imp = std::string(style) == "oil" ? renderer->readTarget("paintRelief") : Image{};
+        Thirds m = measureThirds(out, cov, oil ? renderer->readTarget("paintRelief") : Image{});
         dumpImage(out, std::string("density_twins_") + style);
-        double luma[3] = {0, 0, 0}, dist[3] = {0, 0, 0}, relief[3] = {0, 0, 0};
-        int cnt[3] = {0, 0, 0};
-        for (int y = 0; y < h; ++y)
-            for (int x = 0; x < w; ++x) {
-                if (cov.at(x, y, 3) < 0.5f) continue;
-                int t = std::clamp(x * 3 / w, 0, 2);
-                glm::vec3 c = glm::vec3(pixel(out, x, y));
-                luma[t] += lumaOf(c);
-                dist[t] += glm::length(glm::vec3(1.0f) - c);
-                if (!imp.pixels.empty()) relief[t] += std::hypot(imp.at(x, y, 0), imp.at(x, y, 1));
-                ++cnt[t];
-            }
-        for (int t = 0; t < 3; ++t) {
-            luma[t] /= std::max(cnt[t], 1);
-            dist[t] /= std::max(cnt[t], 1);
-            relief[t] /= std::max(cnt[t], 1);
+        std::printf(
+            "%s: luma %.3f / %.3f / %.3f (+1 / 0 / -1), distance to paper %.3f / %.3f / %.3f, to the "
+            "canvas %.3f / %.3f / %.3f, chroma %.3f / %.3f / %.3f (canvas %.3f), relief %.3f / %.3f / "
+            "%.3f\n",
+            style, m.luma[0], m.luma[1], m.luma[2], m.dist[0], m.dist[1], m.dist[2], m.toCanvas[0],
+            m.toCanvas[1], m.toCanvas[2], m.chroma[0], m.chroma[1], m.chroma[2], m.canvasChroma, m.relief[0],
+            m.relief[1], m.relief[2]);
+        EXPECT_LT(m.luma[0], m.luma[1] - 0.03) << style;
+        EXPECT_GT(m.luma[2], m.luma[1] + 0.03) << style;
+        if (!oil) {
+            EXPECT_LT(m.dist[2], 0.5 * m.dist[1]) << style;
+            continue;
         }
-        std::printf("%s: luma %.3f / %.3f / %.3f (+1 / 0 / -1), distance to paper %.3f / %.3f / %.3f, relief "
-                    "%.3f / %.3f / %.3f\n",
-                    style, luma[0], luma[1], luma[2], dist[0], dist[1], dist[2], relief[0], relief[1],
-                    relief[2]);
-        EXPECT_LT(luma[0], luma[1] - 0.03) << style;
-        EXPECT_GT(luma[2], luma[1] + 0.03) << style;
-        EXPECT_LT(dist[2], 0.5 * dist[1]) << style;
-        if (std::string(style) == "oil") {
-            EXPECT_GT(relief[0], 1.3 * relief[1]); // thicker paint, more relief
-            EXPECT_LT(relief[2], 0.2 * relief[1]); // thinner paint, (almost) none
-        }
+        EXPECT_GT(m.relief[0], 1.3 * m.relief[1]); // thicker paint, more relief
+        // Thin paint at -1 is a scumble: lighter and flatter than at 0, the canvas showing through, but the
+        // object's colour still there (well away from the canvas, a clear share of its chroma).
+        EXPECT_LT(m.dist[2], 0.8 * m.dist[1]);
+        EXPECT_LT(m.relief[2], 0.6 * m.relief[1]);
+        EXPECT_GT(m.toCanvas[2], 0.08);
+        EXPECT_GT(m.toCanvas[2], 0.25 * m.toCanvas[1]);
+        EXPECT_GT(m.chroma[2], m.canvasChroma + 0.05);
+        EXPECT_GT(m.chroma[2], 0.25 * m.chroma[1]);
+        EXPECT_LT(m.canvasShare[2], 0.5); // not bare canvas
     }
+}
+
+TEST_F(Oil, DryBrushAtMinusOneLeavesABrokenLayerInTheObjectsColour) {
+    // Application -1 (pigment.G): paint only on the high weave, canvas in its valleys; +1 (a heavier load)
+    // does not lighten anything.
+    front = true;
+    std::array<int, 3> n{};
+    Scene scene =
+        threeTwins(ControlMap::Pigment, glm::vec3(0.0f, 1.0f, 0.0f), glm::vec3(0.0f, -1.0f, 0.0f), n);
+    scene.stylization.style = "oil";
+    renderFrame(scene, 192, 64);
+    Image out = renderer->readTarget("output"), cov = renderer->readTarget("colour");
+    Thirds m = measureThirds(out, cov, renderer->readTarget("paintRelief"));
+    dumpImage(out, "oil_dry_brush_twins");
+    std::printf("dry brush: luma %.3f / %.3f / %.3f (+1 / 0 / -1), to the canvas %.3f / %.3f / %.3f, chroma "
+                "%.3f / %.3f / %.3f (canvas %.3f), pixels at the canvas colour %.1f%% / %.1f%% / %.1f%%\n",
+                m.luma[0], m.luma[1], m.luma[2], m.toCanvas[0], m.toCanvas[1], m.toCanvas[2], m.chroma[0],
+                m.chroma[1], m.chroma[2], m.canvasChroma, 100 * m.canvasShare[0], 100 * m.canvasShare[1],
+                100 * m.canvasShare[2]);
+    EXPECT_LE(m.luma[0], m.luma[1] + 0.01);
+    EXPECT_GT(m.luma[2], m.luma[1] + 0.03);               // lighter: canvas shows
+    EXPECT_GT(m.canvasShare[2], m.canvasShare[1] + 0.05); // bare canvas in the weave's valleys ...
+    EXPECT_LT(m.canvasShare[2], 0.8);                     // ... but paint on its peaks
+    EXPECT_GT(m.toCanvas[2], 0.25 * m.toCanvas[1]);
+    EXPECT_GT(m.chroma[2], m.canvasChroma + 0.05);
+    EXPECT_GT(m.chroma[2], 0.25 * m.chroma[1]);
 }
 
 TEST_F(Oil, EveryDeclaredChannelChangesTheRenderAndTheUnusedOnesAreListed) {
