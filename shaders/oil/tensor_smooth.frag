@@ -1,8 +1,9 @@
 // Oil 5-6/13, Gaussian smoothing of the structure tensor, separable (HORIZONTAL, then VERTICAL), sigma =
 // paintStrokeWidth (x render scale) x max(1 + abstraction.R, 0.1), within 0.5..40 px, over 1.5 sigma a side (the
 // truncated Gaussian is renormalised; a smoother tensor gains nothing visible from the tails).
-// Pairs of taps are read with one bilinear fetch at their weighted centre (exact for a linear filter), so
-// the default width costs 5 fetches a pass. A (the pixel's Lab L) is passed through unsmoothed.
+// Every tap is a texel fetch (clamp addressing): on llvmpipe a bilinear fetch costs four texel reads, so
+// reading pairs of taps with one bilinear fetch (the GPU trick) costs twice as much; the default width costs
+// 9 fetches a pass. A (the pixel's Lab L) is passed through unsmoothed.
 // The VERTICAL pass also takes the tangent flow of the smoothed tensor (tangentFlow in oil_common.glsl) and
 // smooths the Sobel edges along it: a Gaussian of sigma 1 px (x render scale) on the straight line through
 // the pixel, 3 bilinear taps at 0 and +-1.5 sigma (weights of a sigma-1 Gaussian there). Edges that follow the
@@ -13,13 +14,13 @@
 #ifdef HORIZONTAL
 uniform sampler2D u_tensor;
 #define SOURCE u_tensor
-const vec2 kAxis = vec2(1.0, 0.0);
+const ivec2 kAxis = ivec2(1, 0);
 layout(location = 0) out vec4 o_tensorTmp;
 #else
 uniform sampler2D u_tensorTmp;
 uniform sampler2D u_edges;
 #define SOURCE u_tensorTmp
-const vec2 kAxis = vec2(0.0, 1.0);
+const ivec2 kAxis = ivec2(0, 1);
 layout(location = 0) out vec4 o_tensor;
 layout(location = 1) out vec4 o_flowEdges;
 #endif
@@ -31,16 +32,14 @@ void main() {
     float width = controlAt(u_abstractionCtrl, p).r;
     float sigma = clamp(sane(u_paintStrokeWidth, 0.0, 1e3) * max(1.0 + width, 0.1), 0.5, 40.0);
     int radius = int(ceil(1.5 * sigma));
-    vec2 x = vec2(p) + 0.5;
+    ivec2 last = textureSize(SOURCE, 0) - 1;
     vec4 centre = finiteOr0(texelFetch(SOURCE, p, 0));
     vec4 sum = centre;
     float wsum = 1.0;
-    for (int i = 1; i <= radius; i += 2) {
-        float w1 = gaussian(float(i), sigma), w2 = i + 1 <= radius ? gaussian(float(i + 1), sigma) : 0.0;
-        float w = w1 + w2;
-        float o = float(i) + w2 / w;
-        sum += w * (finiteOr0(textureLod(SOURCE, (x + o * kAxis) / u_targetSize, 0.0)) +
-                    finiteOr0(textureLod(SOURCE, (x - o * kAxis) / u_targetSize, 0.0)));
+    for (int i = 1; i <= radius; ++i) {
+        float w = gaussian(float(i), sigma);
+        sum += w * (finiteOr0(texelFetch(SOURCE, clamp(p + i * kAxis, ivec2(0), last), 0)) +
+                    finiteOr0(texelFetch(SOURCE, clamp(p - i * kAxis, ivec2(0), last), 0)));
         wsum += 2.0 * w;
     }
     vec4 tensor = finiteOr0(vec4(sum.rgb / wsum, centre.a)); // A (the pixel's Lab L) is not smoothed
@@ -48,6 +47,7 @@ void main() {
     o_tensorTmp = tensor;
 #else
     o_tensor = tensor;
+    vec2 x = vec2(p) + 0.5;
     vec2 t = tangentFlow(tensor.rgb).xy;
     vec2 o = t * sane(u_renderScale, 0.25, 2.0) * 1.5;
     float w = gaussian(1.5, 1.0);
