@@ -9,6 +9,7 @@
 #include "style/style.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -21,11 +22,9 @@ using namespace easel::testing;
 namespace {
 
 const char* const kOilPasses[] = {
-    "gapsOverlaps",       "pigmentDensity",     "bilateralH",    "bilateralV",     "rgbToLab",
-    "structureTensor",    "tensorSmoothH",      "tensorSmoothV", "tangentFlow",    "edgeFlowSmoothing",
-    "adaptiveSmoothH",    "adaptiveSmoothV",    "adaptiveFlow",  "noiseAdvection", "noiseSynthesis",
-    "noisePresmooth",     "pigmentApplication", "flowSmoothing", "impasto",        "compose",
-    "substrateDistortion"};
+    "gapsOverlaps",  "bilateralH",      "bilateralV",         "structureTensor", "tensorSmoothH",
+    "tensorSmoothV", "adaptiveSmoothH", "adaptiveSmoothV",    "noiseAdvection",  "pigmentApplication",
+    "flowSmoothing", "impasto",         "substrateDistortion"};
 
 // Reads image rows bottom-up as GL does (the Images are top-down): texel (x, y) of a GL texture of height h
 // is img.at(x, h - 1 - y). CPU references work in GL coordinates so that they match the shaders' offsets.
@@ -152,7 +151,7 @@ TEST_F(Oil, AllPassesRunInOrderImpastoLightingReplacesSubstrateLightingAndEveryT
     EXPECT_EQ(names, expected);
     for (const auto& t : renderer->graph().targets()) {
         EXPECT_TRUE(allFinite(renderer->readTarget(t.name))) << t.name;
-        if (t.name == "lab" || t.name == "tensor" || t.name == "flow") {
+        if (t.name == "lab" || t.name == "tensor" || t.name == "tensorTmp" || t.name == "noiseCoords") {
             EXPECT_EQ(t.format, TargetFormat::RGBA32F) << t.name;
         }
     }
@@ -166,8 +165,12 @@ TEST_F(Oil, AllPassesRunInOrderImpastoLightingReplacesSubstrateLightingAndEveryT
 }
 
 TEST_F(Oil, RgbToLabMatchesCpuReference) {
+    // The bilateral V pass writes the smoothed colour and its Lab. Without colour smoothing the colour it
+    // writes (and the test reads back) is exactly the one converted; with it, the conversion happens before
+    // the colour is rounded to the stylization's format.
     Scene scene = demoOil();
-    enableUpTo("rgbToLab");
+    scene.stylization.params["paintSmoothing"] = 0.0;
+    enableUpTo("bilateralV");
     renderFrame(scene, 64, 40);
     Image in = renderer->readTarget("stylization"), lab = renderer->readTarget("lab");
     float maxErr = 0.0f;
@@ -218,12 +221,14 @@ TEST_F(Oil, StructureTensorItsSmoothingAndTheFlowMatchCpuReferences) {
     enableUpTo("tensorSmoothV");
     renderFrame(scene, w, h);
     Image smooth = renderer->readTarget("tensor");
-    // The flow from the final (edge-stopped) tensor, both read back from one frame. (A disabled pass copies
-    // its first input to its first output, so the flow is checked with every pass up to it on.)
-    enableUpTo("adaptiveFlow");
+    // The adaptive flow: the edge-stopped smoothing of the smoothed tensor and its tangent flow, written by
+    // one pass (adaptiveSmoothV). With fidelity 0 no tap stops, so the reference is the plain separable
+    // Gaussian of sigma 2 x width at 3 bilinear taps a side out to 2 sigma (clamp addressing), then the flow.
+    scene.stylization.params["paintStrokeFidelity"] = 0.0;
+    enableUpTo("adaptiveSmoothV");
     renderFrame(scene, w, h);
-    Image adapted = renderer->readTarget("tensor"), flow = renderer->readTarget("flow");
-    GlView S{smooth}, A{adapted}, Fl{flow};
+    Image flow = renderer->readTarget("flow");
+    GlView S{smooth}, Fl{flow};
     const double sigma = 2.0;
     const int radius = 3; // 1.5 sigma
     std::vector<double> tmp(static_cast<size_t>(w * h * 3));
@@ -238,11 +243,38 @@ TEST_F(Oil, StructureTensorItsSmoothingAndTheFlowMatchCpuReferences) {
                 }
                 tmp[static_cast<size_t>((y * w + x) * 3 + c)] = sum / ws;
             }
+    const double sigmaA = 2.0 * sigma, stepA = 2.0 * sigmaA / 3.0;
+    std::vector<double> adaptH(static_cast<size_t>(w * h * 3));
+    auto at = [&](const std::vector<double>& v, int x, int y, int c) {
+        x = std::clamp(x, 0, w - 1);
+        y = std::clamp(y, 0, h - 1);
+        return v[static_cast<size_t>((y * w + x) * 3 + c)];
+    };
+    // Linear interpolation along one axis at a position in pixels (texel centres at +0.5), clamp-to-edge.
+    auto lerpAt = [&](const std::function<double(int)>& texel, double pos) {
+        double f = pos - 0.5;
+        int i0 = static_cast<int>(std::floor(f));
+        double a = f - i0;
+        return texel(i0) * (1.0 - a) + texel(i0 + 1) * a;
+    };
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x)
+            for (int c = 0; c < 3; ++c) {
+                double sum = S.at(x, y, c), ws = 1.0;
+                for (int sgn = -1; sgn <= 1; sgn += 2)
+                    for (int i = 1; i <= 3; ++i) {
+                        double wt = std::exp(-0.5 * (i * stepA) * (i * stepA) / (sigmaA * sigmaA));
+                        sum += wt * lerpAt([&](int xi) { return static_cast<double>(S.at(xi, y, c)); },
+                                           x + 0.5 + sgn * i * stepA);
+                        ws += wt;
+                    }
+                adaptH[static_cast<size_t>((y * w + x) * 3 + c)] = sum / ws;
+            }
     double smoothErr = 0.0, flowErr = 0.0, anisoErr = 0.0;
     int flowCount = 0;
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) {
-            glm::dvec3 ref(0.0);
+            glm::dvec3 ref(0.0), adapted(0.0);
             for (int c = 0; c < 3; ++c) {
                 double sum = 0, ws = 0;
                 for (int i = -radius; i <= radius; ++i) {
@@ -252,17 +284,27 @@ TEST_F(Oil, StructureTensorItsSmoothingAndTheFlowMatchCpuReferences) {
                 }
                 ref[c] = sum / ws;
                 smoothErr = std::max(smoothErr, std::abs(S.at(x, y, c) - ref[c]));
+                sum = at(adaptH, x, y, c);
+                ws = 1.0;
+                for (int sgn = -1; sgn <= 1; sgn += 2)
+                    for (int i = 1; i <= 3; ++i) {
+                        double wt = std::exp(-0.5 * (i * stepA) * (i * stepA) / (sigmaA * sigmaA));
+                        sum += wt * lerpAt([&](int yi) { return at(adaptH, x, yi, c); },
+                                           y + 0.5 + sgn * i * stepA);
+                        ws += wt;
+                    }
+                adapted[c] = sum / ws;
             }
-            // The flow from the read-back smoothed tensor.
-            glm::vec3 f = cpuFlow(A.at(x, y, 0), A.at(x, y, 1), A.at(x, y, 2));
+            // The flow of the CPU's edge-stopped smoothing of the read-back smoothed tensor.
+            glm::vec3 f = cpuFlow(adapted.x, adapted.y, adapted.z);
             anisoErr = std::max(anisoErr, static_cast<double>(std::abs(Fl.at(x, y, 2) - f.z)));
-            if (f.z > 0.05f && A.at(x, y, 0) + A.at(x, y, 2) > 1e-6f) {
+            if (f.z > 0.05f && adapted.x + adapted.z > 1e-6) {
                 double d = std::abs(Fl.at(x, y, 0) * f.x + Fl.at(x, y, 1) * f.y); // sign is free
                 flowErr = std::max(flowErr, 1.0 - d);
                 ++flowCount;
             }
         }
-    std::printf("tensor smoothing: max error %.2e; flow: %d anisotropic pixels, max 1 - |cos| %.2e, "
+    std::printf("tensor smoothing: max error %.2e; adaptive flow: %d anisotropic pixels, max 1 - |cos| %.2e, "
                 "anisotropy max error %.2e\n",
                 smoothErr, flowCount, flowErr, anisoErr);
     // Bilinear pairs: the filter weights of a GPU have limited sub-texel precision (1/256 on llvmpipe).
@@ -543,53 +585,131 @@ TEST_F(Oil, BrushNoiseMovesWithAnObjectTranslatingByThreePixelsAFrame) {
     run(false);
 }
 
-TEST_F(Oil, DensityPlusOneIsDenserAndMinusOneThinnerInWatercolorAndOil) {
-    front = true;
+namespace {
+
+// Three spheres of one colour side by side, seen from the front; `painted` values on the left and right ones.
+Scene threeTwins(ControlMap map, glm::vec3 left, glm::vec3 right, std::array<int, 3>& n) {
     Scene scene;
-    std::array<int, 3> n{};
     const float xs[3] = {-2.3f, 0.0f, 2.3f};
     for (int i = 0; i < 3; ++i)
         n[static_cast<size_t>(i)] = addObject(scene, "S" + std::to_string(i), makeSphere(1.0f, 48, 24),
                                               glm::vec3(0.75f, 0.45f, 0.3f), glm::vec3(xs[i], 0.0f, 0.0f));
-    paint(scene, n[0], ControlMap::Pigment, glm::vec3(0.0f, 0.0f, 1.0f));
-    paint(scene, n[2], ControlMap::Pigment, glm::vec3(0.0f, 0.0f, -1.0f));
+    paint(scene, n[0], map, left);
+    paint(scene, n[2], map, right);
+    return scene;
+}
+
+// Per third of the image (one twin each), over the object's pixels: mean luma, distance to white paper,
+// distance to the canvas (the mean colour of the background in the same render), chroma (max - min of
+// RGB), relief (slope length), and the share of pixels within 0.05 of the canvas colour.
+struct Thirds {
+    double luma[3] = {}, dist[3] = {}, toCanvas[3] = {}, chroma[3] = {}, relief[3] = {}, canvasShare[3] = {};
+    double canvasChroma = 0.0;
+};
+
+double chromaOf(glm::vec3 c) {
+    return std::max({c.r, c.g, c.b}) - std::min({c.r, c.g, c.b});
+}
+
+Thirds measureThirds(const Image& out, const Image& cov, const Image& relief) {
+    Thirds m;
+    glm::dvec3 canvas(0.0);
+    int nCanvas = 0;
+    for (int y = 0; y < out.height; ++y)
+        for (int x = 0; x < out.width; ++x)
+            if (cov.at(x, y, 3) < 0.01f) {
+                canvas += glm::dvec3(glm::vec3(pixel(out, x, y)));
+                ++nCanvas;
+            }
+    canvas /= std::max(nCanvas, 1);
+    m.canvasChroma = chromaOf(glm::vec3(canvas));
+    int cnt[3] = {0, 0, 0};
+    for (int y = 0; y < out.height; ++y)
+        for (int x = 0; x < out.width; ++x) {
+            if (cov.at(x, y, 3) < 0.5f) continue;
+            int t = std::clamp(x * 3 / out.width, 0, 2);
+            glm::vec3 c = glm::vec3(pixel(out, x, y));
+            double d = glm::length(glm::dvec3(c) - canvas);
+            m.luma[t] += lumaOf(c);
+            m.dist[t] += glm::length(glm::vec3(1.0f) - c);
+            m.toCanvas[t] += d;
+            m.chroma[t] += chromaOf(c);
+            m.canvasShare[t] += d < 0.05;
+            if (!relief.pixels.empty()) m.relief[t] += std::hypot(relief.at(x, y, 0), relief.at(x, y, 1));
+            ++cnt[t];
+        }
+    for (int t = 0; t < 3; ++t)
+        for (double* v : {m.luma, m.dist, m.toCanvas, m.chroma, m.relief, m.canvasShare})
+            v[t] /= std::max(cnt[t], 1);
+    return m;
+}
+
+} // namespace
+
+TEST_F(Oil, DensityPlusOneIsDenserAndMinusOneThinnerInWatercolorAndOil) {
+    front = true;
+    std::array<int, 3> n{};
+    Scene scene =
+        threeTwins(ControlMap::Pigment, glm::vec3(0.0f, 0.0f, 1.0f), glm::vec3(0.0f, 0.0f, -1.0f), n);
     const int w = 192, h = 64;
     for (const char* style : {"watercolor", "oil"}) {
+        const bool oil = std::string(style) == "oil";
         scene.stylization.style = style;
         renderer->invalidateScene();
         renderFrame(scene, w, h);
         Image out = renderer->readTarget("output"), cov = renderer->readTarget("colour");
-        Image imp = std::string(style) == "oil" ? renderer->readTarget("paintRelief") : Image{};
+        Thirds m = measureThirds(out, cov, oil ? renderer->readTarget("paintRelief") : Image{});
         dumpImage(out, std::string("density_twins_") + style);
-        double luma[3] = {0, 0, 0}, dist[3] = {0, 0, 0}, relief[3] = {0, 0, 0};
-        int cnt[3] = {0, 0, 0};
-        for (int y = 0; y < h; ++y)
-            for (int x = 0; x < w; ++x) {
-                if (cov.at(x, y, 3) < 0.5f) continue;
-                int t = std::clamp(x * 3 / w, 0, 2);
-                glm::vec3 c = glm::vec3(pixel(out, x, y));
-                luma[t] += lumaOf(c);
-                dist[t] += glm::length(glm::vec3(1.0f) - c);
-                if (!imp.pixels.empty()) relief[t] += std::hypot(imp.at(x, y, 0), imp.at(x, y, 1));
-                ++cnt[t];
-            }
-        for (int t = 0; t < 3; ++t) {
-            luma[t] /= std::max(cnt[t], 1);
-            dist[t] /= std::max(cnt[t], 1);
-            relief[t] /= std::max(cnt[t], 1);
+        std::printf(
+            "%s: luma %.3f / %.3f / %.3f (+1 / 0 / -1), distance to paper %.3f / %.3f / %.3f, to the "
+            "canvas %.3f / %.3f / %.3f, chroma %.3f / %.3f / %.3f (canvas %.3f), relief %.3f / %.3f / "
+            "%.3f\n",
+            style, m.luma[0], m.luma[1], m.luma[2], m.dist[0], m.dist[1], m.dist[2], m.toCanvas[0],
+            m.toCanvas[1], m.toCanvas[2], m.chroma[0], m.chroma[1], m.chroma[2], m.canvasChroma, m.relief[0],
+            m.relief[1], m.relief[2]);
+        EXPECT_LT(m.luma[0], m.luma[1] - 0.03) << style;
+        EXPECT_GT(m.luma[2], m.luma[1] + 0.03) << style;
+        if (!oil) {
+            EXPECT_LT(m.dist[2], 0.5 * m.dist[1]) << style;
+            continue;
         }
-        std::printf("%s: luma %.3f / %.3f / %.3f (+1 / 0 / -1), distance to paper %.3f / %.3f / %.3f, relief "
-                    "%.3f / %.3f / %.3f\n",
-                    style, luma[0], luma[1], luma[2], dist[0], dist[1], dist[2], relief[0], relief[1],
-                    relief[2]);
-        EXPECT_LT(luma[0], luma[1] - 0.03) << style;
-        EXPECT_GT(luma[2], luma[1] + 0.03) << style;
-        EXPECT_LT(dist[2], 0.5 * dist[1]) << style;
-        if (std::string(style) == "oil") {
-            EXPECT_GT(relief[0], 1.3 * relief[1]); // thicker paint, more relief
-            EXPECT_LT(relief[2], 0.2 * relief[1]); // thinner paint, (almost) none
-        }
+        EXPECT_GT(m.relief[0], 1.3 * m.relief[1]); // thicker paint, more relief
+        // Thin paint at -1 is a scumble: lighter and flatter than at 0, the canvas showing through, but the
+        // object's colour still there (well away from the canvas, a clear share of its chroma).
+        EXPECT_LT(m.dist[2], 0.8 * m.dist[1]);
+        EXPECT_LT(m.relief[2], 0.6 * m.relief[1]);
+        EXPECT_GT(m.toCanvas[2], 0.08);
+        EXPECT_GT(m.toCanvas[2], 0.25 * m.toCanvas[1]);
+        EXPECT_GT(m.chroma[2], m.canvasChroma + 0.05);
+        EXPECT_GT(m.chroma[2], 0.25 * m.chroma[1]);
+        EXPECT_LT(m.canvasShare[2], 0.5); // not bare canvas
     }
+}
+
+TEST_F(Oil, DryBrushAtMinusOneLeavesABrokenLayerInTheObjectsColour) {
+    // Application -1 (pigment.G): paint only on the high weave, canvas in its valleys; +1 (a heavier load)
+    // does not lighten anything.
+    front = true;
+    std::array<int, 3> n{};
+    Scene scene =
+        threeTwins(ControlMap::Pigment, glm::vec3(0.0f, 1.0f, 0.0f), glm::vec3(0.0f, -1.0f, 0.0f), n);
+    scene.stylization.style = "oil";
+    renderFrame(scene, 192, 64);
+    Image out = renderer->readTarget("output"), cov = renderer->readTarget("colour");
+    Thirds m = measureThirds(out, cov, renderer->readTarget("paintRelief"));
+    dumpImage(out, "oil_dry_brush_twins");
+    std::printf("dry brush: luma %.3f / %.3f / %.3f (+1 / 0 / -1), to the canvas %.3f / %.3f / %.3f, chroma "
+                "%.3f / %.3f / %.3f (canvas %.3f), pixels at the canvas colour %.1f%% / %.1f%% / %.1f%%\n",
+                m.luma[0], m.luma[1], m.luma[2], m.toCanvas[0], m.toCanvas[1], m.toCanvas[2], m.chroma[0],
+                m.chroma[1], m.chroma[2], m.canvasChroma, 100 * m.canvasShare[0], 100 * m.canvasShare[1],
+                100 * m.canvasShare[2]);
+    EXPECT_LE(m.luma[0], m.luma[1] + 0.01);
+    EXPECT_GT(m.luma[2], m.luma[1] + 0.03);               // lighter: canvas shows
+    EXPECT_GT(m.canvasShare[2], m.canvasShare[1] + 0.05); // bare canvas in the weave's valleys ...
+    EXPECT_LT(m.canvasShare[2], 0.8);                     // ... but paint on its peaks
+    EXPECT_GT(m.toCanvas[2], 0.25 * m.toCanvas[1]);
+    EXPECT_GT(m.chroma[2], m.canvasChroma + 0.05);
+    EXPECT_GT(m.chroma[2], 0.25 * m.chroma[1]);
 }
 
 TEST_F(Oil, EveryDeclaredChannelChangesTheRenderAndTheUnusedOnesAreListed) {
