@@ -172,14 +172,16 @@ void importAnimations(const tinygltf::Model& model, Scene& scene) {
                      std::to_string(scene.nodes.size()) + " nodes)");
             auto path = parseAnimationPath(gc.target_path);
             if (!path) {
-                scene.warnings.push_back(cp + ": " +
-                                         (gc.target_path == "weights"
-                                              ? std::string("morph-target weights are")
-                                              : "path '" + gc.target_path + "' is") +
-                                         " not animated (channel skipped)");
+                scene.warnings.push_back(cp + ": path '" + gc.target_path +
+                                         "' is not animated (channel skipped)");
                 continue;
             }
-            if (scene.nodes[static_cast<size_t>(gc.target_node)].transform.useMatrix)
+            const bool weights = *path == AnimationPath::Weights;
+            const size_t targets = weights ? nodeMorphTargets(scene, gc.target_node) : 0;
+            if (weights && targets == 0)
+                fail(cp + "/target/node: node " + std::to_string(gc.target_node) +
+                     " has no mesh with morph targets (a weights channel needs them)");
+            if (!weights && scene.nodes[static_cast<size_t>(gc.target_node)].transform.useMatrix)
                 fail(cp + "/target/node: node " + std::to_string(gc.target_node) +
                      " has a matrix; glTF animates only nodes with TRS");
             const size_t si = static_cast<size_t>(gc.sampler);
@@ -196,12 +198,17 @@ void importAnimations(const tinygltf::Model& model, Scene& scene) {
                          "' (STEP, LINEAR or CUBICSPLINE)");
                 s.interpolation = *interp;
                 s.input = readFloats(model, gs.input, 1, false, sp + "/input");
-                s.output = readFloats(model, gs.output, animationComponents(*path),
-                                      *path == AnimationPath::Rotation, sp + "/output");
-                if (auto err = checkAnimationSampler(s, *path)) fail(sp + ": " + *err);
+                // Weights are a SCALAR accessor holding every target's weight per key.
+                s.output = readFloats(model, gs.output, weights ? 1 : animationComponents(*path),
+                                      *path == AnimationPath::Rotation || weights, sp + "/output");
+                if (auto err = checkAnimationSampler(s, *path, targets)) fail(sp + ": " + *err);
                 samplerIndex[si] = static_cast<int>(anim.samplers.size());
                 samplerPath[si] = *path;
                 anim.samplers.push_back(std::move(s));
+            } else if (weights) { // a sampler shared by weights channels of meshes with other target counts
+                if (auto err = checkAnimationSampler(anim.samplers[static_cast<size_t>(samplerIndex[si])],
+                                                     *path, targets))
+                    fail(ap + "/samplers/" + std::to_string(si) + ": " + *err + " (for " + cp + ")");
             }
             anim.channels.push_back({samplerIndex[si], gc.target_node, *path});
         }
@@ -220,11 +227,12 @@ nlohmann::json exportAnimations(const Scene& scene, const AddFloatAccessor& addA
             if (c.node < 0 || static_cast<size_t>(c.node) >= scene.nodes.size()) continue;
             if (c.sampler < 0 || static_cast<size_t>(c.sampler) >= a.samplers.size()) continue;
             const AnimationSampler& s = a.samplers[static_cast<size_t>(c.sampler)];
-            if (checkAnimationSampler(s, c.path)) continue;
+            const bool weights = c.path == AnimationPath::Weights;
+            if (checkAnimationSampler(s, c.path, weights ? nodeMorphTargets(scene, c.node) : 0)) continue;
             int& w = written[static_cast<size_t>(c.sampler)];
             if (w < 0) {
                 int input = addAccessor(s.input, 1, true);
-                int output = addAccessor(s.output, animationComponents(c.path), false);
+                int output = addAccessor(s.output, weights ? 1 : animationComponents(c.path), false);
                 samplers.push_back({{"input", input},
                                     {"output", output},
                                     {"interpolation", animationInterpolationName(s.interpolation)}});

@@ -1,7 +1,8 @@
 #pragma once
-// glTF 2.0 animations <-> Scene::animations (scene/animation.h): node translation, rotation and scale
-// channels with STEP, LINEAR and CUBICSPLINE samplers. Morph-target weights are not imported (a warning
-// says so). Called from gltf_import.cpp and gltf_export.cpp.
+// glTF 2.0 animations <-> Scene::animations (scene/animation.h): node translation, rotation, scale and
+// morph-target weights channels with STEP, LINEAR and CUBICSPLINE samplers. Called from gltf_import.cpp
+// and gltf_export.cpp (the scene's meshes must be read first: a weights channel needs its node's morph
+// target count).
 #include "io/tinygltf_config.h"
 #include "scene/scene.h"
 
@@ -14,7 +15,7 @@ namespace easel {
 
 // Reads model.animations into scene.animations (the scene's nodes are the file's, in the same order).
 // Throws std::runtime_error naming the JSON pointer and the problem (bad accessor, sampler or node).
-// Adds a warning per channel that is skipped (morph-target weights).
+// Adds a warning per channel that is skipped (an unknown path).
 void importAnimations(const tinygltf::Model& model, Scene& scene);
 
 // Adds a float accessor (`components` per element) holding `data` to the file being written; returns its

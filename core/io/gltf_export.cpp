@@ -59,6 +59,7 @@ class GltfWriter {
         writeMeshes();
         writeCameras();
         writeLights();
+        writeSkins();
         writeNodes();
         writeAnimations();
         json root = {{"nodes", roots()}};
@@ -286,7 +287,7 @@ class GltfWriter {
             attributes[kPaintedAttributeNames[c]] =
                 addAccessor(p.painted.values(map).data(), nv, kFloat, "VEC3", 3, kArrayBuffer);
         }
-        json prim = {{"attributes", attributes}, {"mode", 4}};
+        json prim = json::object();
         if (!tris.empty()) {
             if (nv <= 65535) {
                 std::vector<uint16_t> idx;
@@ -302,8 +303,37 @@ class GltfWriter {
         }
         if (p.material >= 0 && static_cast<size_t>(p.material) < scene_.materials.size())
             prim["material"] = p.material;
+        writeDeformation(p, nv, attributes, prim);
         if (!p.keys.empty()) prim["extensions"][kEaselExtension] = writeKeys(p, mapped, nv);
         return prim;
+    }
+
+    // JOINTS_0 / WEIGHTS_0 and the morph targets of the first `nv` vertices (the source vertices when the
+    // primitive keeps its source mapping: OpenMesh vertex v < sourceVertexCount is source vertex v).
+    void writeDeformation(const Primitive& p, size_t nv, json& attributes, json& prim) {
+        const size_t n = p.mesh.n_vertices();
+        if (p.joints.size() == n && p.jointWeights.size() == n && n >= nv) {
+            attributes["JOINTS_0"] =
+                addAccessor(p.joints.data(), nv, kUnsignedShort, "VEC4", 4, kArrayBuffer);
+            attributes["WEIGHTS_0"] = addAccessor(p.jointWeights.data(), nv, kFloat, "VEC4", 4, kArrayBuffer);
+        }
+        prim["attributes"] = attributes;
+        prim["mode"] = 4;
+        if (p.targets.empty()) return;
+        json targets = json::array();
+        for (const MorphTarget& t : p.targets) {
+            json j = json::object();
+            // glTF requires min and max on a target's POSITION accessor.
+            if (t.positions.size() == n && n >= nv)
+                j["POSITION"] = addAccessor(t.positions.data(), nv, kFloat, "VEC3", 3, kArrayBuffer, true);
+            if (t.normals.size() == n && n >= nv)
+                j["NORMAL"] = addAccessor(t.normals.data(), nv, kFloat, "VEC3", 3, kArrayBuffer);
+            if (j.empty()) // a target without deltas (a file may hold one): zero position deltas stand in
+                j["POSITION"] = addAccessor(std::vector<glm::vec3>(nv, glm::vec3(0.0f)).data(), nv, kFloat,
+                                            "VEC3", 3, kArrayBuffer, true);
+            targets.push_back(j);
+        }
+        prim["targets"] = targets;
     }
 
     json writeKeys(const Primitive& p, bool mapped, size_t nv) {
@@ -348,6 +378,7 @@ class GltfWriter {
             for (const Primitive& p : mesh.primitives) prims.push_back(writePrimitive(p));
             json j = {{"primitives", prims}};
             if (!mesh.name.empty()) j["name"] = mesh.name;
+            if (!mesh.weights.empty()) j["weights"] = mesh.weights;
             meshes.push_back(j);
             meshIndex_.push_back(static_cast<int>(meshes.size() - 1));
         }
@@ -396,6 +427,30 @@ class GltfWriter {
         used_.insert("KHR_lights_punctual");
     }
 
+    // Skins whose joints all name nodes (a joint deleted in the editor leaves the skin out, and its meshes
+    // are then saved unskinned: docs/file-format.md).
+    void writeSkins() {
+        json skins = json::array();
+        for (const Skin& skin : scene_.skins) {
+            bool valid = !skin.joints.empty() && skin.inverseBindMatrices.size() >= skin.joints.size();
+            for (int j : skin.joints) valid = valid && j >= 0 && static_cast<size_t>(j) < scene_.nodes.size();
+            if (!valid) {
+                skinIndex_.push_back(-1);
+                continue;
+            }
+            json j = {{"joints", skin.joints}};
+            if (!skin.name.empty()) j["name"] = skin.name;
+            if (skin.skeleton >= 0 && static_cast<size_t>(skin.skeleton) < scene_.nodes.size())
+                j["skeleton"] = skin.skeleton;
+            if (skin.hasInverseBindMatrices)
+                j["inverseBindMatrices"] =
+                    addAccessor(skin.inverseBindMatrices.data(), skin.joints.size(), kFloat, "MAT4", 16, 0);
+            skins.push_back(j);
+            skinIndex_.push_back(static_cast<int>(skins.size() - 1));
+        }
+        if (!skins.empty()) doc_["skins"] = skins;
+    }
+
     void writeNodes() {
         if (scene_.nodes.empty()) return;
         json nodes = json::array();
@@ -421,6 +476,12 @@ class GltfWriter {
                 j["mesh"] = meshIndex_[static_cast<size_t>(node.mesh)];
             if (node.camera >= 0 && static_cast<size_t>(node.camera) < scene_.cameras.size())
                 j["camera"] = node.camera;
+            if (j.contains("mesh")) {
+                if (node.skin >= 0 && static_cast<size_t>(node.skin) < skinIndex_.size() &&
+                    skinIndex_[static_cast<size_t>(node.skin)] >= 0)
+                    j["skin"] = skinIndex_[static_cast<size_t>(node.skin)];
+                if (!node.weights.empty()) j["weights"] = node.weights;
+            }
             if (node.light >= 0 && static_cast<size_t>(node.light) < scene_.lights.size())
                 j["extensions"]["KHR_lights_punctual"] = {{"light", node.light}};
             json children = json::array();
@@ -456,6 +517,7 @@ class GltfWriter {
     json accessors_ = json::array();
     std::vector<unsigned char> bin_;
     std::vector<int> meshIndex_;
+    std::vector<int> skinIndex_; // Scene::skins -> the file's skins (-1 = left out)
     std::set<std::string> used_;
 };
 

@@ -8,6 +8,7 @@
 #include "io/image.h"
 #include "io/primitive_builder.h"
 #include "io/tinygltf_config.h"
+#include "scene/deform.h"
 #include "style/material_decl.h"
 
 #include <algorithm>
@@ -244,6 +245,30 @@ class AccessorReader {
         return out;
     }
 
+    // JOINTS_n: VEC4 of UNSIGNED_BYTE or UNSIGNED_SHORT, not normalized.
+    std::vector<glm::u16vec4> joints(int index, const std::string& what) const {
+        const auto& a = accessor(index, what);
+        const std::string where = what + ": accessor " + std::to_string(index);
+        if (a.type != TINYGLTF_TYPE_VEC4)
+            fail(where + ": wrong accessor type " + typeName(a.type) + " (joints must be VEC4)");
+        if (a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
+            a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT)
+            fail(where + ": wrong component type " + componentName(a.componentType) +
+                 " for joints (UNSIGNED_BYTE or UNSIGNED_SHORT)");
+        if (a.normalized) fail(where + ": joints cannot be normalized");
+        const size_t count = checkRanges(a, where, 4, false);
+        const size_t size = componentSize(a.componentType);
+        std::vector<uint16_t> flat(count * 4, 0);
+        auto decode = [&](const unsigned char* src, uint16_t* dst) {
+            for (size_t c = 0; c < 4; ++c) dst[c] = static_cast<uint16_t>(readIndex(src + c * size, size));
+        };
+        forEachElement(a, 4, flat.data(), decode);
+        std::vector<glm::u16vec4> out(count);
+        for (size_t i = 0; i < count; ++i)
+            out[i] = {flat[4 * i], flat[4 * i + 1], flat[4 * i + 2], flat[4 * i + 3]};
+        return out;
+    }
+
   private:
     static float component(const unsigned char* p, int type) {
         switch (type) {
@@ -450,6 +475,7 @@ class GltfImporter {
         readLights();
         readNodes();
         readRoots();
+        readSkins();
         readRootExtension();
         warnUnsupported();
         return std::move(scene_);
@@ -469,9 +495,6 @@ class GltfImporter {
             if (!known.count(e.get<std::string>()))
                 scene_.warnings.push_back("extension " + e.get<std::string>() +
                                           " is not supported and was ignored");
-        if (!model_.skins.empty())
-            scene_.warnings.push_back(std::to_string(model_.skins.size()) +
-                                      " skin(s) not imported: meshes are in their bind pose");
         if (model_.scenes.size() > 1)
             scene_.warnings.push_back("the file has " + std::to_string(model_.scenes.size()) +
                                       " scenes; scene " + std::to_string(sceneIndex_) + " was loaded");
@@ -640,6 +663,7 @@ class GltfImporter {
             mesh.name = gm.name;
             mesh.primitives.reserve(gm.primitives.size()); // no reallocation: it would copy the meshes
             BuildStats stats;
+            int targetCount = -1; // morph targets of the mesh's primitives (all must have as many)
             for (size_t pi = 0; pi < gm.primitives.size(); ++pi) {
                 const auto& gp = gm.primitives[pi];
                 const std::string ptr = indexed("meshes", mi) + "/primitives/" + std::to_string(pi);
@@ -658,9 +682,6 @@ class GltfImporter {
                     scene_.warnings.push_back(what + ": no POSITION attribute; skipped");
                     continue;
                 }
-                if (!gp.targets.empty())
-                    scene_.warnings.push_back(what + ": " + std::to_string(gp.targets.size()) +
-                                              " morph target(s) ignored (rest pose used)");
                 SourceGeometry g;
                 int comps = 0;
                 g.positions = toVectors<glm::vec3>(
@@ -688,6 +709,13 @@ class GltfImporter {
                 optional("TANGENT", {4}, floatOnly, g.tangents);
                 for (int c = 0; c < kControlMapCount; ++c)
                     optional(kPaintedAttributeNames[c], {3}, floatOnly, g.painted[static_cast<size_t>(c)]);
+                readDeformation(gp, ptr, n, g);
+                if (targetCount >= 0 && static_cast<size_t>(targetCount) != g.targets.size())
+                    fail(ptr + "/targets: " + std::to_string(g.targets.size()) +
+                         " morph target(s), an earlier "
+                         "primitive of the mesh has " +
+                         std::to_string(targetCount) + " (glTF needs the same number)");
+                targetCount = static_cast<int>(g.targets.size());
 
                 std::vector<uint32_t> idx;
                 if (gp.indices >= 0) {
@@ -709,6 +737,8 @@ class GltfImporter {
                                           prim);
                 }
             }
+            mesh.weights = morphWeightList(gm.weights, indexed("meshes", mi) + "/weights",
+                                           static_cast<size_t>(std::max(targetCount, 0)), "the mesh");
             if (stats.separatedTriangles)
                 scene_.warnings.push_back("mesh '" + gm.name +
                                           "': " + std::to_string(stats.separatedTriangles) +
@@ -718,6 +748,146 @@ class GltfImporter {
                                           "': " + std::to_string(stats.degenerateTriangles) +
                                           " degenerate triangle(s) (repeated index) kept");
             scene_.meshes.push_back(std::move(mesh));
+        }
+    }
+
+    // JOINTS_0 / WEIGHTS_0 and the morph targets' POSITION and NORMAL deltas of a primitive of `n` vertices.
+    void readDeformation(const tinygltf::Primitive& gp, const std::string& ptr, size_t n, SourceGeometry& g) {
+        const std::vector<int> floatOnly = {TINYGLTF_COMPONENT_TYPE_FLOAT};
+        auto count = [&](size_t got, const std::string& ap, int accessor) {
+            if (got != n)
+                fail(ap + ": accessor " + std::to_string(accessor) + " has " + std::to_string(got) +
+                     " elements, POSITION has " + std::to_string(n));
+        };
+        auto joints = gp.attributes.find("JOINTS_0"), weights = gp.attributes.find("WEIGHTS_0");
+        if ((joints == gp.attributes.end()) != (weights == gp.attributes.end()))
+            fail(ptr + "/attributes: " +
+                 (joints == gp.attributes.end() ? "WEIGHTS_0 without JOINTS_0"
+                                                : "JOINTS_0 without WEIGHTS_0"));
+        if (joints != gp.attributes.end()) {
+            const std::string jp = ptr + "/attributes/JOINTS_0", wp = ptr + "/attributes/WEIGHTS_0";
+            g.joints = reader_.joints(joints->second, jp);
+            count(g.joints.size(), jp, joints->second);
+            int c = 0;
+            g.jointWeights = toVectors<glm::vec4>(
+                reader_.floats(weights->second, {4},
+                               {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE,
+                                TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT},
+                               wp, c),
+                4);
+            count(g.jointWeights.size(), wp, weights->second);
+            for (size_t v = 0; v < n; ++v)
+                for (int k = 0; k < 4; ++k)
+                    if (g.jointWeights[v][k] < 0.0f)
+                        fail(wp + ": vertex " + std::to_string(v) + " has a negative weight");
+            if (gp.attributes.count("JOINTS_1") || gp.attributes.count("WEIGHTS_1"))
+                scene_.warnings.push_back(ptr +
+                                          ": JOINTS_1 / WEIGHTS_1 ignored (only four joints per vertex)");
+        }
+        for (size_t t = 0; t < gp.targets.size(); ++t) {
+            const std::string tp = ptr + "/targets/" + std::to_string(t);
+            MorphTarget target;
+            for (const auto& [name, accessor] : gp.targets[t]) {
+                const std::string ap = tp + "/" + name;
+                int c = 0;
+                if (name == "POSITION" || name == "NORMAL") {
+                    auto deltas = toVectors<glm::vec3>(reader_.floats(accessor, {3}, floatOnly, ap, c), 3);
+                    count(deltas.size(), ap, accessor);
+                    (name == "POSITION" ? target.positions : target.normals) = std::move(deltas);
+                } else {
+                    scene_.warnings.push_back(ap + ": " + name +
+                                              " deltas ignored (POSITION and NORMAL are used)");
+                }
+            }
+            g.targets.push_back(std::move(target));
+        }
+    }
+
+    // mesh.weights or node.weights: as many as the mesh has morph targets, every one finite.
+    static std::vector<float> morphWeightList(const std::vector<double>& in, const std::string& ptr,
+                                              size_t targets, const char* owner) {
+        if (in.empty()) return {};
+        if (in.size() != targets)
+            fail(ptr + ": " + std::to_string(in.size()) + " weight(s), " + owner + " has " +
+                 std::to_string(targets) + " morph target(s)");
+        std::vector<float> out(in.size());
+        for (size_t i = 0; i < in.size(); ++i) {
+            out[i] = static_cast<float>(in[i]);
+            if (!std::isfinite(out[i])) fail(ptr + "/" + std::to_string(i) + ": not a finite number");
+        }
+        return out;
+    }
+
+    void readSkins() {
+        for (size_t si = 0; si < model_.skins.size(); ++si) {
+            const tinygltf::Skin& gs = model_.skins[si];
+            const std::string ptr = indexed("skins", si);
+            Skin skin;
+            skin.name = gs.name;
+            if (gs.joints.empty()) fail(ptr + "/joints: a skin needs at least one joint");
+            for (size_t j = 0; j < gs.joints.size(); ++j)
+                checkIndex(gs.joints[j], scene_.nodes.size(), ptr + "/joints/" + std::to_string(j), "node");
+            skin.joints = gs.joints;
+            if (gs.skeleton >= 0) checkIndex(gs.skeleton, scene_.nodes.size(), ptr + "/skeleton", "node");
+            skin.skeleton = gs.skeleton;
+            skin.inverseBindMatrices.assign(skin.joints.size(), glm::mat4(1.0f));
+            if (gs.inverseBindMatrices >= 0) {
+                int c = 0;
+                const auto flat =
+                    reader_.floats(gs.inverseBindMatrices, {16}, {TINYGLTF_COMPONENT_TYPE_FLOAT},
+                                   ptr + "/inverseBindMatrices", c);
+                const size_t matrices = flat.size() / 16;
+                if (matrices < skin.joints.size())
+                    fail(ptr + "/inverseBindMatrices: accessor " + std::to_string(gs.inverseBindMatrices) +
+                         " has " + std::to_string(matrices) + " matrices, fewer than the " +
+                         std::to_string(skin.joints.size()) + " joints");
+                for (size_t j = 0; j < skin.joints.size(); ++j)
+                    for (int e = 0; e < 16; ++e)
+                        skin.inverseBindMatrices[j][e / 4][e % 4] = flat[j * 16 + static_cast<size_t>(e)];
+                skin.hasInverseBindMatrices = true;
+            }
+            scene_.skins.push_back(std::move(skin));
+        }
+        // Every skinned node: a known skin, and its mesh's JOINTS_0 within the skin's joints.
+        std::vector<int> poser(scene_.meshes.size(), -1);
+        for (size_t i = 0; i < scene_.nodes.size(); ++i) {
+            const Node& node = scene_.nodes[i];
+            const std::string ptr = indexed("nodes", i);
+            if (node.skin >= 0) checkIndex(node.skin, scene_.skins.size(), ptr + "/skin", "skin");
+            if (node.mesh < 0) {
+                if (node.skin >= 0) fail(ptr + "/skin: the node has no mesh to skin");
+                continue;
+            }
+            const Mesh& mesh = scene_.meshes[static_cast<size_t>(node.mesh)];
+            if (node.skin >= 0) {
+                const size_t jc = scene_.skins[static_cast<size_t>(node.skin)].joints.size();
+                for (size_t pi = 0; pi < mesh.primitives.size(); ++pi) {
+                    const Primitive& p = mesh.primitives[pi];
+                    for (size_t v = 0; v < p.joints.size(); ++v)
+                        for (int k = 0; k < 4; ++k)
+                            if (p.joints[v][k] >= jc)
+                                fail(indexed("meshes", static_cast<size_t>(node.mesh)) + "/primitives/" +
+                                     std::to_string(pi) + "/attributes/JOINTS_0: vertex " +
+                                     std::to_string(p.sourceVertex[v]) + " names joint " +
+                                     std::to_string(p.joints[v][k]) + "; skin " + std::to_string(node.skin) +
+                                     " (of " + ptr + ") has " + std::to_string(jc) + " joints");
+                }
+            }
+            // A mesh drawn by several nodes shows one pose (scene/deform.h): say so when they differ.
+            int& first = poser[static_cast<size_t>(node.mesh)];
+            if (first < 0) {
+                first = static_cast<int>(i);
+                continue;
+            }
+            const Node& f = scene_.nodes[static_cast<size_t>(first)];
+            bool deformable = false;
+            for (const Primitive& p : mesh.primitives) deformable |= p.deformable();
+            if (deformable && (f.skin != node.skin || f.weights != node.weights))
+                scene_.warnings.push_back(ptr + ": draws mesh " + std::to_string(node.mesh) +
+                                          " with another skin or other weights than " +
+                                          indexed("nodes", static_cast<size_t>(first)) +
+                                          "; both show the pose of " +
+                                          indexed("nodes", static_cast<size_t>(first)));
         }
     }
 
@@ -875,9 +1045,13 @@ class GltfImporter {
             if (node.mesh >= 0) checkIndex(node.mesh, scene_.meshes.size(), ptr + "/mesh", "mesh");
             node.camera = jn.value("camera", -1);
             if (node.camera >= 0) checkIndex(node.camera, scene_.cameras.size(), ptr + "/camera", "camera");
-            if (jn.contains("skin"))
-                scene_.warnings.push_back(ptr + " ('" + node.name +
-                                          "'): skinned mesh shown in its bind pose");
+            node.skin = jn.value("skin", -1);
+            if (i < model_.nodes.size() && !model_.nodes[i].weights.empty()) {
+                if (node.mesh < 0) fail(ptr + "/weights: the node has no mesh");
+                node.weights = morphWeightList(
+                    model_.nodes[i].weights, ptr + "/weights",
+                    morphTargetCount(scene_.meshes[static_cast<size_t>(node.mesh)]), "its mesh");
+            }
             if (auto ext = jn.find("extensions"); ext != jn.end()) {
                 if (auto kl = ext->find("KHR_lights_punctual"); kl != ext->end()) {
                     if (!kl->is_object() || !kl->contains("light") || !(*kl)["light"].is_number_integer())
@@ -1087,7 +1261,8 @@ Scene importFromBytes(const std::string& path, const std::vector<unsigned char>&
     if (!folder.refusal.empty()) fail(folder.refusal);
     if (!ok) fail("cannot read the glTF data: " + firstLine(err.empty() ? warn : err));
     Scene scene = GltfImporter(model, doc).run();
-    importAnimations(model, scene); // node TRS animations: io/gltf_animation.h
+    importAnimations(model, scene); // node TRS and morph-weight animations: io/gltf_animation.h
+    updatePoses(scene);             // skins and morph weights as the file sets them: scene/deform.h
     return scene;
 }
 

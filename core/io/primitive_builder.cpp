@@ -3,6 +3,7 @@
 #include <OpenMesh/Core/System/omstream.hh>
 
 #include <cmath>
+#include <type_traits>
 
 namespace easel {
 namespace {
@@ -104,6 +105,21 @@ void buildPrimitive(SourceGeometry g, BuildStats& stats, Primitive& p) {
         p.triangles.push_back({static_cast<uint32_t>(v0.idx()), static_cast<uint32_t>(v1.idx()),
                                static_cast<uint32_t>(v2.idx())});
     }
+
+    // Per-vertex data of the source, given to every OpenMesh copy of its vertex.
+    auto perVertex = [&](const auto& src) {
+        std::decay_t<decltype(src)> dst;
+        if (src.size() != n || n == 0) return dst;
+        dst.reserve(p.sourceVertex.size());
+        for (uint32_t s : p.sourceVertex) dst.push_back(src[s]);
+        return dst;
+    };
+    p.joints = perVertex(g.joints);
+    p.jointWeights = perVertex(g.jointWeights);
+    if (p.joints.empty() || p.jointWeights.size() != p.joints.size())
+        p.joints.clear(), p.jointWeights.clear();
+    for (const MorphTarget& t : g.targets)
+        p.targets.push_back({perVertex(t.positions), perVertex(t.normals)});
 
     for (int c = 0; c < kControlMapCount; ++c) {
         const auto& src = g.painted[static_cast<size_t>(c)];

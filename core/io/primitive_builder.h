@@ -19,6 +19,9 @@ struct SourceGeometry {
     std::vector<glm::vec4> tangents;                              // empty, or one per position
     std::vector<glm::vec2> texcoords1;                            // TEXCOORD_1: empty, or one per position
     std::array<std::vector<glm::vec3>, kControlMapCount> painted; // each empty, or one per position
+    std::vector<glm::u16vec4> joints;                             // JOINTS_0: empty, or one per position
+    std::vector<glm::vec4> jointWeights;                          // WEIGHTS_0: as many as joints
+    std::vector<MorphTarget> targets;                             // deltas: each empty or one per position
     std::vector<std::array<uint32_t, 3>> triangles; // source vertex indices, all < positions.size()
 };
 

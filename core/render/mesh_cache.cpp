@@ -11,7 +11,10 @@ constexpr GLuint kTangentLocation = 8;
 
 GpuPrimitive& MeshCache::get(const Primitive& p) {
     auto it = cache_.find(&p);
-    if (it != cache_.end()) return it->second;
+    if (it != cache_.end()) {
+        if (it->second.poseVersion != p.poseVersion) uploadPose(it->second, p);
+        return it->second;
+    }
     GpuPrimitive& g = cache_[&p];
     upload(g, p);
     return g;
@@ -22,11 +25,22 @@ void MeshCache::upload(GpuPrimitive& g, const Primitive& p) {
     const size_t n = m.n_vertices();
     g.vertexCount = n;
     g.vao = gpu::VertexArray::create();
-    static_assert(sizeof(TriMesh::Point) == 3 * sizeof(float));
-    g.positions = gpu::Buffer(n * sizeof(TriMesh::Point), n ? m.points() : nullptr, false);
+    static_assert(sizeof(TriMesh::Point) == 3 * sizeof(float) && sizeof(glm::vec3) == sizeof(TriMesh::Point));
+    // A posed primitive draws its pose, in buffers that later poses update in place.
+    const bool posed = p.posedPositions.size() == n && p.posedNormals.size() == n && n > 0;
+    g.poseVersion = p.poseVersion;
+    g.positions = gpu::Buffer(n * sizeof(TriMesh::Point),
+                              posed ? static_cast<const void*>(p.posedPositions.data())
+                              : n   ? static_cast<const void*>(m.points())
+                                    : nullptr,
+                              p.deformable());
+    g.dynamicGeometry = p.deformable();
     g.vao.attribute(0, g.positions, 3, sizeof(TriMesh::Point));
     g.normals = gpu::Buffer(n * sizeof(TriMesh::Normal),
-                            n && m.has_vertex_normals() ? m.vertex_normals() : nullptr, false);
+                            posed                         ? static_cast<const void*>(p.posedNormals.data())
+                            : n && m.has_vertex_normals() ? static_cast<const void*>(m.vertex_normals())
+                                                          : nullptr,
+                            p.deformable());
     g.vao.attribute(1, g.normals, 3, sizeof(TriMesh::Normal));
     g.texcoords = gpu::Buffer(n * sizeof(TriMesh::TexCoord2D),
                               n && m.has_vertex_texcoords2D() ? m.texcoords2D() : nullptr, false);
@@ -70,6 +84,20 @@ void MeshCache::upload(GpuPrimitive& g, const Primitive& p) {
     }
     ++stats_.primitivesUploaded;
     stats_.bytesUploaded += bytes;
+}
+
+void MeshCache::uploadPose(GpuPrimitive& g, const Primitive& p) {
+    const size_t n = g.vertexCount;
+    g.poseVersion = p.poseVersion;
+    if (p.posedPositions.size() != n || p.posedNormals.size() != n || n == 0) return;
+    if (!g.dynamicGeometry || n != p.vertexCount()) { // made before the primitive could deform: start over
+        upload(g, p);
+        return;
+    }
+    g.positions.update(0, n * sizeof(glm::vec3), p.posedPositions.data());
+    g.normals.update(0, n * sizeof(glm::vec3), p.posedNormals.data());
+    ++stats_.poseUploads;
+    stats_.bytesUploaded += 2 * n * sizeof(glm::vec3);
 }
 
 void MeshCache::updateControls(const Primitive& p, ControlMap map, size_t first, size_t count) {

@@ -1,6 +1,8 @@
 #pragma once
 // GPU copies of the scene's primitives. Uploads a primitive once; afterwards only changed ranges of its
-// painted control values. A control map that was never painted has no buffer: the shader reads a constant 0.
+// painted control values, and the positions and normals of a skinned or morphed primitive when its pose
+// changed (Primitive::poseVersion). A control map that was never painted has no buffer: the shader reads a
+// constant 0.
 #include "gpu/resources.h"
 #include "scene/scene.h"
 
@@ -16,17 +18,21 @@ struct GpuPrimitive {
     std::array<gpu::Buffer, kControlMapCount> controls; // empty = constant 0
     GLsizei indexCount = 0;
     size_t vertexCount = 0;
+    uint64_t poseVersion = 0;     // the Primitive::poseVersion the positions and normals hold
+    bool dynamicGeometry = false; // positions and normals can be updated (the primitive deforms)
 };
 
 struct UploadStats {
     size_t primitivesUploaded = 0; // whole-primitive uploads
     size_t controlRangeUploads = 0;
+    size_t poseUploads = 0; // positions + normals of a deformed primitive whose pose changed
     size_t bytesUploaded = 0;
 };
 
 class MeshCache {
   public:
-    // The GPU primitive, uploaded on first use.
+    // The GPU primitive, uploaded on first use; a deformed one's positions and normals re-uploaded when its
+    // pose changed since.
     GpuPrimitive& get(const Primitive& p);
     // Uploads vertices [first, first + count) of one painted map (allocating its buffer on first paint).
     void updateControls(const Primitive& p, ControlMap map, size_t first, size_t count);
@@ -39,6 +45,7 @@ class MeshCache {
 
   private:
     void upload(GpuPrimitive& g, const Primitive& p);
+    void uploadPose(GpuPrimitive& g, const Primitive& p);
     std::map<const Primitive*, GpuPrimitive> cache_;
     UploadStats stats_;
 };

@@ -2,6 +2,12 @@
 
 namespace easel {
 
+glm::vec3 Primitive::drawnPosition(size_t v) const {
+    if (posedPositions.size() == mesh.n_vertices()) return posedPositions[v];
+    const auto& q = mesh.point(OpenMesh::VertexHandle(static_cast<int>(v)));
+    return {q[0], q[1], q[2]};
+}
+
 void Primitive::rebuildTriangleList() {
     triangles.clear();
     triangles.reserve(mesh.n_faces());

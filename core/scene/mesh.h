@@ -6,7 +6,9 @@
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 #include <glm/glm.hpp>
 
+#include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,6 +26,13 @@ struct MeshTraits : public OpenMesh::DefaultTraits {
     HalfedgeAttributes(OpenMesh::Attributes::PrevHalfedge);
 };
 using TriMesh = OpenMesh::TriMesh_ArrayKernelT<MeshTraits>;
+
+// A glTF morph target: per-vertex deltas added to the rest pose, scaled by the target's weight.
+struct MorphTarget {
+    std::vector<glm::vec3> positions; // per OpenMesh vertex; empty = no position deltas
+    std::vector<glm::vec3> normals;   // per OpenMesh vertex; empty = no normal deltas
+    friend bool operator==(const MorphTarget&, const MorphTarget&) = default;
+};
 
 // One glTF primitive (or one file of a mesh format) as an OpenMesh triangle mesh.
 //
@@ -47,6 +56,21 @@ struct Primitive {
     // OpenMesh vertex indices per triangle, in the same order as sourceTriangles (the render index buffer).
     std::vector<std::array<uint32_t, 3>> triangles;
 
+    // Skinning (glTF JOINTS_0 / WEIGHTS_0), per OpenMesh vertex: four joints (indices into the skin of the
+    // node that draws the mesh) and their weights. Both empty when the primitive is not skinned.
+    std::vector<glm::u16vec4> joints;
+    std::vector<glm::vec4> jointWeights;
+    std::vector<MorphTarget> targets; // morph targets; the weights live on the mesh and its nodes
+
+    // The current pose (scene/deform.h): positions and normals after morph targets and skinning, per
+    // OpenMesh vertex. Empty when the primitive is drawn as stored; `mesh` always keeps the rest pose, which
+    // is what export writes. `poseVersion` changes whenever the pose does (the renderer re-uploads then).
+    std::vector<glm::vec3> posedPositions, posedNormals;
+    uint64_t poseVersion = 0;
+    bool deformable() const { return !targets.empty() || !joints.empty(); }
+    // Position of OpenMesh vertex `v` as drawn (the pose when there is one).
+    glm::vec3 drawnPosition(size_t v) const;
+
     PaintedChannels painted; // sized to mesh.n_vertices() on first paint only
     PaintKeys keys;          // sparse keyframes of painted values
 
@@ -59,6 +83,15 @@ struct Primitive {
 struct Mesh {
     std::string name;
     std::vector<Primitive> primitives;
+    std::vector<float> weights; // default morph-target weights (glTF mesh.weights); empty = all 0
+    // What the primitives' current pose was computed from (scene/deform.h): a frame whose inputs are the
+    // same computes and uploads nothing.
+    struct PoseInputs {
+        std::vector<float> weights;
+        std::vector<glm::mat4> joints;
+        friend bool operator==(const PoseInputs&, const PoseInputs&) = default;
+    };
+    std::optional<PoseInputs> pose;
 };
 
 } // namespace easel

@@ -48,9 +48,8 @@ std::optional<Scene::Bounds> Scene::bounds() const {
             if (p.material >= 0 && static_cast<size_t>(p.material) < materials.size() &&
                 materials[static_cast<size_t>(p.material)].kind == MaterialKind::Proxy)
                 continue; // proxies are invisible: they do not frame the scene
-            for (auto v : p.mesh.vertices()) {
-                const auto& q = p.mesh.point(v);
-                glm::vec3 w = glm::vec3(world[n] * glm::vec4(q[0], q[1], q[2], 1.0f));
+            for (size_t v = 0; v < p.mesh.n_vertices(); ++v) {
+                glm::vec3 w = glm::vec3(world[n] * glm::vec4(p.drawnPosition(v), 1.0f));
                 if (!std::isfinite(w.x) || !std::isfinite(w.y) || !std::isfinite(w.z)) continue;
                 lo = glm::min(lo, w);
                 hi = glm::max(hi, w);

@@ -35,6 +35,19 @@ struct Node {
     int light = -1;
     std::vector<int> children;
     bool visible = true;
+    int skin = -1;              // index into Scene::skins, -1 = none (the mesh is drawn unskinned)
+    std::vector<float> weights; // morph-target weights (glTF node.weights, animated); empty = the mesh's
+};
+
+// A glTF skin: joint nodes and their inverse bind matrices. Joint matrices (scene/deform.h) are
+// inverse(meshNodeWorld) * jointWorld * inverseBind, so the mesh node's own transform cancels out.
+struct Skin {
+    std::string name;
+    std::vector<int> joints;                    // node indices
+    std::vector<glm::mat4> inverseBindMatrices; // one per joint
+    bool hasInverseBindMatrices = false;        // the file gave them (else identities), for round trips
+    int skeleton = -1;                          // the file's skeleton root node (kept, not used), -1 = none
+    friend bool operator==(const Skin&, const Skin&) = default;
 };
 
 struct Camera {
@@ -118,6 +131,7 @@ struct Scene {
     std::vector<Texture> textures;
     std::vector<Camera> cameras;
     std::vector<Light> lights;
+    std::vector<Skin> skins;
 
     Stylization stylization;
     std::vector<ParamTrack> paramTracks;

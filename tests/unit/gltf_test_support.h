@@ -129,6 +129,9 @@ inline void expectSamePrimitive(const Primitive& a, const Primitive& b, const st
     EXPECT_EQ(a.texcoords1, b.texcoords1);
     EXPECT_TRUE(a.painted == b.painted);
     EXPECT_TRUE(a.keys == b.keys);
+    EXPECT_EQ(a.joints, b.joints);
+    EXPECT_EQ(a.jointWeights, b.jointWeights);
+    EXPECT_TRUE(a.targets == b.targets);
 }
 
 inline void expectSameScene(const Scene& a, const Scene& b) {
@@ -148,10 +151,14 @@ inline void expectSameScene(const Scene& a, const Scene& b) {
         EXPECT_TRUE(bitEqual(x.transform.rotation, y.transform.rotation));
         EXPECT_TRUE(bitEqual(x.transform.scale, y.transform.scale));
         EXPECT_TRUE(bitEqual(x.transform.matrix, y.transform.matrix));
+        EXPECT_EQ(x.skin, y.skin);
+        EXPECT_EQ(x.weights, y.weights);
     }
+    EXPECT_TRUE(a.skins == b.skins);
     ASSERT_EQ(a.meshes.size(), b.meshes.size());
     for (size_t m = 0; m < a.meshes.size(); ++m) {
         EXPECT_EQ(a.meshes[m].name, b.meshes[m].name);
+        EXPECT_EQ(a.meshes[m].weights, b.meshes[m].weights);
         ASSERT_EQ(a.meshes[m].primitives.size(), b.meshes[m].primitives.size());
         for (size_t p = 0; p < a.meshes[m].primitives.size(); ++p)
             expectSamePrimitive(a.meshes[m].primitives[p], b.meshes[m].primitives[p],

@@ -185,12 +185,16 @@ TEST(GltfAnimation, ImportErrorsNameTheField) {
     expectError(
         variant("type", [](json& d) { d["animations"][0]["channels"][1]["target"]["path"] = "translation"; }),
         "/animations/0/samplers/1/output");
-    // Morph-target weights are skipped with a warning, not an error.
+    // A weights channel on a node whose mesh has no morph targets is refused (scene/deform.h).
+    expectError(
+        variant("weights", [](json& d) { d["animations"][0]["channels"][2]["target"]["path"] = "weights"; }),
+        "/animations/0/channels/2/target/node: node 3 has no mesh with morph targets");
+    // An unknown path is skipped with a warning, not an error.
     Scene w = loadScene(
-        variant("weights", [](json& d) { d["animations"][0]["channels"][2]["target"]["path"] = "weights"; }));
+        variant("pointer", [](json& d) { d["animations"][0]["channels"][2]["target"]["path"] = "pointer"; }));
     ASSERT_EQ(w.animations.size(), 1u);
     EXPECT_EQ(w.animations[0].channels.size(), 2u);
     bool warned = false;
-    for (const auto& m : w.warnings) warned |= m.find("morph-target weights") != std::string::npos;
+    for (const auto& m : w.warnings) warned |= m.find("path 'pointer' is not animated") != std::string::npos;
     EXPECT_TRUE(warned);
 }

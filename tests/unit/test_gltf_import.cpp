@@ -155,9 +155,9 @@ TEST(GltfImport, AssimpModelsKeepMaterialsCamerasTransforms) {
     EXPECT_TRUE(rotated);
 
     Scene morph = loadScene(kModels + "/glTF-Sample-Models/AnimatedMorphCube-glTF/AnimatedMorphCube.gltf");
-    bool warned = false;
-    for (const auto& w : morph.warnings) warned |= w.find("morph target") != std::string::npos;
-    EXPECT_TRUE(warned);
+    ASSERT_FALSE(morph.meshes.empty());
+    EXPECT_EQ(morph.meshes[0].primitives[0].targets.size(), 2u); // morph targets are imported (deform.h)
+    for (const auto& w : morph.warnings) EXPECT_EQ(w.find("morph target"), std::string::npos) << w;
 }
 
 class GltfHandMade : public ::testing::Test {
