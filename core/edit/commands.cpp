@@ -177,6 +177,7 @@ void NodeTreeCommand::apply(Scene& scene, SceneChanges& changes) {
     scene.nodes = after_.nodes;
     scene.roots = after_.roots;
     scene.animations = after_.animations;
+    scene.skins = after_.skins;
     changes.markStructure();
 }
 
@@ -184,6 +185,7 @@ void NodeTreeCommand::revert(Scene& scene, SceneChanges& changes) {
     scene.nodes = before_.nodes;
     scene.roots = before_.roots;
     scene.animations = before_.animations;
+    scene.skins = before_.skins;
     changes.markStructure();
 }
 

@@ -143,6 +143,7 @@ class NodeTreeCommand : public Command {
         std::vector<Node> nodes;
         std::vector<int> roots;
         std::vector<Animation> animations; // channels name nodes by index: renumbered with them
+        std::vector<Skin> skins;           // joints name nodes by index: renumbered with them
     };
     NodeTreeCommand(std::string label, Tree before, Tree after)
         : label_(std::move(label)), before_(std::move(before)), after_(std::move(after)) {}

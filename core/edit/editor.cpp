@@ -353,14 +353,24 @@ EditError Editor::deleteNodes(const std::vector<int>& nodes) {
         });
         for (auto& c : a.channels) c.node = remap[static_cast<size_t>(c.node)];
     }
+    // Skin joints follow their nodes; a deleted joint becomes -1 (scene/deform.h gives it the identity).
+    after.skins = scene_.skins;
+    auto renumber = [&](int& n) {
+        n = n >= 0 && static_cast<size_t>(n) < count ? remap[static_cast<size_t>(n)] : -1;
+    };
+    for (auto& skin : after.skins) {
+        for (int& j : skin.joints) renumber(j);
+        if (skin.skeleton >= 0) renumber(skin.skeleton);
+    }
     const size_t removed = count - after.nodes.size();
     std::string label = removed == 1 ? "Delete " + scene_.nodes[static_cast<size_t>(nodes.front())].name
                                      : "Delete " + std::to_string(removed) + " nodes";
     selection_.clear();
-    history_.execute(
-        std::make_unique<NodeTreeCommand>(
-            label, NodeTreeCommand::Tree{scene_.nodes, scene_.roots, scene_.animations}, std::move(after)),
-        scene_, changes_);
+    history_.execute(std::make_unique<NodeTreeCommand>(
+                         label,
+                         NodeTreeCommand::Tree{scene_.nodes, scene_.roots, scene_.animations, scene_.skins},
+                         std::move(after)),
+                     scene_, changes_);
     return std::nullopt;
 }
 

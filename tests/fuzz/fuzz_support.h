@@ -79,4 +79,41 @@ inline Scene seedScene() {
     return s;
 }
 
+// A skinned and morphed seed: a box whose top vertices follow a second joint, a morph target on its
+// vertices, a weights animation and a rotation of the joint (skins, JOINTS_0 / WEIGHTS_0, targets).
+inline Scene deformSeedScene() {
+    Scene s = seedScene();
+    Primitive& p = s.meshes[0].primitives[0];
+    const size_t n = p.vertexCount();
+    p.joints.assign(n, glm::u16vec4(0));
+    p.jointWeights.assign(n, glm::vec4(1, 0, 0, 0));
+    MorphTarget t;
+    t.positions.assign(n, glm::vec3(0.0f));
+    for (size_t v = 0; v < n; ++v)
+        if (p.drawnPosition(v).y > 0.0f) p.joints[v] = {1, 0, 0, 0}, t.positions[v] = {0.0f, 0.5f, 0.0f};
+    p.targets.push_back(t);
+    s.meshes[0].weights = {0.25f};
+    for (int j = 0; j < 2; ++j) {
+        s.nodes.push_back(Node{});
+        s.roots.push_back(static_cast<int>(s.nodes.size()) - 1);
+    }
+    const int joint0 = static_cast<int>(s.nodes.size()) - 2;
+    Skin skin;
+    skin.joints = {joint0, joint0 + 1};
+    skin.inverseBindMatrices.assign(2, glm::mat4(1.0f));
+    skin.hasInverseBindMatrices = true;
+    s.skins.push_back(skin);
+    s.nodes[0].skin = 0;
+    Animation a;
+    AnimationSampler w, r;
+    w.input = r.input = {0.0f, 1.0f};
+    w.output = {0.0f, 1.0f};
+    r.output = {0, 0, 0, 1, 0, 0, 0.3826834f, 0.9238795f};
+    a.samplers = {w, r};
+    a.channels.push_back({0, 0, AnimationPath::Weights});
+    a.channels.push_back({1, joint0 + 1, AnimationPath::Rotation});
+    s.animations.push_back(a);
+    return s;
+}
+
 } // namespace easel::fuzz

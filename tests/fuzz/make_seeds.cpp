@@ -22,8 +22,12 @@ int main(int argc, char** argv) {
         const easel::Scene scene = easel::fuzz::seedScene();
         easel::saveScene(scene, (dir / "gltf_json" / "seed.gltf").string());
         easel::saveScene(scene, (dir / "glb" / "seed.glb").string());
+        const easel::Scene deform = easel::fuzz::deformSeedScene(); // skins, morph targets, weights channel
+        easel::saveScene(deform, (dir / "gltf_json" / "seed_deform.gltf").string());
+        easel::saveScene(deform, (dir / "glb" / "seed_deform.glb").string());
         // The .bin is not a seed of the JSON harness (it keeps its own copy beside its input).
         fs::remove(dir / "gltf_json" / "seed.bin");
+        fs::remove(dir / "gltf_json" / "seed_deform.bin");
 
         const json doc = json::parse(easel::readFileText((dir / "gltf_json" / "seed.gltf").string()));
         const char* ext = "EASEL_stylization";
