@@ -45,6 +45,20 @@ std::vector<glm::mat4> jointMatrices(const Scene& scene, int skin, int node,
     return out;
 }
 
+int addSkin(Scene& scene, int meshNode, size_t jointCount) {
+    const int first = static_cast<int>(scene.nodes.size());
+    Skin skin;
+    for (size_t j = 0; j < jointCount; ++j) {
+        skin.joints.push_back(static_cast<int>(scene.nodes.size()));
+        scene.roots.push_back(static_cast<int>(scene.nodes.size()));
+        scene.nodes.push_back(Node{});
+    }
+    skin.inverseBindMatrices.assign(jointCount, glm::mat4(1.0f));
+    scene.skins.push_back(std::move(skin));
+    scene.nodes.at(static_cast<size_t>(meshNode)).skin = static_cast<int>(scene.skins.size()) - 1;
+    return first;
+}
+
 namespace {
 
 void posePrimitive(Primitive& p, const std::vector<float>& weights, const std::vector<glm::mat4>& joints) {

@@ -4,6 +4,7 @@
 // library error such as nlohmann's type_error, std::out_of_range, std::length_error) is reported and
 // aborts, so libFuzzer keeps the input. Crashes, sanitizer reports, hangs (-timeout) and memory blow-ups
 // (-rss_limit_mb, -malloc_limit_mb) are libFuzzer's.
+#include "scene/deform.h"
 #include "scene/primitives.h"
 #include "scene/scene.h"
 
@@ -93,17 +94,8 @@ inline Scene deformSeedScene() {
         if (p.drawnPosition(v).y > 0.0f) p.joints[v] = {1, 0, 0, 0}, t.positions[v] = {0.0f, 0.5f, 0.0f};
     p.targets.push_back(t);
     s.meshes[0].weights = {0.25f};
-    for (int j = 0; j < 2; ++j) {
-        s.nodes.push_back(Node{});
-        s.roots.push_back(static_cast<int>(s.nodes.size()) - 1);
-    }
-    const int joint0 = static_cast<int>(s.nodes.size()) - 2;
-    Skin skin;
-    skin.joints = {joint0, joint0 + 1};
-    skin.inverseBindMatrices.assign(2, glm::mat4(1.0f));
-    skin.hasInverseBindMatrices = true;
-    s.skins.push_back(skin);
-    s.nodes[0].skin = 0;
+    const int joint0 = addSkin(s, 0, 2);
+    s.skins[0].hasInverseBindMatrices = true;
     Animation a;
     AnimationSampler w, r;
     w.input = r.input = {0.0f, 1.0f};

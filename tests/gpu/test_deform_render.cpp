@@ -5,6 +5,7 @@
 #include "io/scene_io.h"
 #include "render_helpers.h"
 #include "scene/animation.h"
+#include "scene/deform.h"
 #include "scene/primitives.h"
 
 #include <cmath>
@@ -68,21 +69,13 @@ Scene twoBoxSkin() {
     for (size_t v = 0; v < p.vertexCount(); ++v) p.joints[v] = joints[p.sourceVertex[v]];
     p.jointWeights.assign(p.vertexCount(), glm::vec4(1, 0, 0, 0));
     const int mesh = addObject(s, "boxes", std::move(p), glm::vec3(0.7f, 0.4f, 0.3f), glm::vec3(0.0f));
-    for (int j = 0; j < 2; ++j) {
-        s.nodes.push_back(Node{});
-        s.roots.push_back(static_cast<int>(s.nodes.size()) - 1);
-    }
-    Skin skin;
-    skin.joints = {1, 2};
-    skin.inverseBindMatrices.assign(2, glm::mat4(1.0f));
-    s.skins.push_back(skin);
-    s.nodes[static_cast<size_t>(mesh)].skin = 0;
+    const int joint0 = addSkin(s, mesh, 2);
     Animation a;
     AnimationSampler lift;
     lift.input = {0.0f, 1.0f};
     lift.output = {0, 0, 0, 0, 1, 0};
     a.samplers.push_back(lift);
-    a.channels.push_back({0, 2, AnimationPath::Translation});
+    a.channels.push_back({0, joint0 + 1, AnimationPath::Translation});
     s.animations.push_back(a);
     s.stylization.style = "framework";
     return s;

@@ -68,6 +68,21 @@ TEST(EditorNodes, DeleteRenumbersAnimationChannelsAndDropsThoseOfDeletedNodes) {
     EXPECT_TRUE(ed.deleteNodes({}).has_value());
 }
 
+TEST(EditorNodes, DeleteRenumbersSkinJointsAndMarksDeletedOnes) {
+    Scene s = threeNodes();
+    Skin skin;
+    skin.joints = {0, 2}; // a and c
+    skin.inverseBindMatrices.assign(2, glm::mat4(1.0f));
+    skin.skeleton = 2;
+    s.skins.push_back(skin);
+    Editor ed(s);
+    ASSERT_FALSE(ed.deleteNodes({0})); // a goes: c becomes node 1
+    EXPECT_EQ(s.skins[0].joints, (std::vector<int>{-1, 1}));
+    EXPECT_EQ(s.skins[0].skeleton, 1);
+    ASSERT_TRUE(ed.undo());
+    EXPECT_EQ(s.skins[0], skin);
+}
+
 TEST(EditorNodes, DuplicateCopiesTheMeshAtTheWorldPlacementAndUndoClearsTheSelection) {
     Scene s = threeNodes();
     Editor ed(s);
