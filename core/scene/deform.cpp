@@ -49,8 +49,12 @@ int addSkin(Scene& scene, int meshNode, size_t jointCount) {
     const int first = static_cast<int>(scene.nodes.size());
     Skin skin;
     for (size_t j = 0; j < jointCount; ++j) {
-        skin.joints.push_back(static_cast<int>(scene.nodes.size()));
-        scene.roots.push_back(static_cast<int>(scene.nodes.size()));
+        const int n = static_cast<int>(scene.nodes.size());
+        skin.joints.push_back(n);
+        if (j == 0)
+            scene.roots.push_back(n);
+        else
+            scene.nodes[static_cast<size_t>(first)].children.push_back(n); // glTF: joints share a root
         scene.nodes.push_back(Node{});
     }
     skin.inverseBindMatrices.assign(jointCount, glm::mat4(1.0f));

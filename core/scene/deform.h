@@ -32,8 +32,9 @@ size_t morphTargetCount(const Mesh& mesh);
 std::vector<glm::mat4> jointMatrices(const Scene& scene, int skin, int node,
                                      const std::vector<glm::mat4>& world);
 
-// Adds `jointCount` joint nodes (unnamed roots at the origin) and a skin over them with identity inverse
-// bind matrices, and gives it to node `meshNode`; returns the first joint's node index.
+// Adds `jointCount` joint nodes at the origin (the first a root, the others its children: glTF wants one
+// common root) and a skin over them with identity inverse bind matrices, and gives it to node `meshNode`;
+// returns the first joint's node index.
 int addSkin(Scene& scene, int meshNode, size_t jointCount);
 
 // Recomputes the pose of every deformable primitive whose inputs (weights, joint matrices) changed since
