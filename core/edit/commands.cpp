@@ -158,6 +158,7 @@ void NodeTreeCommand::put(Scene& scene, SceneChanges& changes, const Tree& tree)
     scene.nodes = tree.nodes;
     scene.roots = tree.roots;
     scene.animations = tree.animations;
+    scene.skins = tree.skins;
     changes.markStructure();
 }
 

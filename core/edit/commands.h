@@ -137,6 +137,7 @@ struct NodeTree {
     std::vector<Node> nodes;
     std::vector<int> roots;
     std::vector<Animation> animations; // channels name nodes by index: renumbered with them
+    std::vector<Skin> skins;           // joints name nodes by index: renumbered with them
 };
 class NodeTreeCommand : public StateCommand<NodeTree> {
   public:

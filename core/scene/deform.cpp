@@ -45,6 +45,24 @@ std::vector<glm::mat4> jointMatrices(const Scene& scene, int skin, int node,
     return out;
 }
 
+int addSkin(Scene& scene, int meshNode, size_t jointCount) {
+    const int first = static_cast<int>(scene.nodes.size());
+    Skin skin;
+    for (size_t j = 0; j < jointCount; ++j) {
+        const int n = static_cast<int>(scene.nodes.size());
+        skin.joints.push_back(n);
+        if (j == 0)
+            scene.roots.push_back(n);
+        else
+            scene.nodes[static_cast<size_t>(first)].children.push_back(n); // glTF: joints share a root
+        scene.nodes.push_back(Node{});
+    }
+    skin.inverseBindMatrices.assign(jointCount, glm::mat4(1.0f));
+    scene.skins.push_back(std::move(skin));
+    scene.nodes.at(static_cast<size_t>(meshNode)).skin = static_cast<int>(scene.skins.size()) - 1;
+    return first;
+}
+
 namespace {
 
 void posePrimitive(Primitive& p, const std::vector<float>& weights, const std::vector<glm::mat4>& joints) {

@@ -4,6 +4,7 @@
 // library error such as nlohmann's type_error, std::out_of_range, std::length_error) is reported and
 // aborts, so libFuzzer keeps the input. Crashes, sanitizer reports, hangs (-timeout) and memory blow-ups
 // (-rss_limit_mb, -malloc_limit_mb) are libFuzzer's.
+#include "scene/deform.h"
 #include "scene/primitives.h"
 #include "scene/scene.h"
 
@@ -76,6 +77,34 @@ inline Scene seedScene() {
     t.keys.push_back({0.0, ParamValue(4.0), Interpolation::Linear});
     t.keys.push_back({1.0, ParamValue(12.0), Interpolation::Step});
     s.paramTracks.push_back(t);
+    return s;
+}
+
+// A skinned and morphed seed: a box whose top vertices follow a second joint, a morph target on its
+// vertices, a weights animation and a rotation of the joint (skins, JOINTS_0 / WEIGHTS_0, targets).
+inline Scene deformSeedScene() {
+    Scene s = seedScene();
+    Primitive& p = s.meshes[0].primitives[0];
+    const size_t n = p.vertexCount();
+    p.joints.assign(n, glm::u16vec4(0));
+    p.jointWeights.assign(n, glm::vec4(1, 0, 0, 0));
+    MorphTarget t;
+    t.positions.assign(n, glm::vec3(0.0f));
+    for (size_t v = 0; v < n; ++v)
+        if (p.drawnPosition(v).y > 0.0f) p.joints[v] = {1, 0, 0, 0}, t.positions[v] = {0.0f, 0.5f, 0.0f};
+    p.targets.push_back(t);
+    s.meshes[0].weights = {0.25f};
+    const int joint0 = addSkin(s, 0, 2);
+    s.skins[0].hasInverseBindMatrices = true;
+    Animation a;
+    AnimationSampler w, r;
+    w.input = r.input = {0.0f, 1.0f};
+    w.output = {0.0f, 1.0f};
+    r.output = {0, 0, 0, 1, 0, 0, 0.3826834f, 0.9238795f};
+    a.samplers = {w, r};
+    a.channels.push_back({0, 0, AnimationPath::Weights});
+    a.channels.push_back({1, joint0 + 1, AnimationPath::Rotation});
+    s.animations.push_back(a);
     return s;
 }
 
