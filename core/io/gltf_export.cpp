@@ -203,6 +203,11 @@ class GltfWriter {
             if (validTexture(m.emissiveTexture)) j["emissiveTexture"] = textureInfo(m.emissiveTexture);
             if (m.emissiveFactor != glm::vec3(0.0f))
                 j["emissiveFactor"] = {m.emissiveFactor.r, m.emissiveFactor.g, m.emissiveFactor.b};
+            if (m.emissiveStrength != 1.0f) {
+                j["extensions"]["KHR_materials_emissive_strength"] = {
+                    {"emissiveStrength", m.emissiveStrength}};
+                used_.insert("KHR_materials_emissive_strength");
+            }
             if (m.alphaMode == AlphaMode::Mask) {
                 j["alphaMode"] = "MASK";
                 if (m.alphaCutoff != 0.5f) j["alphaCutoff"] = m.alphaCutoff;

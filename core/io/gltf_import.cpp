@@ -464,7 +464,7 @@ class GltfImporter {
 
     void warnUnsupported() {
         static const std::set<std::string> known = {"KHR_texture_transform", "KHR_lights_punctual",
-                                                    kEaselExtension};
+                                                    "KHR_materials_emissive_strength", kEaselExtension};
         for (const auto& e : arrayOf("extensionsUsed"))
             if (!known.count(e.get<std::string>()))
                 scene_.warnings.push_back("extension " + e.get<std::string>() +
@@ -584,6 +584,10 @@ class GltfImporter {
                 const json& f = m["emissiveFactor"];
                 mat.emissiveFactor = {f[0].get<float>(), f[1].get<float>(), f[2].get<float>()};
             }
+            if (auto ext = m.find("extensions");
+                ext != m.end() && ext->contains("KHR_materials_emissive_strength"))
+                mat.emissiveStrength =
+                    (*ext)["KHR_materials_emissive_strength"].value("emissiveStrength", 1.0f);
             const std::string alpha = m.value("alphaMode", "OPAQUE");
             if (alpha == "OPAQUE")
                 mat.alphaMode = AlphaMode::Opaque;
@@ -975,7 +979,7 @@ class GltfImporter {
 // A loader must refuse a file whose required extensions it does not implement (Draco, for example).
 void checkExtensionsRequired(const json& doc) {
     static const std::set<std::string> supported = {"KHR_texture_transform", "KHR_lights_punctual",
-                                                    kEaselExtension};
+                                                    "KHR_materials_emissive_strength", kEaselExtension};
     auto it = doc.find("extensionsRequired");
     if (it == doc.end()) return;
     for (const auto& e : *it)

@@ -262,6 +262,9 @@ const std::vector<Field> kPbr = {numbers("baseColorFactor", 4).in(0, 1),
                                  object("baseColorTexture", &kTextureInfo), number("metallicFactor").in(0, 1),
                                  number("roughnessFactor").in(0, 1),
                                  object("metallicRoughnessTexture", &kTextureInfo)};
+const std::vector<Field> kEmissiveStrength = {number("emissiveStrength").atLeast(0)};
+const std::vector<Field> kMaterialExtensions = {
+    object("KHR_materials_emissive_strength", &kEmissiveStrength)};
 const std::vector<Field> kMaterial = {string("name"),
                                       object("pbrMetallicRoughness", &kPbr),
                                       object("normalTexture", &kTextureInfo),
@@ -271,7 +274,7 @@ const std::vector<Field> kMaterial = {string("name"),
                                       string("alphaMode").strings({"OPAQUE", "MASK", "BLEND"}),
                                       number("alphaCutoff").atLeast(0),
                                       boolean("doubleSided"),
-                                      object("extensions")};
+                                      object("extensions", &kMaterialExtensions)};
 const std::vector<Field> kPrimitive = {{"attributes", Kind::IndexMap},
                                        index("indices"),
                                        index("material"),

@@ -13,7 +13,8 @@ namespace easel::render {
 namespace {
 
 constexpr int kAlbedoUnit = 0, kNormalUnit = 1, kSpecularUnit = 2, kCookieUnit = 3, kShadowUnit = 4;
-constexpr int kControlAttachments = 4; // attachments 3..6
+constexpr int kEmissiveUnit = kCookieUnit; // cookies are proxies', emission painterly materials'
+constexpr int kControlAttachments = 4;     // attachments 3..6
 constexpr int kMaxShadowMaps = 8;
 
 bool has(const std::vector<std::string>& defines, const char* name) {
@@ -317,6 +318,15 @@ const gpu::Program* ScenePass::setupProgram(const DrawItem& item, const ViewCame
 void ScenePass::setMaterialUniforms(const gpu::Program& prog, const Material& mat, const Primitive& p,
                                     const std::vector<std::string>& defines) {
     const ParamValues& v = mat.painterly;
+    // A texture slot: the scene texture (or the fallback: 0 white, 1 flat normal) on `unit`, the sampler
+    // uniform pointing at it and, when named, the slot's KHR_texture_transform.
+    auto bindMap = [&](const TextureRef& ref, int fallback, int unit, const char* sampler,
+                       const char* transform) {
+        const gpu::Texture2D* t = p.hasTexcoords ? sceneTexture(ref.texture) : nullptr;
+        (t ? *t : fallbackTexture(fallback)).bind(unit);
+        prog.set(sampler, unit);
+        if (transform) prog.set(transform, uvTransform(ref));
+    };
     // NoiseFX (both kinds).
     if (has(defines, "USE_NOISE"))
         for (size_t i = 0; i < mat.noise.size(); ++i) {
@@ -336,12 +346,8 @@ void ScenePass::setMaterialUniforms(const gpu::Program& prog, const Material& ma
         prog.set("u_feathering", number(s, v, proxy::kFeathering));
         prog.set("u_controlScale", number(s, v, "controlScale"));
         prog.set("u_cookieInvert", flag(s, v, proxy::kCookieInvert) ? 1 : 0);
-        if (has(defines, "USE_COOKIE")) {
-            const gpu::Texture2D* t = p.hasTexcoords ? sceneTexture(mat.cookieTexture.texture) : nullptr;
-            (t ? *t : fallbackTexture(0)).bind(kCookieUnit);
-            prog.set("u_cookieMap", kCookieUnit);
-            prog.set("u_cookieUvTransform", uvTransform(mat.cookieTexture));
-        }
+        if (has(defines, "USE_COOKIE"))
+            bindMap(mat.cookieTexture, 0, kCookieUnit, "u_cookieMap", "u_cookieUvTransform");
         return;
     }
     const ParamSet& s = painterlyParams();
@@ -374,23 +380,17 @@ void ScenePass::setMaterialUniforms(const gpu::Program& prog, const Material& ma
     prog.set("u_invertUV",
              glm::vec2(flag(s, v, "invertU") ? -1.0f : 1.0f, flag(s, v, "invertV") ? -1.0f : 1.0f));
     prog.set("u_alphaCutoff", number(s, v, painterly::kAlphaMaskCutoff));
-    if (has(defines, "USE_ALBEDO_TEXTURE")) {
-        const gpu::Texture2D* t = p.hasTexcoords ? sceneTexture(mat.baseColorTexture.texture) : nullptr;
-        (t ? *t : fallbackTexture(0)).bind(kAlbedoUnit);
-        prog.set("u_albedoMap", kAlbedoUnit);
-    }
-    if (has(defines, "USE_NORMAL_MAP")) {
-        const gpu::Texture2D* t = p.hasTexcoords ? sceneTexture(mat.normalTexture.texture) : nullptr;
-        (t ? *t : fallbackTexture(1)).bind(kNormalUnit);
-        prog.set("u_normalMap", kNormalUnit);
-        prog.set("u_normalUvTransform", uvTransform(mat.normalTexture));
-    }
-    if (has(defines, "USE_SPECULAR_MAP")) {
-        const gpu::Texture2D* t = p.hasTexcoords ? sceneTexture(mat.specularTexture.texture) : nullptr;
-        (t ? *t : fallbackTexture(0)).bind(kSpecularUnit);
-        prog.set("u_specularMap", kSpecularUnit);
-        prog.set("u_specularUvTransform", uvTransform(mat.specularTexture));
-    }
+    glm::vec3 emissive = mat.emissiveFactor * finiteOr(mat.emissiveStrength, 1.0);
+    for (int i = 0; i < 3; ++i) emissive[i] = std::clamp(finiteOr(emissive[i], 0.0), 0.0f, 1000.0f);
+    prog.set("u_emissive", emissive);
+    if (has(defines, "USE_EMISSIVE_TEXTURE"))
+        bindMap(mat.emissiveTexture, 0, kEmissiveUnit, "u_emissiveMap", "u_emissiveUvTransform");
+    if (has(defines, "USE_ALBEDO_TEXTURE"))
+        bindMap(mat.baseColorTexture, 0, kAlbedoUnit, "u_albedoMap", nullptr);
+    if (has(defines, "USE_NORMAL_MAP"))
+        bindMap(mat.normalTexture, 1, kNormalUnit, "u_normalMap", "u_normalUvTransform");
+    if (has(defines, "USE_SPECULAR_MAP"))
+        bindMap(mat.specularTexture, 0, kSpecularUnit, "u_specularMap", "u_specularUvTransform");
     if (has(defines, "USE_SHADOWS"))
         for (int i = 0; i < maxLights_; ++i)
             (static_cast<size_t>(i) < shadowMaps_.size() && i < shadowMapsRendered_

@@ -48,6 +48,7 @@ struct Material {
     TextureRef occlusionTexture;
     TextureRef emissiveTexture;
     glm::vec3 emissiveFactor{0.0f};
+    float emissiveStrength = 1.0f; // KHR_materials_emissive_strength: multiplies factor x texture
     AlphaMode alphaMode = AlphaMode::Opaque;
     float alphaCutoff = 0.5f;
     bool doubleSided = false;

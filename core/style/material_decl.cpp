@@ -267,6 +267,7 @@ std::vector<std::string> materialDefines(const Material& m, const Scene& scene) 
         if (paramBool(v, *p.find(painterly::kNormalMap)) && validTexture(m.normalTexture, scene))
             d.push_back("USE_NORMAL_MAP");
         if (paramBool(v, *p.find(painterly::kAlphaMask))) d.push_back("USE_ALPHA_MASK");
+        if (validTexture(m.emissiveTexture, scene)) d.push_back("USE_EMISSIVE_TEXTURE");
     }
     bool anyNoise = false;
     for (int i = 0; i < kControlChannelCount; ++i) {

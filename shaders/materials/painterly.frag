@@ -39,6 +39,7 @@ uniform float u_transparency;
 uniform float u_bumpDepth;
 uniform vec2 u_invertUV; // -1 where inverted, else 1
 uniform float u_alphaCutoff;
+uniform vec3 u_emissive; // glTF emissiveFactor x KHR_materials_emissive_strength
 
 #ifdef USE_ALBEDO_TEXTURE
 uniform sampler2D u_albedoMap;
@@ -50,6 +51,10 @@ uniform mat3 u_normalUvTransform;
 #ifdef USE_SPECULAR_MAP
 uniform sampler2D u_specularMap;
 uniform mat3 u_specularUvTransform;
+#endif
+#ifdef USE_EMISSIVE_TEXTURE
+uniform sampler2D u_emissiveMap;
+uniform mat3 u_emissiveUvTransform;
 #endif
 #ifdef USE_SHADOWS
 uniform sampler2DShadow u_shadowMap[MAX_LIGHTS];
@@ -216,6 +221,14 @@ void main() {
         float e = 1.0 - u_highlightRollOff;
         specular += u_diluteColor * pow(max(g, e) - e, 0.1) * (1.0 - u_highlightTransparency);
     }
+
+    // Emission: light of the surface's own, after the lights and their shadows. It joins the additive
+    // specular term, which the load pass adds after the diffuse (shade) multiply: never shadowed.
+    vec3 emissive = u_emissive;
+#ifdef USE_EMISSIVE_TEXTURE
+    emissive *= texture(u_emissiveMap, (u_emissiveUvTransform * vec3(v_texcoord, 1.0)).xy).rgb;
+#endif
+    specular += finite3(emissive);
 
     float alpha = 1.0;
 #ifdef USE_TRANSPARENCY

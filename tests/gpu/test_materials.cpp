@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 
 using namespace easel;
@@ -41,6 +42,28 @@ NoiseFx noise(NoiseSpace space, float scale, float intensity, float shift) {
     n.intensity = intensity;
     n.shift = shift;
     return n;
+}
+
+// A ground plane (grey `ground`, diffuse factor 1; `setup` edits its material) under a blocker box, lit
+// straight down by a directional light of `intensity`: the blocker's shadow falls around (0, 0, 0.4).
+Scene blockedGround(float ground, float intensity, const std::function<void(Scene&, Material&)>& setup) {
+    Scene s;
+    s.stylization.style = "framework";
+    const int g = addObject(s, "Ground", makePlane(6, 6, 4), glm::vec3(ground), glm::vec3(0));
+    materialOf(s, g).painterly["diffuseFactor"] = 1.0;
+    setup(s, materialOf(s, g));
+    addObject(s, "Blocker", makeBox(glm::vec3(1.5f, 0.2f, 1.5f)), glm::vec3(0.5f), glm::vec3(0, 1.5f, 0));
+    Light l;
+    l.type = LightType::Directional;
+    l.intensity = intensity;
+    s.lights.push_back(l);
+    Node n;
+    n.light = 0;
+    // -Z of the node points down: rotate +90 degrees about X.
+    n.transform.rotation = glm::angleAxis(glm::radians(-90.0f), glm::vec3(1, 0, 0));
+    s.nodes.push_back(n);
+    s.roots.push_back(static_cast<int>(s.nodes.size()) - 1);
+    return s;
 }
 
 // Painted values: linear in the object position, so that the rasteriser's interpolation is exact.
@@ -179,22 +202,9 @@ TEST_F(Materials, OnlyTheNeededVariantsAreCompiled) {
 
 TEST_F(Materials, ShadowMapsDarkenTheGroundUnderAnObject) {
     auto build = [](bool receive) {
-        Scene s;
-        s.stylization.style = "framework";
-        int g = addObject(s, "Ground", makePlane(6, 6, 4), glm::vec3(0.8f), glm::vec3(0));
-        materialOf(s, g).painterly["diffuseFactor"] = 1.0;
-        if (!receive) materialOf(s, g).painterly[painterly::kReceiveShadows] = false;
-        addObject(s, "Blocker", makeBox(glm::vec3(1.5f, 0.2f, 1.5f)), glm::vec3(0.5f), glm::vec3(0, 1.5f, 0));
-        Light l;
-        l.type = LightType::Directional;
-        s.lights.push_back(l);
-        Node n;
-        n.light = 0;
-        // -Z of the node points down: rotate +90 degrees about X.
-        n.transform.rotation = glm::angleAxis(glm::radians(-90.0f), glm::vec3(1, 0, 0));
-        s.nodes.push_back(n);
-        s.roots.push_back(static_cast<int>(s.nodes.size()) - 1);
-        return s;
+        return blockedGround(0.8f, 1.0f, [&](Scene&, Material& m) {
+            if (!receive) m.painterly[painterly::kReceiveShadows] = false;
+        });
     };
     ViewCamera cam = lookAtCamera(64, 64, glm::vec3(0, 3.5f, 3.5f), glm::vec3(0), glm::vec3(0, 1, 0));
     Scene lit = build(false), shadowed = build(true);
@@ -213,6 +223,48 @@ TEST_F(Materials, ShadowMapsDarkenTheGroundUnderAnObject) {
     EXPECT_NEAR(litUnder, litFar, 0.02f);    // no shadow: the ground is evenly lit from above
     EXPECT_NEAR(shadowFar, litFar, 0.02f);   // outside the shadow: unchanged
     EXPECT_LT(shadowUnder, litUnder - 0.3f); // in the shadow: dark
+}
+
+// Emission (glTF emissiveFactor x KHR_materials_emissive_strength x emissiveTexture) is light of the
+// surface's own: added after shading, so an emissive ground is brighter in the blocker's shadow by the same
+// amount as in the light, and a black emissive texture turns it off.
+TEST_F(Materials, EmissionShowsInShadow) {
+    auto build = [](glm::vec3 emissive, float strength, int texel) {
+        return blockedGround(0.5f, 0.6f, [&](Scene& s, Material& m) {
+            m.emissiveFactor = emissive;
+            m.emissiveStrength = strength;
+            if (texel < 0) return;
+            Texture t;
+            t.width = t.height = 1;
+            t.channels = 3;
+            const auto c = static_cast<unsigned char>(texel);
+            t.pixels = {c, c, c};
+            s.textures.push_back(t);
+            m.emissiveTexture.texture = static_cast<int>(s.textures.size()) - 1;
+        });
+    };
+    ViewCamera cam = lookAtCamera(64, 64, glm::vec3(0, 3.5f, 3.5f), glm::vec3(0), glm::vec3(0, 1, 0));
+    auto lumaAt = [&](const Scene& s, glm::vec3 p) {
+        renderer->invalidateScene(); // another scene: its textures are uploaded again
+        render(s, cam);
+        auto q = cam.project(p);
+        EXPECT_TRUE(q.has_value());
+        Image out = renderer->readTarget("output");
+        return lumaOf(glm::vec3(pixel(out, static_cast<int>(q->x * 64.0f), static_cast<int>(q->y * 64.0f))));
+    };
+    const glm::vec3 under(0, 0, 0.4f), far(2.2f, 0, 2.2f);
+    const Scene plain = build(glm::vec3(0.0f), 1.0f, -1);
+    const Scene glowing = build(glm::vec3(0.1f, 0.08f, 0.05f), 2.5f, -1); // luma ~0.2
+    const Scene textured = build(glm::vec3(0.1f, 0.08f, 0.05f), 2.5f, 255);
+    const Scene blackTexture = build(glm::vec3(0.1f, 0.08f, 0.05f), 2.5f, 0);
+    const float plainUnder = lumaAt(plain, under), plainFar = lumaAt(plain, far);
+    const float glowUnder = lumaAt(glowing, under), glowFar = lumaAt(glowing, far);
+    ASSERT_LT(plainUnder, plainFar - 0.1f) << "the blocker must shadow the ground";
+    EXPECT_GT(glowUnder, plainUnder + 0.1f) << "emission must show in shadow";
+    // Not shadowed: the same gain in the shadow as in the light.
+    EXPECT_NEAR(glowUnder - plainUnder, glowFar - plainFar, 0.03f);
+    EXPECT_NEAR(lumaAt(textured, under), glowUnder, 0.01f);      // a white texture: the factor alone
+    EXPECT_NEAR(lumaAt(blackTexture, under), plainUnder, 0.01f); // a black texture: no emission
 }
 
 TEST_F(Materials, ExtremeAttributesGrazingLightAndZeroNormalsStayFinite) {

@@ -4,8 +4,10 @@
 #include "gltf_test_support.h"
 #include "io/atomic_file.h"
 #include "io/gltf_import.h"
+#include "io/image.h"
 #include "io/scene_io.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <random>
 
@@ -324,4 +326,60 @@ TEST_F(RoundTrip, SceneInfoCountsWhatIsThere) {
     EXPECT_EQ(info["meshList"][0]["paintedChannels"], json({"pigment", "abstraction"}));
     EXPECT_EQ(info["meshList"][0]["keyframesPerChannel"]["edge"], 2);
     EXPECT_TRUE(info["warnings"].is_array());
+}
+
+// glTF emission: emissiveFactor, emissiveTexture (with its texCoord) and KHR_materials_emissive_strength are
+// imported, and saved again as the same fields (the extension listed in extensionsUsed).
+TEST_F(RoundTrip, EmissionIsImportedAndSavedAgain) {
+    Image px;
+    px.width = px.height = 2;
+    px.channels = 3;
+    px.pixels = {1, 0, 0, 0, 1, 0, 0, 0, 1, 1, 1, 1};
+    writeImage(dir + "/glow.png", px);
+    GltfBuilder b;
+    const std::vector<glm::vec3> quad = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+    const std::vector<glm::vec2> uv = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+    const int pos = b.positions(quad);
+    const int tex = b.accessor(uv.data(), uv.size(), 5126, "VEC2", 8);
+    b.single({{"attributes", {{"POSITION", pos}, {"TEXCOORD_0", tex}, {"TEXCOORD_1", tex}}},
+              {"indices", b.indices16({0, 1, 2, 0, 2, 3})},
+              {"material", 0}});
+    b.doc["images"] = json::array({{{"uri", "glow.png"}}});
+    b.doc["textures"] = json::array({{{"source", 0}}});
+    b.doc["materials"] =
+        json::array({{{"name", "lamp"},
+                      {"emissiveFactor", {1.0f, 0.5f, 0.25f}},
+                      {"emissiveTexture", {{"index", 0}, {"texCoord", 1}}},
+                      {"extensions", {{"KHR_materials_emissive_strength", {{"emissiveStrength", 4.0f}}}}}}});
+    b.doc["extensionsUsed"] = {"KHR_materials_emissive_strength"};
+    const Scene in = loadScene(b.write(dir + "/lamp.gltf"));
+    ASSERT_EQ(in.materials.size(), 1u);
+    const Material& m = in.materials[0];
+    EXPECT_EQ(m.emissiveFactor, glm::vec3(1.0f, 0.5f, 0.25f));
+    EXPECT_EQ(m.emissiveTexture.texture, 0);
+    EXPECT_EQ(m.emissiveTexture.texCoord, 1);
+    EXPECT_EQ(m.emissiveStrength, 4.0f);
+    for (const auto& w : in.warnings) EXPECT_EQ(w.find("emissive"), std::string::npos) << w;
+
+    saveScene(in, dir + "/saved.gltf");
+    const json saved = json::parse(std::ifstream(dir + "/saved.gltf"));
+    const json& sm = saved["materials"][0];
+    EXPECT_EQ(sm["emissiveFactor"], json({1.0f, 0.5f, 0.25f}));
+    EXPECT_EQ(sm["emissiveTexture"]["texCoord"], 1);
+    EXPECT_EQ(sm["extensions"]["KHR_materials_emissive_strength"]["emissiveStrength"], 4.0f);
+    EXPECT_NE(std::find(saved["extensionsUsed"].begin(), saved["extensionsUsed"].end(),
+                        "KHR_materials_emissive_strength"),
+              saved["extensionsUsed"].end());
+    const Scene again = loadScene(dir + "/saved.gltf");
+    ASSERT_EQ(again.materials.size(), 1u);
+    EXPECT_TRUE(again.materials[0] == m);
+
+    // A negative strength is refused with the field named.
+    b.doc["materials"][0]["extensions"]["KHR_materials_emissive_strength"]["emissiveStrength"] = -1.0f;
+    try {
+        loadScene(b.write(dir + "/bad.gltf"));
+        ADD_FAILURE() << "a negative emissiveStrength loaded";
+    } catch (const std::exception& e) {
+        EXPECT_NE(std::string(e.what()).find("emissiveStrength"), std::string::npos) << e.what();
+    }
 }
