@@ -8,6 +8,7 @@
 
 #include <imgui.h>
 
+#include <map>
 #include <optional>
 #include <string>
 #include <utility>
@@ -61,7 +62,14 @@ struct ParamEdit {
 };
 // One widget per declaration, grouped by ParamDecl::group; `labelFor` lets a style rename nothing here but
 // lets callers add suffixes (units).
-std::vector<ParamEdit> drawParamSet(const ParamSet& set, const ParamValues& values, const char* id);
+// Keyed parameters are marked: a diamond left of the widget (filled on a key's frame, hollow between keys)
+// and the key frames in its tooltip.
+struct ParamKeyMarks {
+    std::map<std::string, std::vector<int>> frames; // keyed parameter -> its key frames (keyedParams)
+    int current = 0;                                // the timeline's frame
+};
+std::vector<ParamEdit> drawParamSet(const ParamSet& set, const ParamValues& values, const char* id,
+                                    const ParamKeyMarks* keys = nullptr);
 // The control channels of a style: for each, its effect name, the scene-wide offset and NoiseFX a style
 // preset set (Stylization::controls, added to every painterly object's N + M + P), or "not used by this
 // style" for a channel the style ignores. Read-only: a style preset sets them.

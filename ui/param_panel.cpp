@@ -15,7 +15,8 @@ std::string labelWithUnit(const ParamDecl& d) {
     return d.unit.empty() ? d.label : d.label + " (" + d.unit + ")";
 }
 
-void finishItem(std::vector<ParamEdit>& edits, const ParamDecl& d, const ParamValue& v, bool changed) {
+void finishItem(std::vector<ParamEdit>& edits, const ParamDecl& d, const ParamValue& v, bool changed,
+                const std::string& keyNote) {
     bool commit = ImGui::IsItemDeactivatedAfterEdit();
     if (changed || commit) edits.push_back({d.name, v, commit});
     if (ImGui::IsItemHovered()) {
@@ -23,18 +24,49 @@ void finishItem(std::vector<ParamEdit>& edits, const ParamDecl& d, const ParamVa
         const std::string what = d.description.empty() ? std::string() : d.description + "\n\n";
         ImGui::PushTextWrapPos(ImGui::GetFontSize() * 28.0f);
         if (d.type == ParamType::Float || d.type == ParamType::Int)
-            ImGui::SetTooltip("%s%s  range %g..%g (slider %g..%g)%s\nCtrl+click to type a value",
+            ImGui::SetTooltip("%s%s  range %g..%g (slider %g..%g)%s\nCtrl+click to type a value%s",
                               what.c_str(), d.name.c_str(), d.hardMin, d.hardMax, d.softMin, d.softMax,
-                              d.scalesWithRenderScale ? "\nscales with the render scale" : "");
+                              d.scalesWithRenderScale ? "\nscales with the render scale" : "",
+                              keyNote.c_str());
         else
-            ImGui::SetTooltip("%s%s", what.c_str(), d.name.c_str());
+            ImGui::SetTooltip("%s%s%s", what.c_str(), d.name.c_str(), keyNote.c_str());
         ImGui::PopTextWrapPos();
     }
 }
 
+// "\nkeyed at frames 1, 6 (a key on this frame)" for a keyed parameter, else empty.
+std::string keyNote(const ParamKeyMarks* keys, const std::string& name, bool& onKey) {
+    onKey = false;
+    if (!keys) return {};
+    auto it = keys->frames.find(name);
+    if (it == keys->frames.end()) return {};
+    std::string list;
+    for (size_t i = 0; i < it->second.size() && i < 16; ++i)
+        list += (i ? ", " : "") + std::to_string(it->second[i]);
+    if (it->second.size() > 16) list += ", ...";
+    onKey = std::binary_search(it->second.begin(), it->second.end(), keys->current);
+    return "\nkeyed at frame" + std::string(it->second.size() == 1 ? " " : "s ") + list +
+           (onKey ? " (a key on this frame)" : " (between keys: the value is interpolated)");
+}
+
+// The key mark left of the last widget: a diamond, filled on a key's frame.
+void drawKeyMark(bool onKey) {
+    const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
+    const ImVec2 c(lo.x - 4.5f, (lo.y + hi.y) * 0.5f);
+    const float r = 3.5f;
+    const ImU32 colour = IM_COL32(80, 220, 255, 255);
+    ImDrawList* dl = ImGui::GetWindowDrawList();
+    const ImVec2 a(c.x, c.y - r), b(c.x + r, c.y), d(c.x, c.y + r), e(c.x - r, c.y);
+    if (onKey)
+        dl->AddQuadFilled(a, b, d, e, colour);
+    else
+        dl->AddQuad(a, b, d, e, colour, 1.2f);
+}
+
 } // namespace
 
-std::vector<ParamEdit> drawParamSet(const ParamSet& set, const ParamValues& values, const char* id) {
+std::vector<ParamEdit> drawParamSet(const ParamSet& set, const ParamValues& values, const char* id,
+                                    const ParamKeyMarks* keys) {
     std::vector<ParamEdit> edits;
     ImGui::PushID(id);
     // Widgets leave room for the widest label of the set, so that no label is cut off at any panel width.
@@ -53,6 +85,8 @@ std::vector<ParamEdit> drawParamSet(const ParamSet& set, const ParamValues& valu
         }
         if (!open) continue;
         std::string label = labelWithUnit(d) + "##" + d.name;
+        bool onKey = false;
+        const std::string note = keyNote(keys, d.name, onKey);
         switch (d.type) {
         case ParamType::Float: {
             auto v = static_cast<float>(paramNumber(values, d));
@@ -60,14 +94,14 @@ std::vector<ParamEdit> drawParamSet(const ParamSet& set, const ParamValues& valu
             bool changed = ImGui::SliderFloat(label.c_str(), &v, static_cast<float>(d.softMin),
                                               static_cast<float>(d.softMax), "%.4g",
                                               log ? ImGuiSliderFlags_Logarithmic : 0);
-            finishItem(edits, d, static_cast<double>(v), changed);
+            finishItem(edits, d, static_cast<double>(v), changed, note);
             break;
         }
         case ParamType::Int: {
             int v = static_cast<int>(std::lround(paramNumber(values, d)));
             bool changed =
                 ImGui::SliderInt(label.c_str(), &v, static_cast<int>(d.softMin), static_cast<int>(d.softMax));
-            finishItem(edits, d, static_cast<double>(v), changed);
+            finishItem(edits, d, static_cast<double>(v), changed, note);
             break;
         }
         case ParamType::Bool: {
@@ -80,7 +114,7 @@ std::vector<ParamEdit> drawParamSet(const ParamSet& set, const ParamValues& valu
         case ParamType::Color: {
             glm::vec3 c = paramColor(values, d);
             bool changed = ImGui::ColorEdit3(label.c_str(), &c.x);
-            finishItem(edits, d, c, changed);
+            finishItem(edits, d, c, changed, note);
             break;
         }
         case ParamType::Enum: {
@@ -101,6 +135,11 @@ std::vector<ParamEdit> drawParamSet(const ParamSet& set, const ParamValues& valu
                 edits.push_back({d.name, std::string(buf), true});
             break;
         }
+        }
+        if (!note.empty()) {
+            drawKeyMark(onKey);
+            if (d.type == ParamType::Bool || d.type == ParamType::Enum || d.type == ParamType::String)
+                if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s%s", d.name.c_str(), note.c_str());
         }
     }
     ImGui::PopItemWidth();

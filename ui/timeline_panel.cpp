@@ -1,5 +1,7 @@
 #include "timeline_panel.h"
 
+#include "scene/keyframes.h"
+
 #include <imgui.h>
 
 #include <algorithm>
@@ -23,14 +25,11 @@ std::set<int> paintKeyFrames(const Editor& editor, const Scene& scene) {
     return frames;
 }
 
-// Frames that carry a key of the parameter offered for keying (the last one edited).
-std::set<int> paramKeyFrames(const Scene& scene, const std::string& target, const std::string& param) {
-    std::set<int> frames;
-    const double fps = std::max(scene.timeline.fps, 1e-3);
-    for (const auto& t : scene.paramTracks)
-        if (t.target == target && t.param == param)
-            for (const auto& k : t.keys) frames.insert(static_cast<int>(std::lround(k.time * fps)));
-    return frames;
+std::string frameList(const std::vector<int>& frames) {
+    std::string out;
+    for (size_t i = 0; i < frames.size() && i < 24; ++i) out += (i ? ", " : "") + std::to_string(frames[i]);
+    if (frames.size() > 24) out += ", ... (" + std::to_string(frames.size()) + " frames)";
+    return out;
 }
 
 // Keeps the next item of `width` on this row when it fits, else starts a new row (narrow windows).
@@ -77,12 +76,22 @@ void TimelinePanel::draw(Editor& editor, const std::string& paramTarget, const s
     if (ImGui::SliderInt("##frame", &frame, tl.firstFrame, std::max(tl.lastFrame, tl.firstFrame + 1),
                          "frame %d"))
         editor.setFrame(frame);
-    // Key marks under the slider: paint keys of the selection (amber, below) and keys of the parameter
-    // offered for keying (cyan, above).
+    // Key marks on the slider: paint keys of the selection (amber triangles, below), every parameter key
+    // of the scene (violet ticks, above) and the keys of the parameter offered for keying (cyan triangles,
+    // above).
     const std::set<int> keyed = paintKeyFrames(editor, scene);
-    const std::set<int> paramKeyed =
-        paramName.empty() ? std::set<int>{} : paramKeyFrames(scene, paramTarget, paramName);
-    if (!keyed.empty() || !paramKeyed.empty()) {
+    const std::vector<int> anyParamKeyed = paramKeyFrames(scene);
+    const std::vector<int> paramKeyed =
+        paramName.empty() ? std::vector<int>{} : paramKeyFrames(scene, paramTarget, paramName);
+    if (ImGui::IsItemHovered() && (!keyed.empty() || !anyParamKeyed.empty())) {
+        std::string tip;
+        if (!keyed.empty()) tip += "paint keys (selection): " + frameList({keyed.begin(), keyed.end()});
+        if (!anyParamKeyed.empty())
+            tip += std::string(tip.empty() ? "" : "\n") + "parameter keys: " + frameList(anyParamKeyed);
+        if (!paramKeyed.empty()) tip += "\n" + paramName + ": " + frameList(paramKeyed);
+        ImGui::SetTooltip("%s", tip.c_str());
+    }
+    if (!keyed.empty() || !anyParamKeyed.empty()) {
         ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
         ImDrawList* dl = ImGui::GetWindowDrawList();
         float span = static_cast<float>(std::max(tl.lastFrame - tl.firstFrame, 1));
@@ -91,6 +100,10 @@ void TimelinePanel::draw(Editor& editor, const std::string& paramTarget, const s
             float x = xOf(f);
             dl->AddTriangleFilled(ImVec2(x - 4, hi.y), ImVec2(x + 4, hi.y), ImVec2(x, hi.y - 6),
                                   IM_COL32(255, 200, 60, 255));
+        }
+        for (int f : anyParamKeyed) {
+            float x = xOf(f);
+            dl->AddRectFilled(ImVec2(x - 1, lo.y), ImVec2(x + 1, lo.y + 5), IM_COL32(190, 140, 255, 255));
         }
         for (int f : paramKeyed) {
             float x = xOf(f);

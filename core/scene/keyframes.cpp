@@ -226,4 +226,26 @@ ParamEvalResult evaluateParamTracks(Scene& scene, double time) {
     return r;
 }
 
+int keyFrame(double time, double fps) {
+    const double f = std::round(time * std::max(fps, 1e-3));
+    return static_cast<int>(std::clamp(f, -1e9, 1e9));
+}
+
+std::vector<int> paramKeyFrames(const Scene& scene, const std::string& target, const std::string& param) {
+    std::vector<int> frames;
+    for (const auto& t : scene.paramTracks)
+        if ((target.empty() || t.target == target) && (param.empty() || t.param == param))
+            for (const auto& k : t.keys) frames.push_back(keyFrame(k.time, scene.timeline.fps));
+    std::sort(frames.begin(), frames.end());
+    frames.erase(std::unique(frames.begin(), frames.end()), frames.end());
+    return frames;
+}
+
+std::map<std::string, std::vector<int>> keyedParams(const Scene& scene, const std::string& target) {
+    std::map<std::string, std::vector<int>> out;
+    for (const auto& t : scene.paramTracks)
+        if (t.target == target && !t.keys.empty()) out[t.param] = paramKeyFrames(scene, target, t.param);
+    return out;
+}
+
 } // namespace easel

@@ -13,6 +13,7 @@
 #include "scene/scene.h"
 
 #include <array>
+#include <map>
 #include <optional>
 #include <set>
 #include <string>
@@ -63,6 +64,15 @@ void setParamKey(std::vector<ParamTrack>& tracks, const std::string& target, con
 // Removes the key at `time`; removes the track when it has no keys left. Returns whether a key was removed.
 bool deleteParamKey(std::vector<ParamTrack>& tracks, const std::string& target, const std::string& param,
                     double time);
+
+// The frame a key time falls on: round(time x fps).
+int keyFrame(double time, double fps);
+// Frames (sorted, once each) holding a key of `param` on `target`; an empty target or param matches every
+// track's (so both empty: the frames of every parameter key of the scene).
+std::vector<int> paramKeyFrames(const Scene& scene, const std::string& target = {},
+                                const std::string& param = {});
+// The keyed parameters of `target` ("style" or "material:<i>") with their key frames, by declared name.
+std::map<std::string, std::vector<int>> keyedParams(const Scene& scene, const std::string& target);
 
 struct ParamEvalResult {
     bool stylization = false;

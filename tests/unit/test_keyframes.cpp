@@ -164,3 +164,48 @@ TEST(Keyframes, EditorKeysPaintAndParamsUndoably) {
     e.undo();
     EXPECT_EQ(p.keys.maps[0].size(), 2u);
 }
+
+// What the timeline and the parameter panel mark: the frames of one parameter's keys, of every parameter
+// key, and the keyed parameters of a target, in frames at the scene's rate (keys set through the editor).
+TEST(Keyframes, KeyFramesOfParametersForTheTimelineAndThePanel) {
+    Scene s;
+    s.timeline.fps = 24.0;
+    s.materials.push_back({});
+    Editor editor(s);
+    editor.setFrame(6);
+    ASSERT_FALSE(editor.setParamKey("style", "saturation", 0.5));
+    editor.setFrame(1);
+    ASSERT_FALSE(editor.setParamKey("style", "saturation", 1.0));
+    ASSERT_FALSE(editor.setParamKey("material:0", "diffuseFactor", 0.3));
+    editor.setFrame(12);
+    ASSERT_FALSE(editor.setParamKey("style", "saturation", 0.2));
+    editor.setFrame(20);
+    ASSERT_FALSE(editor.setParamKey("material:0", "diffuseFactor", 0.8));
+
+    EXPECT_EQ(paramKeyFrames(s, "style", "saturation"), (std::vector<int>{1, 6, 12}));
+    EXPECT_EQ(paramKeyFrames(s, "material:0", "diffuseFactor"), (std::vector<int>{1, 20}));
+    EXPECT_EQ(paramKeyFrames(s), (std::vector<int>{1, 6, 12, 20})); // frame 1 once: two keys on it
+    EXPECT_EQ(paramKeyFrames(s, "style"), (std::vector<int>{1, 6, 12}));
+    EXPECT_TRUE(paramKeyFrames(s, "style", "diffuseFactor").empty());
+
+    const auto style = keyedParams(s, "style");
+    ASSERT_EQ(style.size(), 1u);
+    EXPECT_EQ(style.at("saturation"), (std::vector<int>{1, 6, 12}));
+    const auto material = keyedParams(s, "material:0");
+    ASSERT_EQ(material.size(), 1u);
+    EXPECT_EQ(material.at("diffuseFactor"), (std::vector<int>{1, 20}));
+    EXPECT_TRUE(keyedParams(s, "material:1").empty());
+
+    // A deleted key leaves the marks; the last key of a parameter unmarks it.
+    editor.setFrame(6);
+    ASSERT_FALSE(editor.deleteParamKey("style", "saturation"));
+    EXPECT_EQ(paramKeyFrames(s, "style", "saturation"), (std::vector<int>{1, 12}));
+    editor.setFrame(1);
+    ASSERT_FALSE(editor.deleteParamKey("material:0", "diffuseFactor"));
+    editor.setFrame(20);
+    ASSERT_FALSE(editor.deleteParamKey("material:0", "diffuseFactor"));
+    EXPECT_TRUE(keyedParams(s, "material:0").empty());
+    // Frames follow the rate: at 12 fps the key at 0.5 s (frame 12 at 24 fps) is on frame 6.
+    s.timeline.fps = 12.0;
+    EXPECT_EQ(paramKeyFrames(s), (std::vector<int>{1, 6}));
+}
