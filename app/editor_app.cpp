@@ -202,8 +202,10 @@ int EditorApp::run() {
         lastTick_ = now;
         timeline_.advance(editor_, dt);
         const bool loading = pollJobs();
-        bool busy = sceneDirty_ || presentDirty_ || editor_.changes().any() || painting_ ||
-                    timeline_.playing() || options_.frames > 0 ||
+        stepRender();     // a render from the GUI: one renderer call per UI frame
+        stepThumbnails(); // and one queued preset thumbnail
+        bool busy = renderJob_ || !thumbnailQueue_.empty() || sceneDirty_ || presentDirty_ ||
+                    editor_.changes().any() || painting_ || timeline_.playing() || options_.frames > 0 ||
                     (!options_.script.empty() && framesRun_ < 2) || ImGui::IsAnyMouseDown();
         if (busy)
             glfwPollEvents();

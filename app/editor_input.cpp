@@ -131,6 +131,7 @@ void EditorApp::handleShortcuts() {
     if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_N)) requestDiscard([this] { newScene(); });
     if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_Q)) requestQuit();
     if (ImGui::IsKeyPressed(GLFW_KEY_F1)) showHelp_ = !showHelp_;
+    if (ImGui::IsKeyPressed(GLFW_KEY_F12)) openRenderDialog();
     if (!ctrl && ImGui::IsKeyPressed(GLFW_KEY_F)) frameNodes(editor_.selection());
     if (ImGui::IsKeyPressed(GLFW_KEY_DELETE) && !editor_.selection().empty()) {
         if (auto err = editor_.deleteNodes(editor_.selection())) setMessage(*err);

@@ -4,6 +4,7 @@
 #include "io/scene_io.h"
 #include "thumbnails.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -48,6 +49,25 @@ bool EditorApp::pollJobs(bool wait) {
 }
 
 void EditorApp::drawJobs() {
+    if (!thumbnailQueue_.empty()) {
+        // Not modal: the editor stays usable while thumbnails render, one per frame.
+        const ImGuiViewport* vp = ImGui::GetMainViewport();
+        ImGui::SetNextWindowPos(
+            ImVec2(vp->WorkPos.x + vp->WorkSize.x - 16, vp->WorkPos.y + vp->WorkSize.y - 40),
+            ImGuiCond_Always, ImVec2(1, 1));
+        ImGui::Begin("Thumbnails", nullptr,
+                     ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_AlwaysAutoResize |
+                         ImGuiWindowFlags_NoMove);
+        const std::string label =
+            std::to_string(thumbnailsDone_ + 1) + " of " + std::to_string(thumbnailsQueued_);
+        ImGui::Text("Rendering preset thumbnails");
+        ImGui::ProgressBar(static_cast<float>(thumbnailsDone_) /
+                               static_cast<float>(std::max<size_t>(thumbnailsQueued_, 1)),
+                           ImVec2(220, 0), label.c_str());
+        ImGui::SameLine();
+        if (ImGui::SmallButton("Cancel##thumbnails")) cancelThumbnails();
+        ImGui::End();
+    }
     if (!loadJob_) return;
     ImGui::OpenPopup("Loading");
     if (ImGui::BeginPopupModal("Loading", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
@@ -89,22 +109,63 @@ ImTextureID EditorApp::thumbnailTexture(const std::string& path) {
     return it->second ? reinterpret_cast<ImTextureID>(static_cast<intptr_t>(it->second.id())) : ImTextureID{};
 }
 
-void EditorApp::renderMaterialThumbnail(const Material& material, const std::string& path) {
+void EditorApp::queueThumbnail(const std::string& path, std::function<void()> render) {
+    for (auto& t : thumbnailQueue_)
+        if (t.path == path) {
+            t.render = std::move(render); // the newest request for a file wins
+            return;
+        }
+    if (thumbnailQueue_.empty()) thumbnailsQueued_ = thumbnailsDone_ = 0;
+    thumbnailQueue_.push_back({path, std::move(render)});
+    ++thumbnailsQueued_;
+}
+
+void EditorApp::stepThumbnails() {
+    if (thumbnailQueue_.empty()) return;
+    ThumbnailTask task = std::move(thumbnailQueue_.front());
+    thumbnailQueue_.pop_front();
     try {
-        renderMaterialThumbnailFile(shaders_, scene_.stylization, material, path);
-        thumbnails_.erase(path);
+        task.render();
+        thumbnails_.erase(task.path); // the panel loads the new file next time it draws it
     } catch (const std::exception& e) {
         setMessage(e.what());
     }
+    ++thumbnailsDone_;
+    sceneDirty_ = true; // the viewport's renderer shares the shaders: draw it again
+}
+
+void EditorApp::cancelThumbnails() {
+    if (thumbnailQueue_.empty()) return;
+    setMessage("Cancelled " + std::to_string(thumbnailQueue_.size()) +
+               " thumbnails (right-click a preset: "
+               "Re-render thumbnail)");
+    thumbnailQueue_.clear();
+}
+
+size_t EditorApp::queueMaterialThumbnails() {
+    PresetLibrary library(userPresetFolder(PresetType::Material), PresetType::Material,
+                          shippedPresetFolder(PresetType::Material));
+    size_t n = 0;
+    for (const auto& e : library.entries()) {
+        auto loaded = library.loadMaterial(e.id);
+        if (!loaded.preset) continue;
+        Material m;
+        std::vector<Texture> textures;
+        applyMaterialPreset(*loaded.preset, m, textures);
+        renderMaterialThumbnail(m, e.thumbnail);
+        ++n;
+    }
+    return n;
+}
+
+void EditorApp::renderMaterialThumbnail(const Material& material, const std::string& path) {
+    queueThumbnail(path, [this, material, stylization = scene_.stylization, path] {
+        renderMaterialThumbnailFile(shaders_, stylization, material, path);
+    });
 }
 
 void EditorApp::renderThumbnail(const StylePreset& preset, const std::string& path) {
-    try {
-        renderStyleThumbnailFile(shaders_, preset, path);
-        thumbnails_.erase(path);
-    } catch (const std::exception& e) {
-        setMessage(e.what());
-    }
+    queueThumbnail(path, [this, preset, path] { renderStyleThumbnailFile(shaders_, preset, path); });
 }
 
 } // namespace easel::app

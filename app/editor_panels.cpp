@@ -1,5 +1,7 @@
 #include "editor_window.h"
 
+#include "scene/keyframes.h"
+
 #include "edit/rename_command.h"
 #include "gizmo_overlay.h"
 #include "style/material_decl.h"
@@ -27,6 +29,8 @@ void EditorApp::drawMenu() {
                 if (ImGui::MenuItem(f.c_str())) requestDiscard([this, f] { openFileInBackground(f); });
             ImGui::EndMenu();
         }
+        ImGui::Separator();
+        if (ImGui::MenuItem("Render image / sequence...", "F12")) openRenderDialog();
         ImGui::Separator();
         if (ImGui::MenuItem("Quit", "Ctrl+Q")) requestQuit();
         ImGui::EndMenu();
@@ -193,7 +197,12 @@ void EditorApp::drawLeftPanel(float top, float height) {
                         colourBeforeEdit_.reset();
                         editor_.setMaterial(mi, edited, "Base colour");
                     }
-                    for (const auto& e : ui::drawParamSet(materialParams(m.kind), m.painterly, "material")) {
+                    materialPanel_.drawEmission(editor_, mi);
+                    const ui::ParamKeyMarks materialKeys{
+                        keyedParams(scene_, "material:" + std::to_string(mi)),
+                        keyFrame(scene_.timeline.time, scene_.timeline.fps)};
+                    for (const auto& e :
+                         ui::drawParamSet(materialParams(m.kind), m.painterly, "material", &materialKeys)) {
                         if (e.commit) {
                             editor_.setMaterialParam(mi, e.name, e.value);
                             lastParam_ = e.name;
@@ -266,8 +275,10 @@ void EditorApp::drawRightPanel(float top, float height) {
                         editor_.setStyle(s.name);
                 ImGui::EndCombo();
             }
+            const ui::ParamKeyMarks styleKeys{keyedParams(scene_, "style"),
+                                              keyFrame(scene_.timeline.time, scene_.timeline.fps)};
             auto edit = [&](const ParamSet& set, const char* id) {
-                for (const auto& e : ui::drawParamSet(set, scene_.stylization.params, id)) {
+                for (const auto& e : ui::drawParamSet(set, scene_.stylization.params, id, &styleKeys)) {
                     if (dragName_ != e.name) {
                         auto it = scene_.stylization.params.find(e.name);
                         dragStart_ =
@@ -382,6 +393,7 @@ void EditorApp::drawViewport(float left, float top, float width, float height) {
 
 void EditorApp::drawModals() {
     drawJobs();
+    drawRenderDialog();
     ui::drawHelpWindow(showHelp_, std::string(EASEL_SOURCE_DIR) + "/docs");
     ui::drawWarningsWindow(showWarnings_, path_, scene_.warnings);
     if (auto chosen = browser_.draw()) {

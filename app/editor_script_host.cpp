@@ -2,6 +2,7 @@
 
 #include "edit/script.h"
 #include "io/image.h"
+#include "sequence.h"
 
 #include <nlohmann/json.hpp>
 
@@ -36,8 +37,22 @@ class AppScriptHost : public ScriptHost {
                 if (app_.path_ != p) return app_.message_;
                 return std::nullopt;
             }
+            if (op == "render") return render(command, path());
+            if (op == "thumbnails") {
+                // {"op":"thumbnails","what":"materials"}: re-renders every material preset's thumbnail under
+                // the open scene's style through the panel's queue (one per UI frame), and waits for them.
+                if (command.value("what", std::string()) != "materials")
+                    return std::string("field 'what': only \"materials\" is supported");
+                if (app_.queueMaterialThumbnails() == 0) return std::string("no material presets found");
+                while (!app_.thumbnailQueue_.empty()) {
+                    app_.stepThumbnails();
+                    afterCommand();
+                }
+                return std::nullopt;
+            }
             if (op == "wait") {
-                // Until background work is done (a load): its outcome is the command's.
+                // Until background work is done (a load, a render): its outcome is the command's.
+                if (app_.renderJob_) return waitRender();
                 if (!app_.loadJob_) return std::nullopt;
                 const std::string p = app_.loadJob_->path;
                 app_.pollJobs(true);
@@ -45,7 +60,11 @@ class AppScriptHost : public ScriptHost {
                 return std::nullopt;
             }
             if (op == "cancel") {
-                if (!app_.loadJob_) return std::string("nothing is loading");
+                if (app_.renderJob_) {
+                    app_.cancelRender(); // the frame being written completes; the next step ends the job
+                    return waitRender();
+                }
+                if (!app_.loadJob_) return std::string("nothing is loading or rendering");
                 app_.cancelLoad();
                 return std::nullopt;
             }
@@ -90,13 +109,56 @@ class AppScriptHost : public ScriptHost {
     }
     bool finished() override { return app_.quit_; }
     void afterCommand() override {
-        // Each command shows in the real window, as if the user had done it.
+        // Each command shows in the real window, as if the user had done it; work in the background (a
+        // render from the GUI) takes its step, as between two frames of the interactive loop.
+        app_.stepRender();
         glfwPollEvents();
         app_.frame();
         app_.window_.swapBuffers();
     }
 
   private:
+    // {"op":"render","path":"shot.####.png","size":[w,h],"frames":"A-B[:STEP]","aovs":[...],"target":T,
+    //  "background":false}: File > Render's job (frames: the current one when absent). Unless in the
+    // background, the UI runs frame by frame until the render is over, as it does for the artist.
+    EditError render(const nlohmann::json& command, const std::string& output) {
+        RenderRequest r;
+        r.output = output;
+        if (command.contains("size")) {
+            const auto& sz = command["size"];
+            if (!sz.is_array() || sz.size() != 2 || !sz[0].is_number_integer() || !sz[1].is_number_integer())
+                return std::string("field 'size' must be [width, height] in whole pixels");
+            r.width = sz[0].get<int>(), r.height = sz[1].get<int>();
+        }
+        if (command.contains("frames")) {
+            if (!command["frames"].is_string())
+                return std::string("field 'frames' must be \"A-B[:STEP]\" or \"N\"");
+            const FrameRange range = parseFrameRange(command["frames"].get<std::string>());
+            r.first = range.first, r.last = range.last, r.step = range.step;
+        } else {
+            const Timeline& t = app_.scene_.timeline;
+            r.first = r.last = static_cast<int>(std::lround(t.time * t.fps));
+        }
+        if (command.contains("aovs")) {
+            if (!command["aovs"].is_array())
+                return std::string("field 'aovs' must be an array of target names");
+            for (const auto& a : command["aovs"]) {
+                if (!a.is_string()) return std::string("field 'aovs' must be an array of target names");
+                r.aovs.push_back(a.get<std::string>());
+            }
+        }
+        r.target = command.value("target", r.target);
+        if (auto err = app_.startRender(r)) return err;
+        if (command.value("background", false)) return std::nullopt;
+        return waitRender();
+    }
+
+    EditError waitRender() {
+        while (app_.renderJob_) afterCommand(); // a step, then a frame showing the progress dialog
+        if (app_.renderFailed_) return app_.renderResult_;
+        return std::nullopt;
+    }
+
     // Raw pointer events with the brush tool on, queued as the GLFW callbacks queue them and consumed by the
     // next frame:
     // {"op":"pointer","events":[["press",u,v],["move",u,v],["release",u,v]]}, u v in the viewport (0..1).

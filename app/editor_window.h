@@ -5,7 +5,8 @@
 //   editor_input.cpp        viewport mouse input (camera, brush, picking) and keyboard shortcuts
 //   editor_actions.cpp      file and scene actions (open, save, demo, proxies), shared by menus and scripts
 //   editor_panels.cpp       the menu bar, side panels, viewport window and modal dialogs
-//   editor_jobs.cpp         work done for the panels outside the frame's render (preset thumbnails)
+//   editor_jobs.cpp         work done for the panels outside the frame's render (loads, preset thumbnails)
+//   editor_render.cpp       File > Render: the dialog and the render job it steps, one renderer call a frame
 //   editor_script_host.cpp  script commands that need the application (open, save, screenshot, quit)
 #include "brush_panel.h"
 #include "edit/editor.h"
@@ -21,6 +22,7 @@
 #include "preset_browser.h"
 #include "recovery.h"
 #include "render/renderer.h"
+#include "render_job.h"
 #include "style/quality_lights.h"
 #include "timeline_panel.h"
 
@@ -80,6 +82,21 @@ class EditorApp {
     // Takes a finished load (waits for it when `wait`); true while one is still running.
     bool pollJobs(bool wait = false);
     void drawJobs();
+    // File > Render (editor_render.cpp): an image or sequence through RenderJob, stepped once per UI frame.
+    std::unique_ptr<RenderJob> renderJob_;
+    RenderRequest renderRequest_;
+    bool showRender_ = false, renderSequence_ = false, renderExr_ = false;
+    std::vector<std::string> renderAovs_;
+    char renderPath_[512] = "";
+    std::string renderResult_; // the last render's outcome, shown in the dialog
+    bool renderFailed_ = false;
+    void openRenderDialog();
+    // Starts a render of the open scene (replacing none that runs); returns the problem when refused.
+    std::optional<std::string> startRender(const RenderRequest& request);
+    void cancelRender();
+    // One renderer call of the running render; ends it (and reports) when it is over.
+    void stepRender();
+    void drawRenderDialog();
     void openDemo();
     void showOpenBrowser();
     void setBrowserBookmarks();
@@ -120,6 +137,19 @@ class EditorApp {
     MaterialPanel materialPanel_;
     void renderMaterialThumbnail(const Material& material, const std::string& path);
     std::map<std::string, gpu::Texture2D> thumbnails_;
+    // Preset thumbnails are queued and rendered one per UI frame (editor_jobs.cpp), with a progress window
+    // and Cancel: opening a panel with many missing thumbnails never freezes the window.
+    struct ThumbnailTask {
+        std::string path;
+        std::function<void()> render; // writes the PNG at `path`
+    };
+    std::deque<ThumbnailTask> thumbnailQueue_;
+    size_t thumbnailsQueued_ = 0, thumbnailsDone_ = 0; // since the queue was last empty
+    void queueThumbnail(const std::string& path, std::function<void()> render);
+    void stepThumbnails(); // renders the next queued thumbnail
+    void cancelThumbnails();
+    // Queues every material preset's thumbnail (shipped and the artist's) under the open scene's style.
+    size_t queueMaterialThumbnails();
     std::string lastParam_, lastParamTarget_ = "style";
     bool showProxies_ = true;
     int overlayKey_ = -1;

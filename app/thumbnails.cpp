@@ -7,12 +7,14 @@
 namespace easel::app {
 namespace {
 
+constexpr int kThumbnailSize = 100;
+
 void renderFramed(gpu::ShaderLibrary& shaders, const Scene& scene, const std::string& path) {
     render::Renderer r(shaders);
     OrbitCamera cam = framedCamera(scene);
     float radius = 1.0f;
     if (auto b = scene.bounds()) radius = glm::length(b->max - b->min) * 0.5f;
-    r.render(scene, cam.view(100, 100, radius), {100, 100});
+    r.render(scene, cam.view(kThumbnailSize, kThumbnailSize, radius), {kThumbnailSize, kThumbnailSize});
     writeImage(path, r.readTarget("output"));
 }
 
@@ -27,12 +29,12 @@ void renderStyleThumbnailFile(gpu::ShaderLibrary& shaders, const StylePreset& pr
 
 void renderMaterialThumbnailFile(gpu::ShaderLibrary& shaders, const Stylization& stylization,
                                  const Material& material, const std::string& path) {
-    Scene s;
-    s.stylization = stylization;
-    int n = addObject(s, "Sphere", makeSphere(1.0f, 48, 24), glm::vec3(1.0f), glm::vec3(0.0f));
-    int mi = s.meshes[static_cast<size_t>(s.nodes[static_cast<size_t>(n)].mesh)].primitives[0].material;
-    s.materials[static_cast<size_t>(mi)] = material;
-    renderFramed(shaders, s, path);
+    const Scene s = makeMaterialPreviewScene(stylization, material);
+    render::Renderer r(shaders);
+    const auto cam = firstSceneCamera(s, kThumbnailSize, kThumbnailSize);
+    // Two frames: the second has the previous frame's depth and velocity, as every render from the app.
+    for (int i = 0; i < 2; ++i) r.render(s, *cam, {kThumbnailSize, kThumbnailSize});
+    writeImage(path, r.readTarget("output"));
 }
 
 } // namespace easel::app

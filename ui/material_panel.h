@@ -26,6 +26,8 @@ class MaterialPanel {
         : library_(userPresetFolder(PresetType::Material), PresetType::Material,
                    shippedPresetFolder(PresetType::Material)) {}
     void drawNoise(Editor& editor, const StyleDecl* style, int material);
+    // glTF emission: colour (emissiveFactor), strength (KHR_materials_emissive_strength) and the texture.
+    void drawEmission(Editor& editor, int material);
     void drawPresets(Editor& editor, int material, const MaterialPanelHooks& hooks);
 
   private:

@@ -1,6 +1,7 @@
 #include "scene/primitives.h"
 
 #include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -301,6 +302,63 @@ Scene makeDemoScene() {
     ln.transform.rotation = glm::quat(glm::vec3(-0.9f, -0.6f, 0.0f));
     s.nodes.push_back(ln);
     s.roots.push_back(sun);
+    return s;
+}
+
+namespace {
+
+// A root node holding directional light `light`, shining along `direction` (glTF lights shine along -Z).
+void addDirectionalLight(Scene& s, const std::string& name, glm::vec3 colour, float intensity,
+                         glm::vec3 direction) {
+    Light l;
+    l.name = name;
+    l.color = colour;
+    l.intensity = intensity;
+    l.castShadows = false;
+    s.lights.push_back(l);
+    Node n;
+    n.name = name;
+    n.light = static_cast<int>(s.lights.size()) - 1;
+    n.transform.rotation = glm::quatLookAt(glm::normalize(direction), glm::vec3(0, 1, 0));
+    s.nodes.push_back(n);
+    s.roots.push_back(static_cast<int>(s.nodes.size()) - 1);
+}
+
+} // namespace
+
+Scene makeMaterialPreviewScene(const Stylization& stylization, const Material& material) {
+    Scene s;
+    s.name = "Material preview";
+    s.stylization = stylization;
+    const glm::vec3 base(0.78f, 0.42f, 0.28f); // terracotta: hue, dilution and shade all read on it
+    const bool white = glm::vec3(material.baseColorFactor) == glm::vec3(1.0f);
+    const int sphere = addObject(s, "Sphere", makeSphere(1.0f, 64, 32), base, glm::vec3(0.0f));
+    auto materialOfNode = [&s](int node) -> Material& {
+        const Node& n = s.nodes[static_cast<size_t>(node)];
+        return s.materials[static_cast<size_t>(s.meshes[static_cast<size_t>(n.mesh)].primitives[0].material)];
+    };
+    if (material.kind == MaterialKind::Proxy) {
+        const int proxy = addProxy(s, "Proxy", makeSphere(1.0f, 64, 32), glm::vec3(0.0f), glm::vec3(1.08f));
+        materialOfNode(proxy) = material;
+    } else {
+        Material& m = materialOfNode(sphere);
+        m = material;
+        if (white) m.baseColorFactor = glm::vec4(base, material.baseColorFactor.a);
+    }
+    addDirectionalLight(s, "Key", glm::vec3(1.0f, 0.96f, 0.9f), 1.0f, glm::vec3(0.55f, -0.6f, -0.6f));
+    addDirectionalLight(s, "Rim", glm::vec3(0.7f, 0.8f, 1.0f), 0.55f, glm::vec3(-0.6f, -0.25f, 0.9f));
+    Camera cam;
+    cam.name = "Preview";
+    cam.yfov = 0.62f;
+    cam.znear = 0.1f;
+    s.cameras.push_back(cam);
+    Node cn;
+    cn.name = "Preview";
+    cn.camera = 0;
+    cn.transform.translation = glm::vec3(0.0f, 0.35f, 3.4f);
+    cn.transform.rotation = glm::quatLookAt(glm::normalize(-cn.transform.translation), glm::vec3(0, 1, 0));
+    s.nodes.push_back(cn);
+    s.roots.push_back(static_cast<int>(s.nodes.size()) - 1);
     return s;
 }
 

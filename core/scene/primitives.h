@@ -44,4 +44,10 @@ int addLensProxy(Scene& scene, const ViewCamera& camera, int cameraNode = -1,
 // The bundled demo: a still life of primitives on a ground plane, with a camera-free framing.
 Scene makeDemoScene();
 
+// A material preview (preset thumbnails): a sphere with `material` under `stylization`, seen by a camera
+// node, lit by a warm key light from the upper left front and a cool rim light from behind on the right, so
+// that shading, specular, dilution and noise show. A material that keeps glTF's white base takes a coloured
+// one; a proxy material is a slightly larger sphere around a painterly one, whose control values it changes.
+Scene makeMaterialPreviewScene(const Stylization& stylization, const Material& material);
+
 } // namespace easel

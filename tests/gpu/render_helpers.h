@@ -67,6 +67,14 @@ inline bool allFinite(const Image& img) {
     return true;
 }
 
+// Mean absolute difference over every channel value of two images of the same size.
+inline double meanAbsDifference(const Image& a, const Image& b) {
+    if (a.pixels.size() != b.pixels.size() || a.pixels.empty()) return 1.0;
+    double diff = 0.0;
+    for (size_t i = 0; i < a.pixels.size(); ++i) diff += std::abs(a.pixels[i] - b.pixels[i]);
+    return diff / static_cast<double>(a.pixels.size());
+}
+
 inline glm::vec4 pixel(const Image& img, int x, int y) {
     return {img.at(x, y, 0), img.at(x, y, 1), img.at(x, y, 2), img.channels > 3 ? img.at(x, y, 3) : 1.0f};
 }

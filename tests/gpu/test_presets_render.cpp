@@ -1,6 +1,7 @@
 // Every shipped style preset loads without warnings and renders (no NaN/Inf), and the watercolor presets
 // look different from each other.
 #include "gpu_fixture.h"
+#include "io/image.h"
 #include "io/preset_file.h"
 #include "render_helpers.h"
 #include "scene/primitives.h"
@@ -14,6 +15,9 @@ using namespace easel;
 using namespace easel::testing;
 
 class ShippedPresets : public GpuTest {};
+
+// The least mean absolute difference (0..1 per channel) between two material preset thumbnails.
+constexpr double kMinThumbnailDifference = 0.01;
 
 TEST_F(ShippedPresets, LoadWithoutWarningsRenderAndDiffer) {
     gpu::ShaderLibrary shaders(shaderRoot());
@@ -39,14 +43,51 @@ TEST_F(ShippedPresets, LoadWithoutWarningsRenderAndDiffer) {
     EXPECT_GE(count, 9); // eight watercolor techniques and the framework alone
     ASSERT_GE(watercolor.size(), 8u);
     for (size_t a = 0; a < watercolor.size(); ++a)
-        for (size_t b = a + 1; b < watercolor.size(); ++b) {
-            double diff = 0.0;
-            const auto& pa = watercolor[a].second.pixels;
-            const auto& pb = watercolor[b].second.pixels;
-            for (size_t i = 0; i < pa.size(); ++i) diff += std::abs(pa[i] - pb[i]);
-            EXPECT_GT(diff / static_cast<double>(pa.size()), 0.005)
+        for (size_t b = a + 1; b < watercolor.size(); ++b)
+            EXPECT_GT(meanAbsDifference(watercolor[a].second, watercolor[b].second), 0.005)
                 << watercolor[a].first << " vs " << watercolor[b].first;
-        }
+}
+
+// Material preset thumbnails (the app renders makeMaterialPreviewScene at 100 x 100 with two frames) show
+// each preset's character: every pair of shipped presets differs visibly under the default watercolor
+// style, and so does every pair of the shipped thumbnail PNGs beside them.
+TEST_F(ShippedPresets, MaterialPresetThumbnailsDifferPairwise) {
+    gpu::ShaderLibrary shaders(shaderRoot());
+    std::vector<std::pair<std::string, Image>> thumbs, shipped;
+    for (const auto& entry : std::filesystem::directory_iterator(shippedPresetFolder(PresetType::Material))) {
+        if (entry.path().extension() != ".json") continue;
+        Material m;
+        std::vector<Texture> textures;
+        PresetApplyResult r = applyMaterialPresetFile(entry.path().string(), m, textures);
+        ASSERT_TRUE(r.ok) << r.error;
+        const Scene scene = makeMaterialPreviewScene(Stylization{}, m);
+        const auto cam = firstSceneCamera(scene, 100, 100);
+        ASSERT_TRUE(cam.has_value());
+        render::Renderer renderer(shaders);
+        for (int i = 0; i < 2; ++i) renderer.render(scene, *cam, {100, 100});
+        ASSERT_TRUE(shaders.diagnostics().empty()) << shaders.diagnostics().front().log;
+        Image out = renderer.readTarget("output");
+        ASSERT_TRUE(allFinite(out)) << entry.path();
+        const std::string png = presetThumbnailPath(entry.path().string());
+        ASSERT_TRUE(std::filesystem::exists(png)) << "no thumbnail beside " << entry.path();
+        shipped.emplace_back(entry.path().stem().string(), readImage(png));
+        thumbs.emplace_back(entry.path().stem().string(), out);
+    }
+    ASSERT_GE(thumbs.size(), 7u);
+    for (const auto* set : {&thumbs, &shipped}) {
+        double closest = 1.0;
+        std::string closestPair;
+        for (size_t a = 0; a < set->size(); ++a)
+            for (size_t b = a + 1; b < set->size(); ++b) {
+                const auto &x = (*set)[a], &y = (*set)[b];
+                const double d = meanAbsDifference(x.second, y.second);
+                if (d < closest) closest = d, closestPair = x.first + " vs " + y.first;
+                EXPECT_GT(d, kMinThumbnailDifference)
+                    << x.first << " vs " << y.first << (set == &shipped ? " (shipped PNGs)" : " (rendered)");
+            }
+        std::printf("closest pair of %s material thumbnails: %s, mean abs difference %.4f\n",
+                    set == &shipped ? "shipped" : "rendered", closestPair.c_str(), closest);
+    }
 }
 
 namespace {

@@ -1,11 +1,14 @@
 // The editor as artists use it, driven in the real window under Xvfb: strokes from raw pointer events
 // (a slow frame that holds the last motion and the release still paints to the release point), and
 // closing the window never loses unsaved work.
+#include "io/image.h"
 #include "io/scene_io.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -16,7 +19,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string easel() {
+std::string easelExe() {
     return std::string(EASEL_BINARY_DIR) + "/app/easel";
 }
 
@@ -24,7 +27,7 @@ std::string easel() {
 int runScript(const fs::path& dir, const std::string& lines) {
     const fs::path script = dir / "script.jsonl";
     std::ofstream(script) << lines;
-    const std::string cmd = "XDG_STATE_HOME=" + (dir / "state").string() + " " + easel() + " --script " +
+    const std::string cmd = "XDG_STATE_HOME=" + (dir / "state").string() + " " + easelExe() + " --script " +
                             script.string() + " > " + (dir / "log.txt").string() + " 2>&1";
     int rc = std::system(cmd.c_str());
     return WIFEXITED(rc) ? WEXITSTATUS(rc) : 128;
@@ -181,4 +184,87 @@ TEST(EditorWorkflow, BackgroundOpenLoadsOrCancels) {
     EXPECT_NE(runScript(dir, "{\"op\":\"open\",\"path\":\"/nonexistent.glb\",\"background\":true}\n"
                              "{\"op\":\"wait\"}\n"),
               0);
+}
+
+// File > Render: a 3-frame sequence rendered from the GUI (the script op runs the dialog's job, one renderer
+// call per UI frame) is the same, frame for frame, as `easel render` of the same frames (within 1/255); the
+// render is no edit (the scene stays unmodified: a close closes at once); a cancelled render leaves only
+// complete frames.
+TEST(EditorWorkflow, RenderFromTheGuiMatchesEaselRender) {
+    ASSERT_NE(std::getenv("DISPLAY"), nullptr) << "the editor tests need a display (xvfb-run)";
+    const fs::path dir = freshDir("easel_gui_render");
+    const std::string keyed = (dir / "keyed.gltf").string();
+    // Paint and parameter keys at frames 1 and 6: the frames of the render differ.
+    std::string s;
+    s += "{\"op\":\"select\",\"name\":\"Sphere\"}\n{\"op\":\"frame\",\"frame\":1}\n";
+    s += "{\"op\":\"flood\",\"channel\":\"pigment.density\",\"value\":-1.0}\n";
+    s += "{\"op\":\"key\",\"what\":\"paint\",\"map\":\"pigment\"}\n";
+    s += "{\"op\":\"param\",\"name\":\"saturation\",\"value\":1.0}\n";
+    s += "{\"op\":\"key\",\"what\":\"param\",\"name\":\"saturation\"}\n{\"op\":\"frame\",\"frame\":6}\n";
+    s += "{\"op\":\"reset\",\"channel\":\"pigment.density\"}\n";
+    s += "{\"op\":\"flood\",\"channel\":\"pigment.density\",\"value\":2.0}\n";
+    s += "{\"op\":\"key\",\"what\":\"paint\",\"map\":\"pigment\"}\n";
+    s += "{\"op\":\"param\",\"name\":\"saturation\",\"value\":0.2}\n";
+    s += "{\"op\":\"key\",\"what\":\"param\",\"name\":\"saturation\"}\n";
+    s += "{\"op\":\"save\",\"path\":\"" + keyed + "\"}\n{\"op\":\"quit\"}\n";
+    ASSERT_EQ(runScript(dir, s), 0) << "see " << (dir / "log.txt");
+
+    const std::string gui = (dir / "gui.####.png").string(), cancelled = (dir / "cancel.####.png").string();
+    const std::string never = (dir / "never.glb").string();
+    std::string r;
+    r += "{\"op\":\"open\",\"path\":\"" + keyed + "\"}\n";
+    r += "{\"op\":\"render\",\"path\":\"" + gui + "\",\"size\":[160,90],\"frames\":\"2-4\"}\n";
+    // In the background: the render op and the next command each take one step (the warm-up frame 0, then
+    // frame 1); the cancel lets frame 1's write complete and starts no other frame.
+    r += "{\"op\":\"render\",\"path\":\"" + cancelled +
+         "\",\"size\":[160,90],\"frames\":\"1-3\",\"background\":true}\n";
+    r += "{\"op\":\"frame\",\"frame\":3}\n{\"op\":\"cancel\"}\n";
+    r += "{\"op\":\"close\"}\n{\"op\":\"save\",\"path\":\"" + never + "\"}\n";
+    ASSERT_EQ(runScript(dir, r), 0) << "see " << (dir / "log.txt");
+    EXPECT_FALSE(fs::exists(never)) << "rendering changed the scene: the close asked about unsaved changes";
+
+    const std::string cli = (dir / "cli.####.png").string();
+    const std::string cmd = easelExe() + " render " + keyed + " --frames 2-4 --size 160x90 --output " + cli +
+                            " > " + (dir / "cli.txt").string() + " 2>&1";
+    ASSERT_EQ(std::system(cmd.c_str()), 0) << "see " << (dir / "cli.txt");
+    std::vector<easel::Image> frames;
+    for (int f = 2; f <= 4; ++f) {
+        const std::string a = (dir / ("gui.000" + std::to_string(f) + ".png")).string();
+        const std::string b = (dir / ("cli.000" + std::to_string(f) + ".png")).string();
+        ASSERT_TRUE(fs::exists(a)) << a;
+        ASSERT_TRUE(fs::exists(b)) << b;
+        const easel::Image x = easel::readImage(a), y = easel::readImage(b);
+        ASSERT_EQ(x.width, 160);
+        ASSERT_EQ(x.height, 90);
+        ASSERT_EQ(x.pixels.size(), y.pixels.size());
+        float worst = 0.0f;
+        size_t equal = 0;
+        for (size_t i = 0; i < x.pixels.size(); ++i) {
+            worst = std::max(worst, std::abs(x.pixels[i] - y.pixels[i]));
+            equal += x.pixels[i] == y.pixels[i];
+        }
+        EXPECT_LE(worst, 1.0f / 255.0f + 1e-6f) << "frame " << f;
+        std::printf("frame %d: %zu of %zu values equal, largest difference %.4f\n", f, equal, x.pixels.size(),
+                    static_cast<double>(worst));
+        frames.push_back(x);
+    }
+    double change = 0.0;
+    for (size_t i = 0; i < frames[0].pixels.size(); ++i)
+        change += std::abs(frames[0].pixels[i] - frames[2].pixels[i]);
+    EXPECT_GT(change / static_cast<double>(frames[0].pixels.size()), 1e-3)
+        << "the keys should change the frames";
+
+    // The cancelled render: frame 1 complete, no later frame started.
+    ASSERT_TRUE(fs::exists(dir / "cancel.0001.png"));
+    const easel::Image one = easel::readImage((dir / "cancel.0001.png").string());
+    EXPECT_EQ(one.width, 160);
+    EXPECT_EQ(one.height, 90);
+    EXPECT_FALSE(fs::exists(dir / "cancel.0002.png"));
+    EXPECT_FALSE(fs::exists(dir / "cancel.0003.png"));
+
+    // A bad request is refused with the field named, and nothing is written.
+    EXPECT_NE(runScript(dir, "{\"op\":\"render\",\"path\":\"" + (dir / "one.png").string() +
+                                 "\",\"frames\":\"1-3\"}\n"),
+              0);
+    EXPECT_FALSE(fs::exists(dir / "one.png"));
 }
