@@ -88,8 +88,8 @@ void EditorApp::stepRender() {
 
 void EditorApp::drawRenderDialog() {
     if (!showRender_) return;
-    ImGui::SetNextWindowSize(ImVec2(460, 0), ImGuiCond_FirstUseEver);
-    if (!ImGui::Begin("Render", &showRender_, ImGuiWindowFlags_NoCollapse)) {
+    if (!ImGui::Begin("Render", &showRender_,
+                      ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_AlwaysAutoResize)) {
         ImGui::End();
         return;
     }
@@ -104,7 +104,7 @@ void EditorApp::drawRenderDialog() {
                                   std::to_string(j.currentFrame()) + "), ETA " +
                                   minutesSeconds(j.etaSeconds());
         ImGui::Text("Rendering %s", j.request().output.c_str());
-        ImGui::ProgressBar(fraction, ImVec2(-1, 0), label.c_str());
+        ImGui::ProgressBar(fraction, ImVec2(440, 0), label.c_str()); // a fixed width: the window fits it
         ImGui::TextDisabled("elapsed %s; the editor stays live (one frame rendered per UI frame)",
                             minutesSeconds(j.elapsedSeconds()).c_str());
         if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape)))
