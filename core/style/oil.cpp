@@ -27,10 +27,7 @@ StyleDecl makeOilStyle() {
         {"brushNoise", F::RG16F, S, "brush noise at the advected coordinates: R noise, G 1"},
         {"paint", F::RGBA16F, S,
          "paint over the canvas, then smoothed along the flow: RGB colour, A brush noise"},
-        {"paintRelief", F::RGBA16F, S, "paint relief: RG height slope x bump scale, B height, A paint mask"},
     };
-    // Signed or beyond 0..1: never stored in 8 bits by the Low precision setting (the relief's slopes).
-    decl::markUnbounded(s.targets, {"paintRelief"});
     const std::string o = "oil/";
     s.passes = {
         pass("gapsOverlaps", "Gaps and overlaps, pigment density (paint mask)", o + "gaps_overlaps.frag",
@@ -58,12 +55,11 @@ StyleDecl makeOilStyle() {
              o + "flow_smoothing.frag",
              {"paint", "flow", "abstractionCtrl", "stylization", "substrate", "pigmentCtrl", "paintMask"},
              {"paint", "stylization", "paintMask"}),
-        pass("impasto", "Impasto", o + "impasto.frag", {"paint", "paintMask"}, {"paintRelief"}),
         pass("substrateDistortion", "Substrate distortion at edges", o + "substrate_distortion.frag",
              {"stylization", "substrate", "substrateCtrl", "flowEdges", "linearDepth"}, {"stylization"}),
     };
-    PassDecl lighting = pass("impastoLighting", "Impasto lighting", o + "impasto_lighting.frag",
-                             {"output", "substrate", "paintRelief"}, {"output"});
+    PassDecl lighting = pass("impastoLighting", "Impasto and impasto lighting", o + "impasto_lighting.frag",
+                             {"output", "substrate", "paint", "paintMask"}, {"output"});
     lighting.replaces = "substrateLighting";
     s.passes.push_back(lighting);
 

@@ -1,4 +1,4 @@
-// Oil 7-8/13, structure-tensor smoothing adapted to the image, edge-stopped, separable (HORIZONTAL, then
+// Oil 7-8/12, structure-tensor smoothing adapted to the image, edge-stopped, separable (HORIZONTAL, then
 // VERTICAL): a Gaussian of sigma = 2 x paintStrokeWidth x max(1 + abstraction.R, 0.1) (x render scale,
 // 0.5..40 px) over the smoothed tensor, read at 3 evenly spaced taps a side out to 2 sigma
 // (each linearly interpolated between two texels). Walking

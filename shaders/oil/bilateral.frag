@@ -1,4 +1,4 @@
-// Oil 2-3/13, separable bilateral smoothing of the colour (HORIZONTAL, then VERTICAL): a Gaussian of
+// Oil 2-3/12, separable bilateral smoothing of the colour (HORIZONTAL, then VERTICAL): a Gaussian of
 // sigma_d = 1 px (x render scale, at most 2 taps a side at scale 1, 4 at scale 2) whose taps are weighted by
 // exp(-|delta rgba|^2 / 2 sigma_r^2), sigma_r = paintSmoothing (RGB units; 0 keeps the colour as it is).
 // Alpha (coverage) takes part in the range weight, so paint and bare canvas do not blend into each other;

@@ -1,4 +1,4 @@
-// Oil 11/13, flow-aligned smoothing of colour and brush noise (a line integral convolution), the dry brush,
+// Oil 11/12, flow-aligned smoothing of colour and brush noise (a line integral convolution), the dry brush,
 // and the compose of the result. LIC: a Gaussian of sigma = paintStrokeLength (x render scale) x max(1 + abstraction.B, 0)
 // (0..80 px) along the streamline of the adaptive tangent flow through the pixel, out to 1.5 sigma each way
 // in steps of at most 2.5 px (bilinear taps; longer steps would skip over the brush noise's cells and break

@@ -1,4 +1,4 @@
-// Oil 1/13, gaps and overlaps (edge.B), the paint mask, pigment variation and density (one pass: the density
+// Oil 1/12, gaps and overlaps (edge.B), the paint mask, pigment variation and density (one pass: the density
 // reads only the pixel). The mask starts as the painted coverage (colour alpha): 0 bare canvas, 1 a full
 // layer of paint. Along the Sobel edges, within the reach w = gapsOverlapsWidth x |edge.B| px (x render
 // scale) measured along the edge gradient:

@@ -1,4 +1,4 @@
-// Oil 9/13, coherent noise advection (after Kass and Pesare 2011) and the brush noise evaluated there. What
+// Oil 9/12, coherent noise advection (after Kass and Pesare 2011) and the brush noise evaluated there. What
 // is carried from frame to frame is not the noise but its coordinates: every pixel holds the noise-space
 // position of the surface point it shows, taken from where that point was in the previous frame (velocity =
 // current - previous position, in pixels; bilinear, exact for a translation). The brush noise is then

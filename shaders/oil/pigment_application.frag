@@ -1,4 +1,4 @@
-// Oil 10/13, pigment application: a heavier load (pigment.G = a > 0), thin paint (pigment.B < 0) scumbled
+// Oil 10/12, pigment application: a heavier load (pigment.G = a > 0), thin paint (pigment.B < 0) scumbled
 // on the canvas, and the canvas under thin paint. The brush noise is first pre-smoothed: a Gaussian of sigma
 // 0.5 px (the centre and its four neighbours; the diagonal weights, e^-4, are dropped), so the bristle grain
 // does not alias when the flow smoothing samples it between texels.

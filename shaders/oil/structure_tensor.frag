@@ -1,4 +1,4 @@
-// Oil 4/13, structure tensor of the Lab image: Sobel derivatives (divided by 4) of the three stored Lab
+// Oil 4/12, structure tensor of the Lab image: Sobel derivatives (divided by 4) of the three stored Lab
 // channels, gx and gy; E = gx.gx, F = gx.gy, G = gy.gy (RGB), A = the Lab L of the pixel (L/100; the edge-stopped smoothing
 // stops on it without a second fetch). Clamp addressing.
 #include "../common/common.glsl"

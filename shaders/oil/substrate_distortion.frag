@@ -1,4 +1,4 @@
-// Oil 13/13, substrate distortion masked by edges: the canvas weave pushes the paint along stroke and object
+// Oil 12/12, substrate distortion masked by edges: the canvas weave pushes the paint along stroke and object
 // edges, where a loaded brush catches on it; flat interiors stay. n = substrate.rg x 2 - 1; amount =
 // substrateDistortion (x render scale) x 5 saturate(ctrl + 0.2) (ctrl = substrate.R: 0 the global amount,
 // -0.2 and below none) x saturate(3 x flow-smoothed edge); offset = n x amount px, bilinear fetch, clamp

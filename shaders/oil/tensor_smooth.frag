@@ -1,4 +1,4 @@
-// Oil 5-6/13, Gaussian smoothing of the structure tensor, separable (HORIZONTAL, then VERTICAL), sigma =
+// Oil 5-6/12, Gaussian smoothing of the structure tensor, separable (HORIZONTAL, then VERTICAL), sigma =
 // paintStrokeWidth (x render scale) x max(1 + abstraction.R, 0.1), within 0.5..40 px, over 1.5 sigma a side (the
 // truncated Gaussian is renormalised; a smoother tensor gains nothing visible from the tails).
 // Every tap is a texel fetch (clamp addressing): on llvmpipe a bilinear fetch costs four texel reads, so

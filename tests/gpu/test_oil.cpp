@@ -21,10 +21,10 @@ using namespace easel::testing;
 
 namespace {
 
-const char* const kOilPasses[] = {
-    "gapsOverlaps",  "bilateralH",      "bilateralV",         "structureTensor", "tensorSmoothH",
-    "tensorSmoothV", "adaptiveSmoothH", "adaptiveSmoothV",    "noiseAdvection",  "pigmentApplication",
-    "flowSmoothing", "impasto",         "substrateDistortion"};
+const char* const kOilPasses[] = {"gapsOverlaps",       "bilateralH",      "bilateralV",
+                                  "structureTensor",    "tensorSmoothH",   "tensorSmoothV",
+                                  "adaptiveSmoothH",    "adaptiveSmoothV", "noiseAdvection",
+                                  "pigmentApplication", "flowSmoothing",   "substrateDistortion"};
 
 // Reads image rows bottom-up as GL does (the Images are top-down): texel (x, y) of a GL texture of height h
 // is img.at(x, h - 1 - y). CPU references work in GL coordinates so that they match the shaders' offsets.
@@ -99,6 +99,19 @@ double correlationLength(const Image& img, int c, int dx, int dy, const std::fun
         prev = r;
     }
     return 64.0;
+}
+
+// The impasto relief's slope length at (x, y), as the impasto lighting computes it at render scale 1:
+// bump = impasto / 10 x min(mask, 2), slope = bump x central differences of the paint's height (paint.A).
+double reliefAt(const Image& paintImg, const Image& mask, int x, int y, double impasto) {
+    auto hAt = [&](int xx, int yy) {
+        xx = std::clamp(xx, 0, paintImg.width - 1);
+        yy = std::clamp(yy, 0, paintImg.height - 1);
+        return static_cast<double>(std::clamp(paintImg.at(xx, yy, 3), -4.0f, 5.0f));
+    };
+    double bump = impasto / 10.0 * std::min(static_cast<double>(mask.at(x, y, 0)), 2.0);
+    double gx = 0.5 * (hAt(x + 1, y) - hAt(x - 1, y)), gy = 0.5 * (hAt(x, y + 1) - hAt(x, y - 1));
+    return std::min(std::hypot(bump * gx, bump * gy), 64.0 * std::sqrt(2.0));
 }
 
 class Oil : public GpuTest {
@@ -497,7 +510,7 @@ TEST_F(Oil, ImpastoHighlightsOnlyOverPaintAndNoneAtZero) {
     scene.stylization.style = "oil";
     const int w = 160, h = 96;
     renderFrame(scene, w, h);
-    Image lit = renderer->readTarget("output"), imp = renderer->readTarget("paintRelief");
+    Image lit = renderer->readTarget("output"), mask = renderer->readTarget("paintMask");
     dumpImage(lit, "oil_impasto");
     ASSERT_TRUE(renderer->graph().setEnabled("impastoLighting", false));
     renderFrame(scene, w, h);
@@ -511,13 +524,13 @@ TEST_F(Oil, ImpastoHighlightsOnlyOverPaintAndNoneAtZero) {
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) {
             float gain = lumaOf(glm::vec3(pixel(lit, x, y))) - lumaOf(glm::vec3(pixel(unlit, x, y)));
-            bool painted = imp.at(x, y, 3) >= 0.99f;
+            bool painted = mask.at(x, y, 0) >= 0.99f;
             if (painted) {
                 ++paintPx;
                 highlights += gain > 0.15f;
                 for (int c = 0; c < 3; ++c)
                     flatMax = std::max(flatMax, std::abs(lit0.at(x, y, c) - unlit.at(x, y, c)));
-            } else if (imp.at(x, y, 3) == 0.0f) {
+            } else if (mask.at(x, y, 0) == 0.0f) {
                 for (int c = 0; c < 3; ++c)
                     canvasMax = std::max(canvasMax, std::abs(lit.at(x, y, c) - lit0.at(x, y, c)));
             }
@@ -611,7 +624,8 @@ double chromaOf(glm::vec3 c) {
     return std::max({c.r, c.g, c.b}) - std::min({c.r, c.g, c.b});
 }
 
-Thirds measureThirds(const Image& out, const Image& cov, const Image& relief) {
+// paintImg / mask: the oil's paint and paintMask targets (empty: no relief).
+Thirds measureThirds(const Image& out, const Image& cov, const Image& paintImg = {}, const Image& mask = {}) {
     Thirds m;
     glm::dvec3 canvas(0.0);
     int nCanvas = 0;
@@ -635,7 +649,7 @@ Thirds measureThirds(const Image& out, const Image& cov, const Image& relief) {
             m.toCanvas[t] += d;
             m.chroma[t] += chromaOf(c);
             m.canvasShare[t] += d < 0.05;
-            if (!relief.pixels.empty()) m.relief[t] += std::hypot(relief.at(x, y, 0), relief.at(x, y, 1));
+            if (!paintImg.pixels.empty()) m.relief[t] += reliefAt(paintImg, mask, x, y, 60.0);
             ++cnt[t];
         }
     for (int t = 0; t < 3; ++t)
@@ -658,7 +672,9 @@ TEST_F(Oil, DensityPlusOneIsDenserAndMinusOneThinnerInWatercolorAndOil) {
         renderer->invalidateScene();
         renderFrame(scene, w, h);
         Image out = renderer->readTarget("output"), cov = renderer->readTarget("colour");
-        Thirds m = measureThirds(out, cov, oil ? renderer->readTarget("paintRelief") : Image{});
+        Thirds m =
+            oil ? measureThirds(out, cov, renderer->readTarget("paint"), renderer->readTarget("paintMask"))
+                : measureThirds(out, cov);
         dumpImage(out, std::string("density_twins_") + style);
         std::printf(
             "%s: luma %.3f / %.3f / %.3f (+1 / 0 / -1), distance to paper %.3f / %.3f / %.3f, to the "
@@ -696,7 +712,7 @@ TEST_F(Oil, DryBrushAtMinusOneLeavesABrokenLayerInTheObjectsColour) {
     scene.stylization.style = "oil";
     renderFrame(scene, 192, 64);
     Image out = renderer->readTarget("output"), cov = renderer->readTarget("colour");
-    Thirds m = measureThirds(out, cov, renderer->readTarget("paintRelief"));
+    Thirds m = measureThirds(out, cov);
     dumpImage(out, "oil_dry_brush_twins");
     std::printf("dry brush: luma %.3f / %.3f / %.3f (+1 / 0 / -1), to the canvas %.3f / %.3f / %.3f, chroma "
                 "%.3f / %.3f / %.3f (canvas %.3f), pixels at the canvas colour %.1f%% / %.1f%% / %.1f%%\n",
@@ -784,7 +800,7 @@ TEST_F(Oil, ShippedOilPresetsLoadRenderAndDiffer) {
 
 TEST(StyleDecls, NoParameterSharesItsUniformNameWithATarget) {
     // Parameters reach shaders as `u_<name>` and targets as `sampler2D u_<name>`: one name for both would
-    // bind a float to a sampler (the oil target for the relief is "paintRelief", not "impasto", for this).
+    // bind a float to a sampler (the oil style has a parameter "impasto" and so no target of that name).
     for (const StyleDecl& s : styleDecls()) {
         std::vector<TargetDecl> targets = frameworkDecl().targets;
         targets.insert(targets.end(), s.targets.begin(), s.targets.end());
