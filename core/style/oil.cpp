@@ -28,6 +28,8 @@ StyleDecl makeOilStyle() {
         {"paint", F::RGBA16F, S,
          "paint over the canvas, then smoothed along the flow: RGB colour, A brush noise"},
     };
+    // Signed: never stored in 8 bits by the Low precision setting (the flow's tangent components are -1..1).
+    decl::markUnbounded(s.targets, {"flow"});
     const std::string o = "oil/";
     s.passes = {
         pass("gapsOverlaps", "Gaps and overlaps, pigment density (paint mask)", o + "gaps_overlaps.frag",
