@@ -137,6 +137,17 @@ std::vector<float> Texture2D::readRGBA() const {
             out[i * 4] = out[i * 4 + 1] = out[i * 4 + 2] = d[i], out[i * 4 + 3] = 1.0f;
         return out;
     }
+    if (format_ == Format::RGBA8) {
+        // Bytes, converted here: a quarter of the data to read back, and the driver's fast path (llvmpipe
+        // converts to float row by row). The same values: b / 255.
+        std::vector<unsigned char> bytes(out.size());
+        glGetTextureImage(id(), 0, GL_RGBA, GL_UNSIGNED_BYTE, static_cast<GLsizei>(bytes.size()),
+                          bytes.data());
+        float table[256];
+        for (int b = 0; b < 256; ++b) table[b] = static_cast<float>(b) / 255.0f;
+        for (size_t i = 0; i < bytes.size(); ++i) out[i] = table[bytes[i]];
+        return out;
+    }
     glGetTextureImage(id(), 0, GL_RGBA, GL_FLOAT, static_cast<GLsizei>(out.size() * sizeof(float)),
                       out.data());
     return out;

@@ -96,16 +96,32 @@ void writeImage(const std::string& path, const Image& image) {
         OIIO::ImageSpec spec(image.width, image.height, image.channels,
                              exr ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::UINT8);
         if (exr) spec.attribute("compression", "zip");
+        // PNG: zlib level 2 with the Sub filter encodes a 960x540 frame about 4x faster than libpng's
+        // defaults (level 6, adaptive filters) for files about 18 % larger (docs/performance.md, sequences).
+        if (!exr) {
+            spec.attribute("png:compressionLevel", 2);
+            spec.attribute("png:filter", 16); // PNG_FILTER_SUB
+        }
         // Our alpha is coverage, not premultiplication: write colour as it is.
         spec.attribute("oiio:UnassociatedAlpha", 1);
         if (!out->open(tempNamed, spec))
             throw std::runtime_error(path + ": cannot open for writing (" + out->geterror() + ")");
-        std::vector<float> data = image.pixels;
-        for (float& p : data) {
-            if (!std::isfinite(p)) p = 0.0f;
-            if (!exr) p = std::clamp(p, 0.0f, 1.0f);
+        bool ok = false;
+        if (exr) {
+            std::vector<float> data = image.pixels;
+            for (float& p : data)
+                if (!std::isfinite(p)) p = 0.0f;
+            ok = out->write_image(OIIO::TypeDesc::FLOAT, data.data());
+        } else {
+            // Bytes converted here (clamped, rounded to nearest) rather than by OpenImageIO: faster.
+            std::vector<unsigned char> data(image.pixels.size());
+            for (size_t i = 0; i < data.size(); ++i) {
+                const float p = image.pixels[i];
+                data[i] = static_cast<unsigned char>(
+                    std::isfinite(p) ? std::clamp(p, 0.0f, 1.0f) * 255.0f + 0.5f : 0.0f);
+            }
+            ok = out->write_image(OIIO::TypeDesc::UINT8, data.data());
         }
-        bool ok = out->write_image(OIIO::TypeDesc::FLOAT, data.data());
         ok = out->close() && ok;
         if (!ok) {
             std::remove(tempNamed.c_str());
