@@ -2,10 +2,9 @@
 // moves (the shower-door effect); camera-following paper moves with a pan, scales with a dolly and keeps its
 // grain size over a 4x zoom. Measured on the substrate target of an empty scene (the paper alone).
 #include "gpu_fixture.h"
+#include "material_helpers.h"
 #include "render_helpers.h"
 #include "style/substrate.h"
-
-#include <glm/gtc/matrix_transform.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -17,19 +16,11 @@ using namespace easel::testing;
 
 namespace {
 
-constexpr int kW = 256, kH = 192;
+constexpr int kW = 512, kH = 384;
 
 // Looks along -z from `eye` (no rotation): a pan (truck) moves the eye sideways, a dolly along z.
 ViewCamera straightOn(glm::vec3 eye) {
-    ViewCamera c;
-    c.width = kW;
-    c.height = kH;
-    c.yfov = 0.8f;
-    c.znear = 0.05f;
-    c.zfar = 100.0f;
-    c.view = glm::lookAt(eye, eye + glm::vec3(0, 0, -1), glm::vec3(0, 1, 0));
-    c.projection = glm::perspective(c.yfov, static_cast<float>(kW) / kH, c.znear, c.zfar);
-    return c;
+    return lookAtCamera(kW, kH, eye, eye + glm::vec3(0, 0, -1), glm::vec3(0, 1, 0));
 }
 
 // The paper's height (substrate B) as a kW x kH grid, row 0 at the top.
@@ -128,7 +119,7 @@ TEST(PaperPlacement, AnchorAndScaleFollowTheCamera) {
     ASSERT_TRUE(a.valid);
     EXPECT_NEAR(a.anchorPx.x, kW / 2.0f, 1e-3f);
     EXPECT_NEAR(a.anchorPx.y, kH / 2.0f, 1e-3f);
-    EXPECT_NEAR(a.pixelsPerUnit, 0.5f * kH / std::tan(0.4f) / 5.0f, 1e-3f);
+    EXPECT_NEAR(a.pixelsPerUnit, 0.5f * kH / std::tan(0.45f) / 5.0f, 1e-3f);
     // A truck of 1 unit to the right moves the anchor ppu pixels to the left; a dolly to half the distance
     // doubles the scale; an anchor behind the camera is invalid.
     const PaperPlacement b = cameraPaperPlacement(straightOn({1, 0, 5}), size);

@@ -1,6 +1,7 @@
 // The editor as artists use it, driven in the real window under Xvfb: strokes from raw pointer events
 // (a slow frame that holds the last motion and the release still paints to the release point), and
 // closing the window never loses unsaved work.
+#include "editor_script.h"
 #include "io/scene_io.h"
 
 #include <gtest/gtest.h>
@@ -13,29 +14,10 @@
 #include <string>
 
 namespace fs = std::filesystem;
+using easel::testing::freshDir;
+using easel::testing::runScript;
 
 namespace {
-
-std::string easel() {
-    return std::string(EASEL_BINARY_DIR) + "/app/easel";
-}
-
-// Runs the editor with a script, its own state folder (no recovery offers from other runs) and log.
-int runScript(const fs::path& dir, const std::string& lines) {
-    const fs::path script = dir / "script.jsonl";
-    std::ofstream(script) << lines;
-    const std::string cmd = "XDG_STATE_HOME=" + (dir / "state").string() + " " + easel() + " --script " +
-                            script.string() + " > " + (dir / "log.txt").string() + " 2>&1";
-    int rc = std::system(cmd.c_str());
-    return WIFEXITED(rc) ? WEXITSTATUS(rc) : 128;
-}
-
-fs::path freshDir(const std::string& name) {
-    fs::path dir = fs::temp_directory_path() / name;
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    return dir;
-}
 
 std::set<uint32_t> paintedVertices(const easel::Primitive& p, easel::ControlMap map, int component) {
     std::set<uint32_t> out;

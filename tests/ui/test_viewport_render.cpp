@@ -1,6 +1,7 @@
 // The editor's viewport is the final render: the viewport's pixels as the window shows them (a script
 // screenshot of the viewport region, under Xvfb) equal `easel render` of the same scene at the viewport's
 // pixel size, with the same camera, time and quality, within 1/255 per channel.
+#include "editor_script.h"
 #include "io/image.h"
 
 #include <gtest/gtest.h>
@@ -13,35 +14,17 @@
 #include <string>
 
 namespace fs = std::filesystem;
+using namespace easel::testing;
 
 namespace {
-
-std::string easel() {
-    return std::string(EASEL_BINARY_DIR) + "/app/easel";
-}
 
 int shell(const std::string& cmd) {
     int rc = std::system(cmd.c_str());
     return WIFEXITED(rc) ? WEXITSTATUS(rc) : 128;
 }
 
-fs::path freshDir(const std::string& name) {
-    fs::path dir = fs::temp_directory_path() / name;
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    return dir;
-}
-
-// Runs the editor on the demo scene with a script (its own state folder: no recovery offers).
-int runEditor(const fs::path& dir, const std::string& lines) {
-    const fs::path script = dir / "script.jsonl";
-    std::ofstream(script) << lines;
-    return shell("XDG_STATE_HOME=" + (dir / "state").string() + " " + easel() + " --script " +
-                 script.string() + " > " + (dir / "editor.log").string() + " 2>&1");
-}
-
 int runRender(const fs::path& dir, const std::string& args) {
-    return shell(easel() + " render " + args + " > " + (dir / "render.log").string() + " 2>&1");
+    return shell(easelBinary() + " render " + args + " > " + (dir / "render.log").string() + " 2>&1");
 }
 
 std::string slurp(const fs::path& p) {
@@ -79,10 +62,10 @@ easel::Image expectViewportEqualsRender(const std::string& name, const std::stri
                                         const std::string& renderScene, const std::string& renderArgs) {
     const fs::path dir = freshDir(name);
     const fs::path shot = dir / "viewport.png", still = dir / "render.png";
-    EXPECT_EQ(runEditor(dir, setup + "{\"op\":\"screenshot\",\"path\":\"" + shot.string() +
+    EXPECT_EQ(runScript(dir, setup + "{\"op\":\"screenshot\",\"path\":\"" + shot.string() +
                                  "\",\"region\":\"viewport\"}\n{\"op\":\"quit\"}\n"),
               0)
-        << slurp(dir / "editor.log");
+        << slurp(dir / "log.txt");
     if (!fs::exists(shot)) return {};
     const easel::Image viewport = easel::readImage(shot.string());
     EXPECT_GT(viewport.width, 400);
