@@ -1,6 +1,7 @@
 // The editor as artists use it, driven in the real window under Xvfb: strokes from raw pointer events
 // (a slow frame that holds the last motion and the release still paints to the release point), and
 // closing the window never loses unsaved work.
+#include "editor_script.h"
 #include "io/image.h"
 #include "io/scene_io.h"
 
@@ -16,29 +17,10 @@
 #include <string>
 
 namespace fs = std::filesystem;
+using easel::testing::freshDir;
+using easel::testing::runScript;
 
 namespace {
-
-std::string easelExe() {
-    return std::string(EASEL_BINARY_DIR) + "/app/easel";
-}
-
-// Runs the editor with a script, its own state folder (no recovery offers from other runs) and log.
-int runScript(const fs::path& dir, const std::string& lines) {
-    const fs::path script = dir / "script.jsonl";
-    std::ofstream(script) << lines;
-    const std::string cmd = "XDG_STATE_HOME=" + (dir / "state").string() + " " + easelExe() + " --script " +
-                            script.string() + " > " + (dir / "log.txt").string() + " 2>&1";
-    int rc = std::system(cmd.c_str());
-    return WIFEXITED(rc) ? WEXITSTATUS(rc) : 128;
-}
-
-fs::path freshDir(const std::string& name) {
-    fs::path dir = fs::temp_directory_path() / name;
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    return dir;
-}
 
 std::set<uint32_t> paintedVertices(const easel::Primitive& p, easel::ControlMap map, int component) {
     std::set<uint32_t> out;
@@ -224,8 +206,9 @@ TEST(EditorWorkflow, RenderFromTheGuiMatchesEaselRender) {
     EXPECT_FALSE(fs::exists(never)) << "rendering changed the scene: the close asked about unsaved changes";
 
     const std::string cli = (dir / "cli.####.png").string();
-    const std::string cmd = easelExe() + " render " + keyed + " --frames 2-4 --size 160x90 --output " + cli +
-                            " > " + (dir / "cli.txt").string() + " 2>&1";
+    const std::string cmd = easel::testing::easelBinary() + " render " + keyed +
+                            " --frames 2-4 --size 160x90 --output " + cli + " > " +
+                            (dir / "cli.txt").string() + " 2>&1";
     ASSERT_EQ(std::system(cmd.c_str()), 0) << "see " << (dir / "cli.txt");
     std::vector<easel::Image> frames;
     for (int f = 2; f <= 4; ++f) {
