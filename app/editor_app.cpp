@@ -70,6 +70,15 @@ ui::RenderReport EditorApp::report() const {
     r.primitivesUploaded = c.uploads.primitivesUploaded;
     r.controlRangeUploads = c.uploads.controlRangeUploads;
     r.bytesUploaded = c.uploads.bytesUploaded;
+    r.frameBytesUploaded = c.frameBytesUploaded;
+    r.textureBytes = renderer_.graph().targetBytes();
+    r.textureCount = renderer_.graph().textureCount();
+    r.redraws = redraws_;
+    const auto now = Clock::now();
+    r.redrawsLastSecond =
+        static_cast<size_t>(std::count_if(redrawTimes_.begin(), redrawTimes_.end(), [&](Clock::time_point t) {
+            return now - t < std::chrono::seconds(1);
+        }));
     for (const auto& m : scene_.meshes)
         for (const auto& p : m.primitives) {
             r.paintedBytes += p.painted.bytes();
@@ -98,6 +107,22 @@ void EditorApp::renderSceneIfNeeded(int w, int h) {
     ch.clear();
     if (!sceneDirty_ && !presentDirty_) return;
     if (w <= 0 || h <= 0) return; // minimised: nothing to draw
+    render::DebugView v;
+    v.target = debug_.target;
+    v.channels = glm::bvec4(debug_.channels[0], debug_.channels[1], debug_.channels[2], debug_.channels[3]);
+    v.negative = debug_.negative;
+    v.toSrgb = debug_.srgb;
+    v.lab = debug_.lab;
+    v.exposure = debug_.exposure;
+    if (brushPanel_.active() && brushPanel_.overlay()) {
+        v.overlayTarget = std::string(controlMapName(editor_.brush.channel.map)) + "Ctrl";
+        v.overlayComponent = editor_.brush.channel.component;
+    }
+    // The shown targets are kept whole through the frame (never sharing a texture); one that was not
+    // kept in the last frame is rendered again rather than shown with another target's data.
+    renderer_.keepTargets({v.target, v.overlayTarget});
+    for (const std::string& t : {v.target, v.overlayTarget})
+        if (renderer_.graph().has(t) && !renderer_.holds(t)) sceneDirty_ = true;
     auto t0 = Clock::now();
     if (sceneDirty_) {
         try {
@@ -107,18 +132,6 @@ void EditorApp::renderSceneIfNeeded(int w, int h) {
         }
     }
     {
-        render::DebugView v;
-        v.target = debug_.target;
-        v.channels =
-            glm::bvec4(debug_.channels[0], debug_.channels[1], debug_.channels[2], debug_.channels[3]);
-        v.negative = debug_.negative;
-        v.toSrgb = debug_.srgb;
-        v.lab = debug_.lab;
-        v.exposure = debug_.exposure;
-        if (brushPanel_.active() && brushPanel_.overlay()) {
-            v.overlayTarget = std::string(controlMapName(editor_.brush.channel.map)) + "Ctrl";
-            v.overlayComponent = editor_.brush.channel.component;
-        }
         render::Renderer::EditorOverlay overlay;
         overlay.scene = &scene_;
         overlay.proxies = showProxies_;
@@ -126,6 +139,10 @@ void EditorApp::renderSceneIfNeeded(int w, int h) {
         presented_ = renderer_.present(v, &overlay).id();
     }
     lastFrameMs_ = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+    ++redraws_;
+    redrawTimes_.push_back(Clock::now());
+    while (redrawTimes_.size() > 1 && Clock::now() - redrawTimes_.front() > std::chrono::seconds(1))
+        redrawTimes_.pop_front();
     frameTimes_.push_back(static_cast<float>(lastFrameMs_));
     if (frameTimes_.size() > 120) frameTimes_.pop_front();
     sceneDirty_ = presentDirty_ = false;

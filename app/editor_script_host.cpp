@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 
 namespace easel::app {
 
@@ -71,6 +72,27 @@ class AppScriptHost : public ScriptHost {
                 // As the window manager's close button: with unsaved changes the prompt opens and the
                 // editor stays; otherwise the window closes and the script ends.
                 app_.closeRequested_ = true;
+                return std::nullopt;
+            }
+            if (op == "idle") {
+                // {"op":"idle","frames":N}: N editor frames with no input, as the event loop runs them.
+                const int n = command.value("frames", 1);
+                if (n < 0 || n > 100000) return std::string("idle: 'frames' must be 0..100000");
+                for (int i = 0; i < n; ++i) afterCommand();
+                return std::nullopt;
+            }
+            if (op == "stats") {
+                // {"op":"stats","path":F}: the counters of the statistics panel as JSON.
+                std::string p = path();
+                const render::RenderCounts c = app_.renderer_.counts();
+                nlohmann::json j = {{"redraws", app_.redraws_},
+                                    {"framesRendered", c.framesRendered},
+                                    {"frameBytesUploaded", c.frameBytesUploaded},
+                                    {"bytesUploaded", c.uploads.bytesUploaded},
+                                    {"controlRangeUploads", c.uploads.controlRangeUploads}};
+                std::ofstream out(p);
+                out << j.dump(2) << "\n";
+                if (!out) return "stats: cannot write '" + p + "'";
                 return std::nullopt;
             }
             if (op == "pointer") return pointer(command);

@@ -137,7 +137,9 @@ class EditorApp {
     std::string title_;
     float leftW_ = 300.0f, rightW_ = 390.0f; // side panel widths (the artist can drag them)
     bool showHelp_ = false, showWarnings_ = false;
-    std::deque<float> frameTimes_; // the last rendered frames, for the debug panel's graph
+    std::deque<float> frameTimes_;              // the last rendered frames, for the debug panel's graph
+    size_t redraws_ = 0;                        // frames that rendered or re-presented the viewport
+    std::deque<Clock::time_point> redrawTimes_; // redraws of about the last second
     void updateTitle();
     void newScene();
     void requestQuit();

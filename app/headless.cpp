@@ -93,7 +93,7 @@ void checkShaders(const gpu::ShaderLibrary& shaders) {
 }
 
 void checkTarget(const render::Renderer& renderer, const std::string& name) {
-    if (renderer.graph().target(name)) return;
+    if (renderer.graph().has(name)) return;
     std::string names;
     for (const auto& t : renderer.graph().targets()) names += (names.empty() ? "" : ", ") + t.name;
     throw std::runtime_error("--target: no target '" + name + "' (available: " + names + ")");
@@ -106,6 +106,7 @@ int runRender(const Options& o) {
     gpu::ShaderLibrary& shaders = h.shaders;
     render::Renderer& renderer = h.renderer;
     const ViewCamera cam = cameraFor(scene, o.width, o.height);
+    renderer.keepTargets({o.target});
     // Two frames: the second has a valid previous-frame depth and velocity.
     renderer.render(scene, cam, {o.width, o.height}, o.scale);
     renderer.render(scene, cam, {o.width, o.height}, o.scale);
@@ -192,9 +193,11 @@ int runBench(const Options& o) {
         targets.push_back({{"name", t.name},
                            {"size", {t.extent.width, t.extent.height}},
                            {"copies", t.copies},
-                           {"bytes", t.bytes}});
+                           {"bytes", t.bytes},
+                           {"sharesWith", t.sharesWith}});
     j["targets"] = targets;
     j["targetsAllocated"] = renderer.graph().targets().size();
+    j["texturesAllocated"] = renderer.graph().textureCount(); // shared textures counted once
     j["targetBytes"] = renderer.graph().targetBytes();
     j["shaderVariants"] = shaders.variantNames();
     j["shaderVariantsCompiled"] = shaders.variantCount();

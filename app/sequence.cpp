@@ -288,6 +288,8 @@ int runSequence(const Options& o) {
     Headless h(o);
     Scene& scene = h.scene;
     render::Renderer& renderer = h.renderer;
+    renderer.keepTargets({o.target});
+    if (!o.aovs.empty()) renderer.setTargetSharing(false); // every AOV is read after its frame
     if (o.fps > 0.0) scene.timeline.fps = o.fps;
     const FrameRange range = sequenceRange(o, scene.timeline.firstFrame, scene.timeline.lastFrame);
     const std::vector<int> frames = range.frames();

@@ -93,9 +93,8 @@ DebugActions drawDebugPanel(const RenderReport& r, DebugState& s) {
         ImGui::TextDisabled("(also automatic on save)");
     }
     if (ImGui::CollapsingHeader("Model only what the scene requires")) {
-        size_t total = 0;
-        for (const auto& t : r.targets) total += t.bytes;
-        ImGui::Text("Targets allocated: %zu (%s)", r.targets.size(), formatBytes(total).c_str());
+        ImGui::Text("Targets allocated: %zu in %zu textures (%s; shared textures counted once)",
+                    r.targets.size(), r.textureCount, formatBytes(r.textureBytes).c_str());
         for (const auto& t : r.targets)
             ImGui::BulletText("%s %dx%d %s%s %s", t.name.c_str(), t.width, t.height, t.format.c_str(),
                               t.copies > 1 ? " x2 (ping-pong)" : "", formatBytes(t.bytes).c_str());
@@ -105,7 +104,10 @@ DebugActions drawDebugPanel(const RenderReport& r, DebugState& s) {
                     formatBytes(r.paintedBytes).c_str());
         ImGui::Text("Uploads: %zu primitives, %zu control ranges, %s", r.primitivesUploaded,
                     r.controlRangeUploads, formatBytes(r.bytesUploaded).c_str());
+        ImGui::Text("Uploaded by the last frame: %s", formatBytes(r.frameBytesUploaded).c_str());
         ImGui::Text("Frames rendered: %zu", r.framesRendered);
+        ImGui::Text("Redraws: %zu (%zu in the last second; none while nothing changes)", r.redraws,
+                    r.redrawsLastSecond);
     }
     return a;
 }

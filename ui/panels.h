@@ -40,6 +40,9 @@ struct RenderReport {
     std::vector<std::pair<std::string, std::string>> diagnostics; // variant, log
     size_t shaderCompiles = 0;
     size_t framesRendered = 0;
+    size_t redraws = 0, redrawsLastSecond = 0; // editor frames drawn (rendered or re-presented)
+    size_t frameBytesUploaded = 0;             // by the last rendered frame
+    size_t textureBytes = 0, textureCount = 0; // the targets' textures (shared ones counted once)
     size_t primitivesUploaded = 0, controlRangeUploads = 0, bytesUploaded = 0;
     size_t paintedBytes = 0, paintedMaps = 0, meshMaps = 0;
     std::vector<float> frameMs; // the last rendered frames' times, oldest first

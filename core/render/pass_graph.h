@@ -1,7 +1,15 @@
 #pragma once
 // The pass graph: passes declare named inputs and outputs; the graph orders them, allocates only the
-// targets its passes use, ping-pongs a target that a pass both reads and writes, times every pass (GPU timer
-// query + CPU), lets any pass be switched off, and exposes every target to the debug view.
+// targets its passes use, ping-pongs a target that a pass both reads and writes, shares one texture between
+// targets whose lifetimes in the frame do not overlap, times every pass (GPU timer query + CPU), lets any
+// pass be switched off, and exposes every kept target to the debug view.
+//
+// Sharing: a target lives from the first pass that writes it to the last pass that reads or writes it
+// (in pass order, counting only what the enabled passes and the pass-throughs of disabled ones touch).
+// Two targets of the same format, size and filtering whose lifetimes are disjoint (one ends strictly
+// before the other starts) may use the same texture. Never shared: a target read before it is written in
+// the frame (it carries the previous frame), a target no pass writes, and the kept targets (read after the
+// frame: the output, the debug view's target), which therefore hold their contents when the frame ends.
 #include "gpu/resources.h"
 #include "style/style.h"
 
@@ -11,6 +19,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -53,9 +62,10 @@ struct TargetInfo {
     std::string name;
     TargetFormat format;
     Extent extent;
-    int copies = 1; // 2 when ping-ponged
-    size_t bytes = 0;
+    int copies = 1;   // 2 when ping-ponged
+    size_t bytes = 0; // of its own copies, whether or not they are shared
     std::string description;
+    std::vector<std::string> sharesWith; // targets using one of its textures at other times in the frame
 };
 
 class PassGraph {
@@ -68,10 +78,24 @@ class PassGraph {
     void resize(Extent scaled, Extent output);
     void execute();
 
-    // The latest texture written to a target this frame (nullptr if the graph has no such target).
+    // The texture holding a target's latest contents; nullptr if the graph has no such target or, for a
+    // shared target, once another target has written its texture (after the frame, only kept and unshared
+    // targets are sure to be held: keep the ones to be read or shown then).
     const gpu::Texture2D* target(const std::string& name) const;
+    bool has(const std::string& name) const { return physical_.count(name) != 0; }
+    // The target that last wrote the texture `name` uses, when that is another target (else empty).
+    std::string overwrittenBy(const std::string& name) const;
     const std::vector<TargetInfo>& targets() const { return targetInfo_; }
+    // Bytes of the textures allocated (shared textures counted once) and their number.
     size_t targetBytes() const;
+    size_t textureCount() const { return slots_.size(); }
+
+    // Targets whose contents must survive the frame (never shared). Takes effect at the next execute().
+    void setKept(std::set<std::string> names);
+    const std::set<std::string>& kept() const { return kept_; }
+    // Sharing on (the default) or off (every target has textures of its own).
+    void setSharing(bool on);
+    bool sharing() const { return sharing_; }
     const std::vector<GraphPass>& passes() const { return passes_; }
     std::vector<PassTiming>& timings() { return timings_; }
     const std::vector<PassTiming>& timings() const { return timings_; }
@@ -90,11 +114,30 @@ class PassGraph {
   private:
     struct Physical {
         TargetDecl decl;
-        std::vector<gpu::Texture2D> textures; // 1 or 2 (ping-pong)
-        int current = 0;                      // index holding the latest contents
+        std::vector<size_t> slots; // indices into slots_: 1 or 2 (ping-pong)
+        int current = 0;           // index (into slots) holding the latest contents
         bool readAndWritten = false;
     };
-    void allocate();
+    struct SlotKey {
+        Extent extent;
+        gpu::Format format = gpu::Format::RGBA8;
+        bool linearFilter = false;
+        friend bool operator==(const SlotKey&, const SlotKey&) = default;
+    };
+    struct Slot {
+        SlotKey key;
+        gpu::Texture2D texture;
+        std::string owner; // the target that last wrote it
+    };
+    struct Plan {
+        std::vector<SlotKey> slots;
+        std::map<std::string, std::vector<size_t>> assignment; // target -> slot per copy
+        friend bool operator==(const Plan&, const Plan&) = default;
+    };
+    Plan plan() const;
+    void allocate(bool reuse = false);
+    void replanIfNeeded();
+    SlotKey keyOf(const TargetDecl& d) const;
     Extent extentOf(const TargetDecl& d) const {
         if (d.size == TargetSize::Fixed) return {std::max(d.width, 1), std::max(d.height, 1)};
         return d.size == TargetSize::Output ? output_ : scaled_;
@@ -103,6 +146,11 @@ class PassGraph {
 
     std::vector<GraphPass> passes_;
     std::map<std::string, Physical> physical_;
+    std::vector<Slot> slots_;
+    Plan plan_;
+    bool planDirty_ = false;
+    std::set<std::string> kept_;
+    bool sharing_ = true;
     std::vector<TargetInfo> targetInfo_;
     std::vector<PassTiming> timings_;
     std::vector<gpu::TimerQuery> queries_;

@@ -31,6 +31,7 @@ float paramOr(const ParamValues& values, const ParamDecl* decl, float fallback) 
 Renderer::Renderer(gpu::ShaderLibrary& shaders) : shaders_(shaders), scenePass_(shaders, meshes_) {
     emptyVao_ = gpu::VertexArray::create();
     presentFbo_ = gpu::Framebuffer::create();
+    graph_.setKept({"output"});
     graph_.setCopyFunction([this](const gpu::Texture2D& from, Extent to) {
         const gpu::Program* prog = shaders_.program(kFullscreenVs, "common/copy.frag");
         if (!prog) return;
@@ -41,6 +42,13 @@ Renderer::Renderer(gpu::ShaderLibrary& shaders) : shaders_(shaders), scenePass_(
         glBindVertexArray(emptyVao_.id());
         glDrawArrays(GL_TRIANGLES, 0, 3);
     });
+}
+
+void Renderer::keepTargets(const std::set<std::string>& names) {
+    std::set<std::string> kept = names;
+    kept.erase("");
+    kept.insert("output");
+    graph_.setKept(std::move(kept));
 }
 
 void Renderer::setQuality(const RenderQuality& q) {
@@ -66,6 +74,7 @@ RenderCounts Renderer::counts() const {
     c.shaderVariants = shaders_.variantCount();
     c.shaderCompiles = shaders_.compileCount();
     c.uploads = meshes_.stats();
+    c.frameBytesUploaded = frameBytesUploaded_;
     return c;
 }
 
@@ -140,6 +149,9 @@ void Renderer::render(const Scene& scene, const ViewCamera& camera, Extent viewp
     graph_.execute();
     previousViewProj_ = camera.projection * camera.view;
     ++frames_;
+    const size_t uploaded = meshes_.stats().bytesUploaded; // a running total
+    frameBytesUploaded_ = uploaded - bytesUploadedBefore_;
+    bytesUploadedBefore_ = uploaded;
     scene_ = nullptr;
 }
 
@@ -242,8 +254,10 @@ const gpu::Texture2D& Renderer::present(const DebugView& view, const EditorOverl
         presentFbo_.attachColor(0, present_);
         presentFbo_.setDrawBuffers(1);
     }
-    const gpu::Texture2D* src = graph_.target(view.target);
-    if (!src) src = graph_.target("output");
+    // A target of the graph that is not held (its texture was reused later in the frame: it was not kept)
+    // shows as grey, never as the data of the target that reused it.
+    const gpu::Texture2D* src =
+        graph_.has(view.target) ? graph_.target(view.target) : graph_.target("output");
     const gpu::Program* prog = shaders_.program(kFullscreenVs, "debug/present.frag");
     presentFbo_.bind();
     glViewport(0, 0, viewport_.width, viewport_.height);
@@ -370,8 +384,13 @@ Image toImage(const gpu::Texture2D& tex) {
 } // namespace
 
 Image Renderer::readTarget(const std::string& name) const {
+    if (!graph_.has(name))
+        throw std::runtime_error("no render target named '" + name + "' in style '" + styleName_ + "'");
     const gpu::Texture2D* tex = graph_.target(name);
-    if (!tex) throw std::runtime_error("no render target named '" + name + "' in style '" + styleName_ + "'");
+    if (!tex)
+        throw std::runtime_error("render target '" + name + "' was not kept: '" + graph_.overwrittenBy(name) +
+                                 "' reused its texture later in the frame (keep it with keepTargets before "
+                                 "rendering)");
     return toImage(*tex);
 }
 

@@ -14,6 +14,7 @@
 
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 
 namespace easel::render {
@@ -38,6 +39,9 @@ struct RenderCounts {
     size_t shaderVariants = 0;
     size_t shaderCompiles = 0;
     UploadStats uploads;
+    // Bytes uploaded for the last frame: from the end of the frame before (painted ranges the editor
+    // uploads between frames) to the end of this one (primitives uploaded on first use).
+    size_t frameBytesUploaded = 0;
 };
 
 class Renderer {
@@ -59,7 +63,18 @@ class Renderer {
     // editor overlay when given.
     const gpu::Texture2D& present(const DebugView& view, const EditorOverlay* overlay = nullptr);
 
-    // Reads a target back as float RGBA, row 0 at the top. Throws when the graph has no such target.
+    // Targets that must hold their contents after each frame, besides "output" (always kept): the ones to
+    // be read or shown once the frame is done. Other targets may share textures with targets of disjoint
+    // lifetime (render/pass_graph.h), so after the frame they may hold another target's data; the graph
+    // then reports them as not held. A change takes effect at the next render() (and reallocates).
+    void keepTargets(const std::set<std::string>& names);
+    // Off: no target shares a texture, every target can be read after the frame (e.g. all AOVs).
+    void setTargetSharing(bool on) { graph_.setSharing(on); }
+    // Whether a target's contents are held now (after the frame: kept, or not shared).
+    bool holds(const std::string& name) const { return graph_.target(name) != nullptr; }
+
+    // Reads a target back as float RGBA, row 0 at the top. Throws when the graph has no such target, or
+    // when another target has since reused its texture (keep it with keepTargets before rendering).
     Image readTarget(const std::string& name) const;
     // Reads the presented image (after present()).
     Image readPresented() const;
@@ -118,6 +133,7 @@ class Renderer {
     glm::mat4 previousViewProj_{1.0f};
     std::string styleName_;
     size_t frames_ = 0, graphBuilds_ = 0;
+    size_t bytesUploadedBefore_ = 0, frameBytesUploaded_ = 0;
     RenderQuality quality_;
     TargetPrecision builtPrecision_ = TargetPrecision::Declared;
 };

@@ -86,6 +86,7 @@ class Charcoal : public GpuTest {
 TEST_F(Charcoal, AllPassesRunInOrderAndEveryTargetIsFinite) {
     Scene scene = makeDemoScene();
     scene.stylization.style = "charcoal";
+    renderer->setTargetSharing(false); // every target is read after the frame
     renderFrame(scene, 96, 64);
     std::vector<std::string> names;
     for (const auto& t : renderer->graph().timings()) names.push_back(t.name);
@@ -283,6 +284,7 @@ TEST_F(Charcoal, DryMediaMatchesCpuReference) {
     });
     const int W = 96, H = 60;
     enableUpTo("edgeFilter");
+    renderer->keepTargets({"pigmentCtrl"}); // read after the frame
     renderFrame(scene, W, H);
     Image input = renderer->readTarget("stylization"), sub = renderer->readTarget("substrate");
     Image pig = renderer->readTarget("pigmentCtrl");

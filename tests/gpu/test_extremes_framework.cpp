@@ -13,6 +13,7 @@ TEST_F(FrameworkExtremes, TargetSizesAndScales) {
     scene.stylization.style = "framework";
     gpu::ShaderLibrary shaders(shaderRoot());
     render::Renderer renderer(shaders);
+    renderer.setTargetSharing(false); // every target is read after the frame
     struct Case {
         int w, h;
         float scale;

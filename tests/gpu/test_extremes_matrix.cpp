@@ -59,6 +59,7 @@ TEST_F(ExtremesMatrix, SizesAndScales) {
         Scene scene = demoIn(style.name);
         gpu::ShaderLibrary shaders(shaderRoot());
         render::Renderer renderer(shaders);
+        renderer.setTargetSharing(false); // every target is checked after the frame
         struct Case {
             int w, h;
             float scale;
@@ -78,6 +79,7 @@ TEST_F(ExtremesMatrix, ParametersAtAndBeyondTheirLimits) {
     for (const StyleDecl& style : styleDecls()) {
         gpu::ShaderLibrary shaders(shaderRoot());
         render::Renderer renderer(shaders);
+        renderer.setTargetSharing(false); // every target is checked after the frame
         const auto params = numericParams(style);
         // Every parameter at once at its hard minimum, at its maximum, and far beyond both (values that a
         // hand-edited file could hold before validation).
@@ -111,6 +113,7 @@ TEST_F(ExtremesMatrix, ControlsAtPlusMinus10And1000) {
     for (const StyleDecl& style : styleDecls()) {
         gpu::ShaderLibrary shaders(shaderRoot());
         render::Renderer renderer(shaders);
+        renderer.setTargetSharing(false); // every target is checked after the frame
         for (float v : {10.0f, -10.0f, 1000.0f, -1000.0f}) {
             Scene scene = demoIn(style.name);
             scene.stylization.controls.offset.fill(v);
@@ -140,6 +143,7 @@ TEST_F(ExtremesMatrix, PrecisionsAndAntiAliasing) {
     for (const StyleDecl& style : styleDecls()) {
         gpu::ShaderLibrary shaders(shaderRoot());
         render::Renderer renderer(shaders);
+        renderer.setTargetSharing(false); // every target is checked after the frame
         Scene scene = demoIn(style.name);
         scene.stylization.controls.offset.fill(-10.0f); // signed controls through every precision
         for (TargetPrecision p :
@@ -207,6 +211,7 @@ TEST_F(ExtremesMatrix, DegenerateAndHugeGeometry) {
     for (const StyleDecl& style : styleDecls()) {
         gpu::ShaderLibrary shaders(shaderRoot());
         render::Renderer renderer(shaders);
+        renderer.setTargetSharing(false); // every target is checked after the frame
         for (const Case& c : cases) {
             Scene scene = c.make();
             scene.stylization.style = style.name;

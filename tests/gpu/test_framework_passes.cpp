@@ -33,6 +33,7 @@ class FrameworkPasses : public GpuTest {
 } // namespace
 
 TEST_F(FrameworkPasses, EveryTargetIsFiniteAndTheSceneIsVisible) {
+    renderer->setTargetSharing(false); // every target is read after the frame
     renderFrame(96, 64);
     for (const auto& t : renderer->graph().targets()) {
         Image img = renderer->readTarget(t.name);
@@ -52,6 +53,7 @@ TEST_F(FrameworkPasses, AdjustLoadMatchesCpuReference) {
     scene.stylization.params["contrast"] = 1.3;
     scene.stylization.params["brightness"] = 1.1;
     scene.stylization.params["substrateColor"] = glm::vec3(0.95f, 0.9f, 0.8f);
+    renderer->keepTargets({"diffuse", "specular"}); // read after the frame
     renderFrame(80, 48);
     Image colour = renderer->readTarget("colour"), diffuse = renderer->readTarget("diffuse");
     Image specular = renderer->readTarget("specular"), styl = renderer->readTarget("stylization");

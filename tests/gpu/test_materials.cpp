@@ -24,6 +24,7 @@ class Materials : public GpuTest {
         GpuTest::SetUp();
         shaders = std::make_unique<gpu::ShaderLibrary>(shaderRoot());
         renderer = std::make_unique<render::Renderer>(*shaders);
+        renderer->setTargetSharing(false); // the tests read the scene pass's targets after the frame
     }
     void render(const Scene& scene, const ViewCamera& cam) {
         renderer->render(scene, cam, {cam.width, cam.height}, 1.0f);

@@ -142,6 +142,7 @@ Scene demoOil() {
 
 TEST_F(Oil, AllPassesRunInOrderImpastoLightingReplacesSubstrateLightingAndEveryTargetIsFinite) {
     Scene scene = demoOil();
+    renderer->setTargetSharing(false); // every target is read after the frame
     renderFrame(scene, 96, 64);
     std::vector<std::string> names;
     for (const auto& p : renderer->graph().passes()) names.push_back(p.decl.name);
@@ -168,6 +169,7 @@ TEST_F(Oil, AllPassesRunInOrderImpastoLightingReplacesSubstrateLightingAndEveryT
 TEST_F(Oil, RgbToLabMatchesCpuReference) {
     Scene scene = demoOil();
     enableUpTo("rgbToLab");
+    renderer->keepTargets({"lab"}); // read after the frame
     renderFrame(scene, 64, 40);
     Image in = renderer->readTarget("stylization"), lab = renderer->readTarget("lab");
     float maxErr = 0.0f;
@@ -192,6 +194,7 @@ TEST_F(Oil, StructureTensorItsSmoothingAndTheFlowMatchCpuReferences) {
     scene.stylization.params["paintStrokeWidth"] = 2.0;
     const int w = 64, h = 40;
     enableUpTo("structureTensor");
+    renderer->keepTargets({"lab", "tensor", "tensorTmp", "flow"}); // read after the frame
     renderFrame(scene, w, h);
     Image lab = renderer->readTarget("lab"), raw = renderer->readTarget("tensor");
     GlView L{lab}, R{raw};
@@ -501,6 +504,7 @@ TEST_F(Oil, BrushNoiseMovesWithAnObjectTranslatingByThreePixelsAFrame) {
     cam.height = h;
     float depth = glm::length(cam.position()) - 0.1f;
     const float step = 3.0f * cam.pixelsToWorld(1.0f, depth);
+    renderer->keepTargets({"velocity", "brushNoise"}); // read after each frame
     auto run = [&](bool advect) {
         renderer->invalidateScene();
         ASSERT_TRUE(renderer->graph().built());

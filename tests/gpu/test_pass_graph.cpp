@@ -1,8 +1,11 @@
 // Pass graph: order, ping-pong of read-write targets, only needed targets allocated, disabled passes.
 #include "gpu_fixture.h"
 #include "render/pass_graph.h"
+#include "render_helpers.h"
+#include "scene/primitives.h"
 
 #include <algorithm>
+#include <set>
 #include <stdexcept>
 
 using namespace easel;
@@ -28,6 +31,57 @@ GraphPass fill(const std::string& name, std::vector<std::string> in, std::vector
         glClearBufferfv(GL_COLOR, 0, v);
     };
     return p;
+}
+
+// A pass whose output depends on its input's contents: it reads the first texel of its first input and
+// clears its output to that value + `add` (so a clobbered input shows in every later target). It records the
+// texture names it sampled and wrote.
+struct Uses {
+    std::map<std::string, std::set<GLuint>> sampled, written;
+};
+GraphPass addTo(const std::string& name, std::vector<std::string> in, std::vector<std::string> out, float add,
+                Uses& uses) {
+    GraphPass p;
+    p.decl.name = p.decl.label = name;
+    p.decl.inputs = std::move(in);
+    p.decl.outputs = std::move(out);
+    p.execute = [name, add, &uses](PassContext& ctx) {
+        float sum = add;
+        for (const auto& [input, tex] : ctx.inputs) {
+            uses.sampled[name].insert(tex->id());
+            sum += tex->readRGBA()[0];
+        }
+        for (int i = 0; i < 8; ++i) {
+            GLint id = 0;
+            glGetFramebufferAttachmentParameteriv(GL_FRAMEBUFFER,
+                                                  static_cast<GLenum>(GL_COLOR_ATTACHMENT0 + i),
+                                                  GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME, &id);
+            if (id != 0) uses.written[name].insert(static_cast<GLuint>(id));
+            const float v[4] = {sum, sum, sum, sum};
+            if (id != 0) glClearBufferfv(GL_COLOR, i, v);
+        }
+    };
+    return p;
+}
+
+// a -> b -> c -> d, each living two passes; "long" is written first and read last.
+std::vector<GraphPass> chain(Uses& uses) {
+    std::vector<GraphPass> passes;
+    passes.push_back(addTo("p0", {}, {"a", "long"}, 1.0f, uses));
+    passes.push_back(addTo("p1", {"a"}, {"b"}, 2.0f, uses));
+    passes.push_back(addTo("p2", {"b"}, {"c"}, 4.0f, uses));
+    passes.push_back(addTo("p3", {"c"}, {"d"}, 8.0f, uses));
+    passes.push_back(addTo("p4", {"d", "long"}, {"out"}, 0.5f, uses));
+    return passes;
+}
+std::vector<TargetDecl> chainTargets() {
+    return {target("a"), target("b"), target("c"), target("d"), target("long"), target("out")};
+}
+
+const TargetInfo& infoOf(const PassGraph& g, const std::string& name) {
+    for (const auto& t : g.targets())
+        if (t.name == name) return t;
+    throw std::runtime_error("no target " + name);
 }
 
 } // namespace
@@ -189,6 +243,152 @@ TEST_F(PassGraphTest, FloatTargetsKeep32BitPrecision) {
             EXPECT_EQ(got, v);
         } else {
             EXPECT_EQ(got, 1.0f);
+        }
+    }
+}
+
+TEST_F(PassGraphTest, TargetsWithDisjointLifetimesShareATextureAndTheImageIsUnchanged) {
+    Uses shared, own;
+    PassGraph g, reference;
+    reference.setSharing(false);
+    g.setKept({"out"});
+    reference.setKept({"out"});
+    g.build(chain(shared), chainTargets(), {8, 8}, {8, 8});
+    reference.build(chain(own), chainTargets(), {8, 8}, {8, 8});
+    // a [0,1] and c [2,3] share, b [1,2] and d [3,4] share; long and out have their own.
+    EXPECT_EQ(reference.textureCount(), 6u);
+    EXPECT_EQ(g.textureCount(), 4u);
+    EXPECT_EQ(g.targetBytes(), 4u * 8 * 8 * 8);
+    EXPECT_EQ(reference.targetBytes(), 6u * 8 * 8 * 8);
+    EXPECT_EQ(infoOf(g, "a").sharesWith, std::vector<std::string>{"c"});
+    EXPECT_EQ(infoOf(g, "b").sharesWith, std::vector<std::string>{"d"});
+    EXPECT_TRUE(infoOf(g, "long").sharesWith.empty());
+    for (int frame = 0; frame < 2; ++frame) {
+        g.execute();
+        reference.execute();
+        ASSERT_NE(g.target("out"), nullptr);
+        EXPECT_EQ(g.target("out")->readRGBA(), reference.target("out")->readRGBA()); // bit for bit
+        EXPECT_FLOAT_EQ(g.target("out")->readRGBA()[0], 1.0f + 2.0f + 4.0f + 8.0f + 1.0f + 0.5f);
+    }
+    EXPECT_EQ(*shared.written["p0"].begin(), *shared.written["p2"].begin()); // a and c: one texture
+    EXPECT_EQ(*shared.written["p1"].begin(), *shared.written["p3"].begin()); // b and d: one texture
+    // After the frame the targets whose texture was reused are not held (never another's data).
+    EXPECT_EQ(g.target("a"), nullptr);
+    EXPECT_EQ(g.overwrittenBy("a"), "c");
+    EXPECT_EQ(g.target("b"), nullptr);
+    ASSERT_NE(g.target("c"), nullptr);
+    EXPECT_FLOAT_EQ(g.target("c")->readRGBA()[0], 7.0f);
+    EXPECT_EQ(g.overwrittenBy("c"), "");
+}
+
+TEST_F(PassGraphTest, TargetsWithOverlappingLifetimesNeverShare) {
+    Uses uses;
+    PassGraph g;
+    g.setKept({"out"});
+    g.build(chain(uses), chainTargets(), {8, 8}, {8, 8});
+    g.execute();
+    // No pass writes a texture it samples, and "long" (alive from p0 to p4) shares with nothing.
+    for (const auto& [pass, written] : uses.written)
+        for (GLuint w : written) EXPECT_FALSE(uses.sampled[pass].count(w)) << pass;
+    std::set<GLuint> others;
+    for (const auto& [pass, written] : uses.written)
+        if (pass != "p0") others.insert(written.begin(), written.end());
+    const GLuint longTex = g.target("long")->id();
+    EXPECT_FALSE(others.count(longTex));
+    // Every pair of targets alive in one pass uses two textures: a pass's outputs, and each output against
+    // every target still to be read later.
+    for (const auto& t : g.targets())
+        for (const auto& other : t.sharesWith) {
+            const auto& o = infoOf(g, other);
+            EXPECT_TRUE(std::find(o.sharesWith.begin(), o.sharesWith.end(), t.name) != o.sharesWith.end());
+            // chain lifetimes: a [0,1] b [1,2] c [2,3] d [3,4]; only two apart may share
+            auto index = [](const std::string& n) { return n[0] - 'a'; };
+            EXPECT_GE(std::abs(index(t.name) - index(other)), 2) << t.name << " / " << other;
+        }
+}
+
+TEST_F(PassGraphTest, KeptAndPreviousFrameTargetsAreNeverShared) {
+    Uses uses;
+    PassGraph g;
+    g.setKept({"out", "a"});
+    g.build(chain(uses), chainTargets(), {8, 8}, {8, 8});
+    g.execute();
+    EXPECT_TRUE(infoOf(g, "a").sharesWith.empty());
+    ASSERT_NE(g.target("a"), nullptr); // kept: its contents after the frame are its own
+    EXPECT_FLOAT_EQ(g.target("a")->readRGBA()[0], 1.0f);
+    EXPECT_EQ(g.textureCount(), 5u); // b and d still share
+    // Keeping another target replans at the next frame.
+    g.setKept({"out", "a", "b"});
+    g.execute();
+    EXPECT_EQ(g.textureCount(), 6u);
+    EXPECT_FLOAT_EQ(g.target("b")->readRGBA()[0], 3.0f);
+
+    // "history" is read by its first writer (the previous frame's contents): it must keep its texture even
+    // though its lifetime in the frame ends before "late" starts.
+    Uses u2;
+    PassGraph h;
+    std::vector<GraphPass> passes;
+    passes.push_back(addTo("advect", {"history"}, {"history"}, 1.0f, u2));
+    passes.push_back(addTo("use", {"history"}, {"mid"}, 0.0f, u2));
+    passes.push_back(addTo("late", {"mid"}, {"late"}, 0.0f, u2));
+    h.build(std::move(passes), {target("history"), target("mid"), target("late")}, {4, 4}, {4, 4});
+    for (int i = 0; i < 3; ++i) h.execute();
+    EXPECT_TRUE(infoOf(h, "history").sharesWith.empty());
+    EXPECT_FLOAT_EQ(h.target("history")->readRGBA()[0], 3.0f); // 1 per frame, accumulated
+}
+
+TEST_F(PassGraphTest, ASkippedFirstWriterKeepsItsTargetUnshared) {
+    // With p2 switched off (it cannot pass through: no copy function), c is never written: it must not take
+    // a's texture and show a's data as its own.
+    Uses uses;
+    PassGraph g;
+    g.setKept({"out"});
+    g.build(chain(uses), chainTargets(), {8, 8}, {8, 8});
+    ASSERT_TRUE(infoOf(g, "c").sharesWith == std::vector<std::string>{"a"});
+    g.setEnabled("p2", false);
+    g.execute();
+    EXPECT_TRUE(infoOf(g, "c").sharesWith.empty());
+    ASSERT_NE(g.target("c"), nullptr);
+    EXPECT_FLOAT_EQ(g.target("c")->readRGBA()[0], 0.0f); // never written: zeros, not a's 1
+}
+
+TEST_F(PassGraphTest, EveryStyleFrameIsBitIdenticalWithSharedTargetsAndNeedsLessMemory) {
+    gpu::ShaderLibrary shaders(easel::testing::shaderRoot());
+    Scene scene = makeDemoScene();
+    const int w = 96, h = 54;
+    const ViewCamera cam = easel::testing::framedView(scene, w, h);
+    for (const StyleDecl& style : styleDecls()) {
+        scene.stylization.style = style.name;
+        render::Renderer shared(shaders), own(shaders);
+        own.setTargetSharing(false);
+        for (int frame = 0; frame < 2; ++frame) {
+            shared.render(scene, cam, {w, h});
+            own.render(scene, cam, {w, h});
+        }
+        ASSERT_TRUE(shaders.diagnostics().empty()) << shaders.diagnostics().front().log;
+        EXPECT_EQ(shared.readTarget("output").pixels, own.readTarget("output").pixels) << style.name;
+        EXPECT_LT(shared.graph().targetBytes(), own.graph().targetBytes()) << style.name;
+        EXPECT_LT(shared.graph().textureCount(), own.graph().textureCount()) << style.name;
+        // A target whose texture was reused is refused by name, not read with another target's data; kept,
+        // it reads as without sharing.
+        for (const auto& t : shared.graph().targets()) {
+            if (shared.holds(t.name)) continue;
+            try {
+                (void)shared.readTarget(t.name);
+                ADD_FAILURE() << style.name << " " << t.name << " read although its texture was reused";
+            } catch (const std::runtime_error& e) {
+                EXPECT_NE(std::string(e.what()).find("'" + t.name + "' was not kept"), std::string::npos)
+                    << e.what();
+            }
+            shared.keepTargets({t.name});
+            shared.render(scene, cam, {w, h});
+            own.render(scene, cam, {w, h});
+            ASSERT_TRUE(shared.holds(t.name));
+            EXPECT_EQ(shared.readTarget(t.name).pixels, own.readTarget(t.name).pixels)
+                << style.name << t.name;
+            shared.keepTargets({});
+            shared.render(scene, cam, {w, h});
+            own.render(scene, cam, {w, h});
         }
     }
 }

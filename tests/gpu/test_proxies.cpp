@@ -21,6 +21,7 @@ class Proxies : public GpuTest {
         GpuTest::SetUp();
         shaders = std::make_unique<gpu::ShaderLibrary>(shaderRoot());
         renderer = std::make_unique<render::Renderer>(*shaders);
+        renderer->setTargetSharing(false); // the tests read the scene pass's targets after the frame
     }
     std::map<std::string, Image> render(const Scene& scene, const ViewCamera& cam) {
         renderer->render(scene, cam, {cam.width, cam.height}, 1.0f);

@@ -101,6 +101,7 @@ double meanOverThird(const Image& coverage, int third, const std::function<doubl
 TEST_F(Watercolor, AllEightPassesRunInOrderAndEveryTargetIsFinite) {
     Scene scene = makeDemoScene();
     scene.stylization.style = "watercolor";
+    renderer->setTargetSharing(false); // every target is read after the frame
     renderFrame(scene, 96, 64);
     std::vector<std::string> names;
     for (const auto& t : renderer->graph().timings()) names.push_back(t.name);
@@ -285,6 +286,7 @@ TEST_F(Watercolor, SeparablePassesMatchCpuReference) {
     }
     const int W = 64, H = 40;
     enableUpTo("pigmentDensity");
+    renderer->keepTargets({"abstractionCtrl", "edges", "edgeCtrl", "bleeding", "edgeBlur"}); // read after
     renderFrame(scene, W, H);
     Image styl = renderer->readTarget("stylization"), abst = renderer->readTarget("abstractionCtrl");
     Image depth = renderer->readTarget("linearDepth"), edges = renderer->readTarget("edges");

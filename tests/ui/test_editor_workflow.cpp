@@ -4,7 +4,9 @@
 #include "io/scene_io.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -181,4 +183,60 @@ TEST(EditorWorkflow, BackgroundOpenLoadsOrCancels) {
     EXPECT_NE(runScript(dir, "{\"op\":\"open\",\"path\":\"/nonexistent.glb\",\"background\":true}\n"
                              "{\"op\":\"wait\"}\n"),
               0);
+}
+
+// What only the scene requires: an idle editor draws nothing (no redraw over many loop iterations), one edit
+// draws one frame, and a dab on an already painted map uploads only the changed range of that map.
+TEST(EditorWorkflow, IdleEditorDoesNotRedrawAndADabUploadsOnlyItsRange) {
+    ASSERT_NE(std::getenv("DISPLAY"), nullptr) << "the editor tests need a display (xvfb-run)";
+    const fs::path dir = freshDir("easel_counts");
+    const std::string first = (dir / "first.glb").string(), second = (dir / "second.glb").string();
+    auto stats = [&](int i) { return (dir / ("stats" + std::to_string(i) + ".json")).string(); };
+    std::string s;
+    s += "{\"op\":\"select\",\"name\":\"Sphere\"}\n";
+    s += "{\"op\":\"brush\",\"channel\":\"pigment.density\",\"mode\":\"add\",\"radius_px\":10,\"strength\":1,"
+         "\"falloff\":\"constant\"}\n";
+    s += "{\"op\":\"stroke\",\"points\":[[0.35,0.55],[0.45,0.56]]}\n"; // allocates the map
+    s += "{\"op\":\"save\",\"path\":\"" + first + "\"}\n";
+    s += "{\"op\":\"stats\",\"path\":\"" + stats(0) + "\"}\n";
+    s += "{\"op\":\"idle\",\"frames\":30}\n";
+    s += "{\"op\":\"stats\",\"path\":\"" + stats(1) + "\"}\n";
+    s += "{\"op\":\"stroke\",\"points\":[[0.37,0.56],[0.41,0.56]]}\n";
+    s += "{\"op\":\"stats\",\"path\":\"" + stats(2) + "\"}\n";
+    s += "{\"op\":\"save\",\"path\":\"" + second + "\"}\n{\"op\":\"quit\"}\n";
+    ASSERT_EQ(runScript(dir, s), 0) << "see " << (dir / "log.txt");
+    auto read = [](const std::string& f) {
+        std::ifstream in(f);
+        return nlohmann::json::parse(in);
+    };
+    const nlohmann::json s0 = read(stats(0)), s1 = read(stats(1)), s2 = read(stats(2));
+    // 31 idle iterations of the loop (30 and the one after the stats command): nothing drawn.
+    EXPECT_EQ(s1["redraws"], s0["redraws"]);
+    EXPECT_EQ(s1["framesRendered"], s0["framesRendered"]);
+    // One dab: one frame.
+    EXPECT_EQ(s2["redraws"].get<int>(), s1["redraws"].get<int>() + 1);
+    EXPECT_EQ(s2["framesRendered"].get<int>(), s1["framesRendered"].get<int>() + 1);
+    // Its frame uploaded the vertices between the first and the last one the dab changed, not the map.
+    auto sphere = [](const std::string& file) {
+        easel::Scene scene = easel::loadScene(file);
+        for (const auto& n : scene.nodes)
+            if (n.name == "Sphere") return scene.meshes.at(static_cast<size_t>(n.mesh)).primitives.at(0);
+        ADD_FAILURE() << "no Sphere in " << file;
+        return easel::Primitive{};
+    };
+    const easel::Primitive a = sphere(first), b = sphere(second);
+    ASSERT_TRUE(a.painted.painted(easel::ControlMap::Pigment));
+    const auto &va = a.painted.values(easel::ControlMap::Pigment),
+               &vb = b.painted.values(easel::ControlMap::Pigment);
+    ASSERT_EQ(va.size(), vb.size());
+    size_t lo = va.size(), hi = 0, changed = 0;
+    for (size_t v = 0; v < va.size(); ++v)
+        if (va[v] != vb[v]) lo = std::min(lo, v), hi = std::max(hi, v), ++changed;
+    ASSERT_GT(changed, 5u);
+    const size_t uploaded = s2["frameBytesUploaded"].get<size_t>();
+    const size_t vertexBytes = sizeof(float) * 3;
+    EXPECT_GE(uploaded, changed * vertexBytes);
+    EXPECT_LE(uploaded, (hi - lo + 1) * vertexBytes);
+    EXPECT_LT(uploaded, va.size() * vertexBytes / 4) << "the whole map is " << va.size() * vertexBytes;
+    EXPECT_GT(s2["controlRangeUploads"].get<int>(), s1["controlRangeUploads"].get<int>());
 }
