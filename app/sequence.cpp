@@ -264,9 +264,8 @@ FrameRange sequenceRange(const Options& o, int sceneFirst, int sceneLast) {
 }
 
 void evaluateFrame(Editor& editor, render::Renderer& renderer, int frame) {
-    editor.setFrame(frame); // painted and parameter keys: the editor timeline's own evaluation
+    editor.setFrame(frame); // painted keys, parameter keys and glTF animations: the editor timeline's own
     Scene& scene = editor.scene();
-    applyAnimations(scene, scene.timeline.time);
     SceneChanges& ch = editor.changes();
     for (const VertexRange& r : ch.painted) {
         if (r.mesh < 0 || static_cast<size_t>(r.mesh) >= scene.meshes.size()) continue;

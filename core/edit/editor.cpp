@@ -2,6 +2,7 @@
 
 #include "edit/commands.h"
 #include "io/preset_file.h"
+#include "scene/animation.h"
 #include "scene/keyframes.h"
 #include "style/material_decl.h"
 #include "style/style.h"
@@ -560,6 +561,9 @@ void Editor::evaluateKeys() {
     auto r = evaluateParamTracks(scene_, t);
     if (r.stylization) changes_.markStylization();
     for (int mi : r.materials) changes_.markMaterial(mi);
+    // The scene's own glTF animations (node TRS, morph weights, skin poses), as `easel render` plays them,
+    // so the viewport at any time is the final render's frame.
+    if (applyAnimations(scene_, t)) changes_.markTransforms();
 }
 
 bool Editor::undo() {

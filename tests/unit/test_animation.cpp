@@ -1,5 +1,6 @@
 // Node animations (scene/animation.h) and their glTF import/export (io/gltf_animation.h), against values
 // computed by hand.
+#include "edit/editor.h"
 #include "gltf_test_support.h"
 #include "io/scene_io.h"
 #include "scene/animation.h"
@@ -197,4 +198,22 @@ TEST(GltfAnimation, ImportErrorsNameTheField) {
     bool warned = false;
     for (const auto& m : w.warnings) warned |= m.find("path 'pointer' is not animated") != std::string::npos;
     EXPECT_TRUE(warned);
+}
+
+// The editor's timeline plays the scene's own animations as `easel render --frames` does (both go through
+// Editor::setFrame), so the viewport at a frame is that frame of the final render.
+TEST(Animation, TheEditorTimelinePlaysTheScenesAnimations) {
+    Scene s = animatedDemo();
+    s.timeline.fps = 24.0;
+    Editor editor(s);
+    editor.changes().clear();
+    editor.setFrame(24.0); // t = 1 s
+    EXPECT_TRUE(editor.changes().transforms);
+    EXPECT_NEAR(s.nodes[1].transform.translation.y, 1.0f, 1e-6f);
+    editor.changes().clear();
+    editor.setFrame(24.0); // the same time again changes nothing
+    EXPECT_FALSE(editor.changes().transforms);
+    editor.setFrame(0.0);
+    EXPECT_NEAR(s.nodes[1].transform.translation.y, 0.0f, 1e-6f);
+    EXPECT_FALSE(editor.history().canUndo()) << "playing the timeline is not an edit";
 }
