@@ -2,10 +2,10 @@
 // dry media) from the same frame's read-back inputs, semantic tests (smudging only where abstraction.R is
 // painted, contour rises with edge.G, dry media shows more paper as the threshold drops), and extremes
 // (controls of +-10, parameters at and beyond their limits) with no NaN/Inf.
-#include "gpu_fixture.h"
 #include "render_helpers.h"
 #include "scene/primitives.h"
 #include "style/style.h"
+#include "style_fixture.h"
 
 #include <algorithm>
 #include <array>
@@ -50,35 +50,9 @@ std::array<int, 3> threeSpheres(Scene& scene, glm::vec3 colour) {
     return n;
 }
 
-class Charcoal : public GpuTest {
+class Charcoal : public StyleTest {
   protected:
-    void SetUp() override {
-        GpuTest::SetUp();
-        shaders = std::make_unique<gpu::ShaderLibrary>(shaderRoot());
-        renderer = std::make_unique<render::Renderer>(*shaders);
-    }
-    void renderFrame(const Scene& scene, int w, int h, float scale = 1.0f) {
-        renderer->invalidateScene();
-        ViewCamera cam = front ? frontView(scene, w, h) : framedView(scene, w, h);
-        renderer->render(scene, cam, {w, h}, scale);
-        ASSERT_TRUE(shaders->diagnostics().empty()) << shaders->diagnostics().front().log;
-    }
-    // Enables the charcoal passes up to and including `last`, disables the rest ("" enables all).
-    void enableUpTo(const std::string& last) {
-        if (!renderer->graph().built()) {
-            Scene s;
-            s.stylization.style = "charcoal";
-            renderFrame(s, 8, 8);
-        }
-        bool on = true;
-        for (const char* p : kCharcoalPasses) {
-            ASSERT_TRUE(renderer->graph().setEnabled(p, on)) << p;
-            if (last == p) on = false;
-        }
-    }
-    std::unique_ptr<gpu::ShaderLibrary> shaders;
-    std::unique_ptr<render::Renderer> renderer;
-    bool front = false;
+    Charcoal() : StyleTest("charcoal", {std::begin(kCharcoalPasses), std::end(kCharcoalPasses)}, true) {}
 };
 
 } // namespace
@@ -88,16 +62,7 @@ TEST_F(Charcoal, AllPassesRunInOrderAndEveryTargetIsFinite) {
     scene.stylization.style = "charcoal";
     renderer->setTargetSharing(false); // every target is read after the frame
     renderFrame(scene, 96, 64);
-    std::vector<std::string> names;
-    for (const auto& t : renderer->graph().timings()) names.push_back(t.name);
-    auto it = std::find(names.begin(), names.end(), "edgeDetection");
-    ASSERT_NE(it, names.end());
-    for (const char* p : kCharcoalPasses) {
-        ++it;
-        ASSERT_NE(it, names.end());
-        EXPECT_EQ(*it, p);
-    }
-    EXPECT_EQ(*++it, "antiAliasing");
+    expectStylePassesInOrder("antiAliasing");
     for (const char* t : {"offset", "offsetTiles", "blend", "edgeBlur", "edgeBlurControl"})
         EXPECT_NE(renderer->graph().target(t), nullptr) << t;
     for (const auto& t : renderer->graph().targets())

@@ -2,11 +2,11 @@
 // smoothing) from the same frame's read-back inputs; strokes that follow the image structure and grow with
 // their parameters and controls; impasto only over paint; temporal coherence of the brush noise under
 // motion; density twins in watercolor and oil; shipped oil presets; extremes with no NaN/Inf.
-#include "gpu_fixture.h"
 #include "io/preset_file.h"
 #include "render_helpers.h"
 #include "scene/primitives.h"
 #include "style/style.h"
+#include "style_fixture.h"
 
 #include <algorithm>
 #include <array>
@@ -114,34 +114,9 @@ double reliefAt(const Image& paintImg, const Image& mask, int x, int y, double i
     return std::min(std::hypot(bump * gx, bump * gy), 64.0 * std::sqrt(2.0));
 }
 
-class Oil : public GpuTest {
+class Oil : public StyleTest {
   protected:
-    void SetUp() override {
-        GpuTest::SetUp();
-        shaders = std::make_unique<gpu::ShaderLibrary>(shaderRoot());
-        renderer = std::make_unique<render::Renderer>(*shaders);
-    }
-    void renderFrame(const Scene& scene, int w, int h, float scale = 1.0f) {
-        ViewCamera cam = front ? frontView(scene, w, h) : framedView(scene, w, h);
-        renderer->render(scene, cam, {w, h}, scale);
-        ASSERT_TRUE(shaders->diagnostics().empty()) << shaders->diagnostics().front().log;
-    }
-    // Enables the oil passes up to and including `last` (by order), disables the rest ("" = all on).
-    void enableUpTo(const std::string& last) {
-        if (!renderer->graph().built() || renderer->graph().passes().size() < 5) {
-            Scene s;
-            s.stylization.style = "oil";
-            renderFrame(s, 8, 8);
-        }
-        bool on = true;
-        for (const char* p : kOilPasses) {
-            ASSERT_TRUE(renderer->graph().setEnabled(p, on)) << p;
-            if (last == p) on = false;
-        }
-    }
-    std::unique_ptr<gpu::ShaderLibrary> shaders;
-    std::unique_ptr<render::Renderer> renderer;
-    bool front = false;
+    Oil() : StyleTest("oil", {std::begin(kOilPasses), std::end(kOilPasses)}) {}
 };
 
 Scene demoOil() {
@@ -733,46 +708,9 @@ TEST_F(Oil, DryBrushAtMinusOneLeavesABrokenLayerInTheObjectsColour) {
 }
 
 TEST_F(Oil, EveryDeclaredChannelChangesTheRenderAndTheUnusedOnesAreListed) {
-    front = true;
     Scene scene;
-    addObject(scene, "Wall", makeBox(glm::vec3(6.0f, 3.0f, 0.2f)), glm::vec3(0.8f, 0.7f, 0.4f),
-              glm::vec3(0.0f, 0.0f, -1.5f));
-    const int left = addObject(scene, "Left", makeSphere(0.9f, 48, 24), glm::vec3(0.3f, 0.5f, 0.8f),
-                               glm::vec3(-1.4f, 0.0f, 0.0f));
-    addObject(scene, "Right", makeSphere(0.9f, 48, 24), glm::vec3(0.3f, 0.5f, 0.8f),
-              glm::vec3(1.4f, 0.0f, 0.0f));
-    scene.stylization.style = "oil";
-    const StyleDecl* oil = findStyle("oil");
-    ASSERT_NE(oil, nullptr);
-    ASSERT_EQ(oil->effects.size(), static_cast<size_t>(kControlChannelCount));
-    for (int i = 0; i < kControlChannelCount; ++i) {
-        const ControlChannel ch = ControlChannel::fromIndex(i);
-        const bool used = effectUsed(*oil, ch);
-        if (!used) {
-            EXPECT_NE(effectLabel(*oil, ch).find("not used by this style"), std::string::npos) << i;
-        }
-        for (float v : {1.0f, -1.0f}) {
-            for (int m = 0; m < kControlMapCount; ++m)
-                paint(scene, left, static_cast<ControlMap>(m), glm::vec3(0.0f));
-            renderer->invalidateScene();
-            renderFrame(scene, 128, 64);
-            Image base = renderer->readTarget("output");
-            glm::vec3 value(0.0f);
-            value[ch.component] = v;
-            paint(scene, left, ch.map, value);
-            renderer->invalidateScene();
-            renderFrame(scene, 128, 64);
-            Image out = renderer->readTarget("output");
-            double diff = 0.0;
-            for (size_t k = 0; k < out.pixels.size(); ++k)
-                diff = std::max(diff, static_cast<double>(std::abs(out.pixels[k] - base.pixels[k])));
-            std::printf("%-45s %+.0f: max change %.3f\n", effectLabel(*oil, ch).c_str(), v, diff);
-            if (used)
-                EXPECT_GT(diff, 0.02) << effectLabel(*oil, ch) << " painted " << v;
-            else
-                EXPECT_EQ(diff, 0.0) << effectLabel(*oil, ch) << " painted " << v;
-        }
-    }
+    const int left = twinSpheres(scene);
+    sweepChannels(scene, left);
 }
 
 TEST_F(Oil, ShippedOilPresetsLoadRenderAndDiffer) {

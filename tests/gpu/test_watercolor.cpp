@@ -1,11 +1,11 @@
 // Watercolor style passes: semantic tests (what each control and parameter does to the image), CPU
 // references for pigment density and edge darkening from the same frame's read-back inputs, render-scale
 // invariance, and extremes (controls of +-10, parameters at and beyond their limits) with no NaN/Inf.
-#include "gpu_fixture.h"
 #include "render_helpers.h"
 #include "scene/primitives.h"
 #include "style/style.h"
 #include "style/substrate.h"
+#include "style_fixture.h"
 
 #include <algorithm>
 #include <cmath>
@@ -48,36 +48,9 @@ double psnr(const Image& a, const Image& b) {
     return mse <= 0.0 ? 99.0 : 10.0 * std::log10(1.0 / mse);
 }
 
-class Watercolor : public GpuTest {
+class Watercolor : public StyleTest {
   protected:
-    void SetUp() override {
-        GpuTest::SetUp();
-        shaders = std::make_unique<gpu::ShaderLibrary>(shaderRoot());
-        renderer = std::make_unique<render::Renderer>(*shaders);
-    }
-    void renderFrame(const Scene& scene, int w, int h, float scale = 1.0f) {
-        ViewCamera cam = front ? frontView(scene, w, h) : framedView(scene, w, h);
-        renderer->render(scene, cam, {w, h}, scale);
-        ASSERT_TRUE(shaders->diagnostics().empty()) << shaders->diagnostics().front().log;
-    }
-    // Enables the watercolor passes up to and including `last` (by order), disables the rest. Builds the
-    // watercolor graph first if it is not built yet.
-    void enableUpTo(const std::string& last) {
-        if (!renderer->graph().built()) {
-            Scene s;
-            s.stylization.style = "watercolor";
-            renderFrame(s, 8, 8);
-        }
-        bool on = true;
-        for (const char* p : kWatercolorPasses) {
-            ASSERT_TRUE(renderer->graph().setEnabled(p, on)) << p;
-            if (last == p) on = false;
-        }
-    }
-    void enableAll() { enableUpTo(""); }
-    std::unique_ptr<gpu::ShaderLibrary> shaders;
-    std::unique_ptr<render::Renderer> renderer;
-    bool front = false; // frontView instead of framedView
+    Watercolor() : StyleTest("watercolor", {std::begin(kWatercolorPasses), std::end(kWatercolorPasses)}) {}
 };
 
 // Mean of f over the covered pixels (colour alpha > 0.5) of the third `third` (0 = left) of the image.
@@ -103,16 +76,7 @@ TEST_F(Watercolor, AllEightPassesRunInOrderAndEveryTargetIsFinite) {
     scene.stylization.style = "watercolor";
     renderer->setTargetSharing(false); // every target is read after the frame
     renderFrame(scene, 96, 64);
-    std::vector<std::string> names;
-    for (const auto& t : renderer->graph().timings()) names.push_back(t.name);
-    auto it = std::find(names.begin(), names.end(), "edgeDetection");
-    ASSERT_NE(it, names.end());
-    for (const char* p : kWatercolorPasses) {
-        ++it;
-        ASSERT_NE(it, names.end());
-        EXPECT_EQ(*it, p);
-    }
-    EXPECT_EQ(*++it, "antiAliasing");
+    expectStylePassesInOrder("antiAliasing");
     for (const auto& t : renderer->graph().targets())
         EXPECT_TRUE(allFinite(renderer->readTarget(t.name))) << t.name;
     // The style changes the image against the framework alone.
@@ -994,46 +958,11 @@ TEST_F(Watercolor, EveryDeclaredChannelChangesTheRenderAndTheUnusedOnesAreListed
     // Two twin spheres in front of a coloured wall; each channel painted +1 and -1 on the left twin.
     // Bleeding has nothing to take away where nothing bleeds, so its -1 is measured with a scene-wide bleed
     // offset of 0.5 (a wet-on-wet preset): -1 then keeps the painted twin dry.
-    front = true;
     Scene scene;
-    addObject(scene, "Wall", makeBox(glm::vec3(6.0f, 3.0f, 0.2f)), glm::vec3(0.8f, 0.7f, 0.4f),
-              glm::vec3(0.0f, 0.0f, -1.5f));
-    const int left = addObject(scene, "Left", makeSphere(0.9f, 48, 24), glm::vec3(0.3f, 0.5f, 0.8f),
-                               glm::vec3(-1.4f, 0.0f, 0.0f));
-    addObject(scene, "Right", makeSphere(0.9f, 48, 24), glm::vec3(0.3f, 0.5f, 0.8f),
-              glm::vec3(1.4f, 0.0f, 0.0f));
-    scene.stylization.style = "watercolor";
-    const StyleDecl* wc = findStyle("watercolor");
-    ASSERT_NE(wc, nullptr);
+    const int left = twinSpheres(scene);
     const int bleedIndex = ControlChannel{ControlMap::Abstraction, 2}.index();
-    for (int i = 0; i < kControlChannelCount; ++i) {
-        const ControlChannel ch = ControlChannel::fromIndex(i);
-        const bool used = effectUsed(*wc, ch);
-        if (!used) {
-            EXPECT_NE(effectLabel(*wc, ch).find("not used by this style"), std::string::npos) << i;
-        }
-        for (float v : {1.0f, -1.0f}) {
-            scene.stylization.controls = {};
-            if (i == bleedIndex && v < 0.0f) scene.stylization.controls.offset[static_cast<size_t>(i)] = 0.5f;
-            for (int m = 0; m < kControlMapCount; ++m)
-                paint(scene, left, static_cast<ControlMap>(m), glm::vec3(0.0f));
-            renderer->invalidateScene();
-            renderFrame(scene, 128, 64);
-            Image base = renderer->readTarget("output");
-            glm::vec3 value(0.0f);
-            value[ch.component] = v;
-            paint(scene, left, ch.map, value);
-            renderer->invalidateScene();
-            renderFrame(scene, 128, 64);
-            Image out = renderer->readTarget("output");
-            double diff = 0.0;
-            for (size_t k = 0; k < out.pixels.size(); ++k)
-                diff = std::max(diff, static_cast<double>(std::abs(out.pixels[k] - base.pixels[k])));
-            std::printf("%-40s %+.0f: max change %.3f\n", effectLabel(*wc, ch).c_str(), v, diff);
-            if (used)
-                EXPECT_GT(diff, 0.02) << effectLabel(*wc, ch) << " painted " << v; // 5/255: visible
-            else
-                EXPECT_EQ(diff, 0.0) << effectLabel(*wc, ch) << " painted " << v;
-        }
-    }
+    sweepChannels(scene, left, [&](int i, float v) {
+        scene.stylization.controls = {};
+        if (i == bleedIndex && v < 0.0f) scene.stylization.controls.offset[static_cast<size_t>(i)] = 0.5f;
+    });
 }
