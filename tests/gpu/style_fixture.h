@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -77,6 +78,17 @@ class StyleTest : public GpuTest {
                   glm::vec3(1.4f, 0.0f, 0.0f));
         scene.stylization.style = style_;
         return left;
+    }
+    // Three identical spheres side by side (left, middle, right) in the style; returns their nodes.
+    std::array<int, 3> threeSpheres(Scene& scene, glm::vec3 colour) {
+        std::array<int, 3> n{};
+        const float xs[3] = {-2.3f, 0.0f, 2.3f};
+        const char* names[3] = {"Left", "Middle", "Right"};
+        for (int i = 0; i < 3; ++i)
+            n[static_cast<size_t>(i)] =
+                addObject(scene, names[i], makeSphere(1.0f, 48, 24), colour, glm::vec3(xs[i], 0.0f, 0.0f));
+        scene.stylization.style = style_;
+        return n;
     }
     // Paints every control channel +1 and -1 on `node` (all other maps zero) and checks each used channel
     // changes the output by more than 0.02 (5/255: visible) and each unused one, declared as "not used by

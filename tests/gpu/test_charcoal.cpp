@@ -37,19 +37,6 @@ void dump(const Image& img, const std::string& name) {
     dumpImage(img, "charcoal-" + name);
 }
 
-// Three identical spheres side by side (left, middle, right) in charcoal, greyscale like the preset.
-std::array<int, 3> threeSpheres(Scene& scene, glm::vec3 colour) {
-    std::array<int, 3> n{};
-    const float xs[3] = {-2.3f, 0.0f, 2.3f};
-    const char* names[3] = {"Left", "Middle", "Right"};
-    for (int i = 0; i < 3; ++i)
-        n[static_cast<size_t>(i)] =
-            addObject(scene, names[i], makeSphere(1.0f, 48, 24), colour, glm::vec3(xs[i], 0.0f, 0.0f));
-    scene.stylization.style = "charcoal";
-    scene.stylization.params["saturation"] = 0.0;
-    return n;
-}
-
 class Charcoal : public StyleTest {
   protected:
     Charcoal() : StyleTest("charcoal", {std::begin(kCharcoalPasses), std::end(kCharcoalPasses)}, true) {}
@@ -285,6 +272,7 @@ TEST_F(Charcoal, SmudgingMovesDarkIntoLightOnlyWhereAbstractionRIsPainted) {
     front = true;
     Scene scene;
     auto n = threeSpheres(scene, glm::vec3(0.15f));
+    scene.stylization.params["saturation"] = 0.0;         // greyscale, like the preset
     scene.stylization.params["substrateRoughness"] = 0.0; // flat paper: the smudge alone changes the light
     const int W = 240, H = 80;
     renderFrame(scene, W, H);
@@ -321,6 +309,7 @@ TEST_F(Charcoal, ContourStrengthensWithEdgeG) {
     front = true;
     Scene scene;
     auto n = threeSpheres(scene, glm::vec3(0.75f));
+    scene.stylization.params["saturation"] = 0.0; // greyscale, like the preset
     scene.stylization.params["substrateRoughness"] = 0.0;
     const int W = 240, H = 80;
     renderFrame(scene, W, H);
@@ -347,6 +336,7 @@ TEST_F(Charcoal, DryMediaShowsMorePaperAsTheThresholdDropsOnRoughPaper) {
     front = true;
     Scene scene;
     threeSpheres(scene, glm::vec3(0.45f));
+    scene.stylization.params["saturation"] = 0.0; // greyscale, like the preset
     scene.stylization.params["substrateRoughness"] = 1.35;
     const int W = 240, H = 80;
     double previous = -1.0;

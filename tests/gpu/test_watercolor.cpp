@@ -22,18 +22,6 @@ const char* const kWatercolorPasses[] = {"pigmentDensity",     "separableH",    
                                          "bleeding",           "edgeDarkening",      "gapsOverlaps",
                                          "pigmentApplication", "substrateDistortion"};
 
-// Three identical spheres side by side on bare paper (left, middle, right); returns their node indices.
-std::array<int, 3> threeSpheres(Scene& scene, glm::vec3 colour) {
-    std::array<int, 3> n{};
-    const float xs[3] = {-2.3f, 0.0f, 2.3f};
-    const char* names[3] = {"Left", "Middle", "Right"};
-    for (int i = 0; i < 3; ++i)
-        n[static_cast<size_t>(i)] =
-            addObject(scene, names[i], makeSphere(1.0f, 48, 24), colour, glm::vec3(xs[i], 0.0f, 0.0f));
-    scene.stylization.style = "watercolor";
-    return n;
-}
-
 double psnr(const Image& a, const Image& b) {
     double se = 0.0;
     size_t n = 0;
