@@ -59,8 +59,13 @@ EditorApp::~EditorApp() {
 ui::RenderReport EditorApp::report() const {
     ui::RenderReport r;
     for (const auto& t : renderer_.graph().timings())
-        r.passes.push_back(
-            {t.name, t.label, t.enabled, t.gpuMs, t.cpuMs, {t.gpuHistory.begin(), t.gpuHistory.end()}});
+        r.passes.push_back({t.name,
+                            t.label,
+                            t.enabled,
+                            t.skipped,
+                            t.gpuMs,
+                            t.cpuMs,
+                            {t.gpuHistory.begin(), t.gpuHistory.end()}});
     for (const auto& t : renderer_.graph().targets())
         r.targets.push_back({t.name, gpu::formatName(render::toGpuFormat(t.format)), t.description,
                              t.extent.width, t.extent.height, t.copies, t.bytes});
@@ -68,6 +73,8 @@ ui::RenderReport EditorApp::report() const {
     for (const auto& d : shaders_.diagnostics()) r.diagnostics.emplace_back(d.variant, d.log);
     auto c = renderer_.counts();
     r.shaderCompiles = c.shaderCompiles;
+    r.liveControls = controlNames(renderer_.liveControls());
+    r.passesSkipped = c.passesSkipped;
     r.framesRendered = c.framesRendered;
     r.primitivesUploaded = c.uploads.primitivesUploaded;
     r.controlRangeUploads = c.uploads.controlRangeUploads;

@@ -35,6 +35,7 @@ double median(std::vector<double> v) {
 Headless::Headless(const Options& o)
     : scene(openScene(o.scene)), context(gpu::createHeadlessContext()), shaders(shaderRoot()),
       renderer(shaders) {
+    renderer.setAllControlsLive(o.allControls);
     applyOverrides(scene, o);
     qualityLevel = applyQualityLevel(o, scene, renderer);
 }
@@ -152,10 +153,14 @@ nlohmann::json timeFrames(Headless& h, const Options& o, const ViewCamera& cam, 
     gpuTotal = fullscreenTotal = 0.0;
     for (const auto& t : renderer.graph().timings()) {
         double g = median(gpuMs[t.name]);
-        gpuTotal += t.enabled ? g : 0.0;
-        if (t.name != "scene") fullscreenTotal += t.enabled ? g : 0.0;
-        passes.push_back(
-            {{"name", t.name}, {"enabled", t.enabled}, {"gpuMs", g}, {"cpuMs", median(cpuMs[t.name])}});
+        const bool ran = t.enabled && !t.skipped;
+        gpuTotal += ran ? g : 0.0;
+        if (t.name != "scene") fullscreenTotal += ran ? g : 0.0;
+        passes.push_back({{"name", t.name},
+                          {"enabled", t.enabled},
+                          {"skipped", t.skipped},
+                          {"gpuMs", g},
+                          {"cpuMs", median(cpuMs[t.name])}});
     }
     frameMedian = median(frameMs);
     return passes;
@@ -202,6 +207,9 @@ int runBench(const Options& o) {
     j["shaderVariants"] = shaders.variantNames();
     j["shaderVariantsCompiled"] = shaders.variantCount();
     const render::RenderCounts counts = renderer.counts();
+    j["liveControls"] = controlNames(renderer.liveControls());
+    j["allControls"] = renderer.allControlsLive();
+    j["passesSkipped"] = counts.passesSkipped;
     j["uploads"] = {{"primitives", counts.uploads.primitivesUploaded},
                     {"controlRanges", counts.uploads.controlRangeUploads},
                     {"bytes", counts.uploads.bytesUploaded}};

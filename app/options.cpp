@@ -48,7 +48,10 @@ std::string usage() {
            "      render a sequence (#### = the frame number, zero padded); keys and glTF animations are\n"
            "      evaluated per frame; without --frames an output with #### renders the scene's frame range\n"
            "  easel bench [SCENE] [--size WxH] [--style NAME] [--frames N] [--scale S] [--quality Q]\n"
-           "      time every pass, and the same frame with the framework alone; prints JSON\n"
+           "              [--all-controls]\n"
+           "      time every pass, and the same frame with the framework alone; prints JSON;\n"
+           "      --all-controls: every control channel counts as painted (passes skip none of their "
+           "effects)\n"
            "  easel bench --ladder [SCENE] [--size WxH] [--style NAME] [--frames N] [--output F.json]\n"
            "               [--plot F.png] [--write-levels F.json]\n"
            "      frame time against PSNR/SSIM for every speed/accuracy setting; JSON, plots, quality "
@@ -189,6 +192,9 @@ Options parseOptions(int argc, char** argv) {
             passOn(start);
         } else if (a == "--ladder") {
             o.ladder = true;
+        } else if (a == "--all-controls") {
+            o.allControls = true;
+            passOn(start);
         } else if (a == "--plot") {
             o.plot = value(a);
         } else if (a == "--write-levels") {

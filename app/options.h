@@ -22,14 +22,15 @@ struct Options {
     std::string preset;         // a style preset, applied before --style/--param
     std::string style;          // empty = the scene's
     std::vector<std::pair<std::string, std::string>> params; // --param NAME=VALUE
-    int frames = 0;          // edit: run N frames then exit (0 = interactive); bench: frames to time
-    std::string screenshot;  // edit: save the window image after the frames
-    std::string script;      // edit: run a JSON-lines script
-    bool hidden = false;     // edit: do not show the window (tests)
-    std::string quality;     // render, bench: a measured quality level (Draft, Preview, Final)
-    bool ladder = false;     // bench: the speed/accuracy ladder (app/bench_ladder.h)
-    std::string plot;        // bench --ladder: the plot's PNG
-    std::string writeLevels; // bench --ladder: write the derived quality levels (JSON) here
+    int frames = 0;           // edit: run N frames then exit (0 = interactive); bench: frames to time
+    std::string screenshot;   // edit: save the window image after the frames
+    std::string script;       // edit: run a JSON-lines script
+    bool hidden = false;      // edit: do not show the window (tests)
+    std::string quality;      // render, bench: a measured quality level (Draft, Preview, Final)
+    bool ladder = false;      // bench: the speed/accuracy ladder (app/bench_ladder.h)
+    bool allControls = false; // render, bench: every control channel counts as live (a fully painted scene)
+    std::string plot;         // bench --ladder: the plot's PNG
+    std::string writeLevels;  // bench --ladder: write the derived quality levels (JSON) here
 
     // render: a sequence. `frameSpec` is --frames' text ("A-B[:STEP]" or "N"; empty = a still, or the
     // scene's own range when `output` holds a #### frame pattern).

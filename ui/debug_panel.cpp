@@ -79,7 +79,15 @@ DebugActions drawDebugPanel(const RenderReport& r, DebugState& s) {
                 ImGui::TableNextColumn();
                 ImGui::TextUnformatted(p.label.c_str());
                 ImGui::TableNextColumn();
-                ImGui::Text("%.2f / %.2f", p.gpuMs, p.cpuMs);
+                if (p.skipped && p.enabled) {
+                    ImGui::TextDisabled("skipped");
+                    if (ImGui::IsItemHovered())
+                        ImGui::SetTooltip(
+                            "Nothing in the scene paints or drives this pass's control channels, "
+                            "so it would change nothing.");
+                } else {
+                    ImGui::Text("%.2f / %.2f", p.gpuMs, p.cpuMs);
+                }
                 ImGui::TableNextColumn();
                 if (!p.history.empty())
                     ImGui::PlotLines("##plot", p.history.data(), static_cast<int>(p.history.size()), 0,
@@ -93,6 +101,11 @@ DebugActions drawDebugPanel(const RenderReport& r, DebugState& s) {
         ImGui::TextDisabled("(also automatic on save)");
     }
     if (ImGui::CollapsingHeader("Model only what the scene requires")) {
+        std::string live;
+        for (const auto& n : r.liveControls) live += (live.empty() ? "" : ", ") + n;
+        ImGui::TextWrapped("Live control channels: %zu of 12 (%s); passes skipped: %zu",
+                           r.liveControls.size(), live.empty() ? "none painted or driven" : live.c_str(),
+                           r.passesSkipped);
         ImGui::Text("Targets allocated: %zu in %zu textures (%s; shared textures counted once)",
                     r.targets.size(), r.textureCount, formatBytes(r.textureBytes).c_str());
         for (const auto& t : r.targets)

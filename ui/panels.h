@@ -20,6 +20,7 @@ namespace easel::ui {
 struct PassRow {
     std::string name, label;
     bool enabled = true;
+    bool skipped = false; // nothing in the scene drives the pass's controls
     double gpuMs = 0.0, cpuMs = 0.0;
     std::vector<float> history;
 };
@@ -46,6 +47,8 @@ struct RenderReport {
     size_t textureBytes = 0, textureCount = 0; // the targets' textures (shared ones counted once)
     size_t primitivesUploaded = 0, controlRangeUploads = 0, bytesUploaded = 0;
     size_t paintedBytes = 0, paintedMaps = 0, meshMaps = 0;
+    std::vector<std::string> liveControls; // channels something in the scene drives (scene/live_controls.h)
+    size_t passesSkipped = 0;
     std::vector<float> frameMs; // the last rendered frames' times, oldest first
 };
 struct DebugActions {

@@ -69,7 +69,7 @@ void PassGraph::build(std::vector<GraphPass> passes, const std::vector<TargetDec
     timings_.clear();
     queries_.clear();
     for (const auto& p : passes_) {
-        timings_.push_back({p.decl.name, p.decl.label, p.enabled, 0.0, 0.0, {}});
+        timings_.push_back({p.decl.name, p.decl.label, p.enabled, p.skipped, 0.0, 0.0, {}});
         queries_.push_back(gpu::TimerQuery::create());
     }
     allocate();
@@ -84,9 +84,10 @@ void PassGraph::resize(Extent scaled, Extent output) {
 
 namespace {
 
-// A disabled pass copies its first input into its first output when they differ (see execute()).
+// An inactive (disabled or skipped) pass copies its first input into its first output when they differ (see
+// execute()).
 bool passesThrough(const GraphPass& p, bool canCopy) {
-    return !p.enabled && canCopy && !p.decl.inputs.empty() && !p.decl.outputs.empty() &&
+    return !p.active() && canCopy && !p.decl.inputs.empty() && !p.decl.outputs.empty() &&
            p.decl.inputs.front() != p.decl.outputs.front();
 }
 
@@ -107,7 +108,7 @@ PassGraph::Plan PassGraph::plan() const {
     for (size_t i = 0; i < passes_.size(); ++i) {
         const GraphPass& p = passes_[i];
         std::vector<std::string> reads, writes;
-        if (p.enabled) {
+        if (p.active()) {
             reads = p.decl.inputs;
             writes = p.decl.outputs;
         } else if (passesThrough(p, static_cast<bool>(copy_))) {
@@ -281,6 +282,23 @@ bool PassGraph::setEnabled(const std::string& pass, bool enabled) {
     return false;
 }
 
+bool PassGraph::setSkipped(const std::string& pass, bool skipped) {
+    for (size_t i = 0; i < passes_.size(); ++i)
+        if (passes_[i].decl.name == pass) {
+            if (passes_[i].skipped != skipped) planDirty_ = true;
+            passes_[i].skipped = skipped;
+            timings_[i].skipped = skipped;
+            return true;
+        }
+    return false;
+}
+
+bool PassGraph::isSkipped(const std::string& pass) const {
+    for (const auto& p : passes_)
+        if (p.decl.name == pass) return p.skipped;
+    return false;
+}
+
 bool PassGraph::isEnabled(const std::string& pass) const {
     for (const auto& p : passes_)
         if (p.decl.name == pass) return p.enabled;
@@ -320,9 +338,9 @@ void PassGraph::execute() {
         GraphPass& p = passes_[i];
         PassTiming& t = timings_[i];
         auto cpu0 = std::chrono::steady_clock::now();
-        // Disabled: copy the first input into the first output when they differ; else leave it as it is.
+        // Inactive: copy the first input into the first output when they differ; else leave it as it is.
         const bool passThrough = passesThrough(p, static_cast<bool>(copy_));
-        if (!p.enabled && !passThrough) {
+        if (!p.active() && !passThrough) {
             t.gpuMs = 0.0;
             t.cpuMs = 0.0;
             continue;

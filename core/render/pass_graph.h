@@ -5,7 +5,8 @@
 // pass be switched off, and exposes every kept target to the debug view.
 //
 // Sharing: a target lives from the first pass that writes it to the last pass that reads or writes it
-// (in pass order, counting only what the enabled passes and the pass-throughs of disabled ones touch).
+// (in pass order, counting only what the active passes and the pass-throughs of inactive ones touch; a pass
+// is active when it is enabled and not skipped).
 // Two targets of the same format, size and filtering whose lifetimes are disjoint (one ends strictly
 // before the other starts) may use the same texture. Never shared: a target read before it is written in
 // the frame (it carries the previous frame), a target no pass writes, and the kept targets (read after the
@@ -46,13 +47,16 @@ struct GraphPass {
     // Draws with the outputs bound as the current framebuffer (colour attachments in declared order, depth
     // if the pass writes `depth`) and the viewport set to their size.
     std::function<void(PassContext&)> execute;
-    bool enabled = true;
+    bool enabled = true;  // the user's switch (debug panel, tests)
+    bool skipped = false; // the renderer's, per frame: nothing in the scene drives the pass's controls
+    bool active() const { return enabled && !skipped; }
 };
 
 struct PassTiming {
     std::string name;
     std::string label;
     bool enabled = true;
+    bool skipped = false;
     double gpuMs = 0.0;           // last completed GPU measurement
     double cpuMs = 0.0;           // CPU time of the last execution (command submission)
     std::deque<float> gpuHistory; // last frames, for plots
@@ -101,6 +105,10 @@ class PassGraph {
     const std::vector<PassTiming>& timings() const { return timings_; }
     bool setEnabled(const std::string& pass, bool enabled);
     bool isEnabled(const std::string& pass) const;
+    // Skips a pass for the frames to come (as a disabled one: passed through or left out), whatever its
+    // enabled state; the renderer skips a pass whose effects no live control drives.
+    bool setSkipped(const std::string& pass, bool skipped);
+    bool isSkipped(const std::string& pass) const;
     Extent scaledExtent() const { return scaled_; }
     Extent outputExtent() const { return output_; }
     bool built() const { return !passes_.empty(); }

@@ -75,6 +75,7 @@ RenderCounts Renderer::counts() const {
     c.shaderCompiles = shaders_.compileCount();
     c.uploads = meshes_.stats();
     c.frameBytesUploaded = frameBytesUploaded_;
+    for (const GraphPass& p : graph_.passes()) c.passesSkipped += p.skipped ? 1 : 0;
     return c;
 }
 
@@ -139,6 +140,14 @@ void Renderer::render(const Scene& scene, const ViewCamera& camera, Extent viewp
         graph_.setEnabled("antiAliasing",
                           paramBool(params, *aa) && quality_.antiAliasing != AntiAliasingMode::Off);
     updatePaper();
+    live_ = allControlsLive_ ? ControlSet().set() : easel::liveControls(scene);
+    for (const GraphPass& p : graph_.passes())
+        if (!p.decl.skipUnless.empty()) {
+            bool any = false;
+            for (ControlChannel c : p.decl.skipUnless)
+                any = any || live_.test(static_cast<size_t>(c.index()));
+            graph_.setSkipped(p.decl.name, !any);
+        }
 
     GLint unpack = 0;
     glGetIntegerv(GL_UNPACK_ALIGNMENT, &unpack);
@@ -216,14 +225,16 @@ void Renderer::setParameters(const gpu::Program& program) const {
 }
 
 void Renderer::runFullscreen(const PassDecl& pass, PassContext& ctx) {
-    const gpu::Program* prog = nullptr;
-    if (pass.enabledBy == "antiAliasing" && quality_.antiAliasing == AntiAliasingMode::Fast) {
-        std::vector<std::string> defines = pass.defines;
+    std::vector<std::string> defines = pass.defines;
+    if (pass.enabledBy == "antiAliasing" && quality_.antiAliasing == AntiAliasingMode::Fast)
         defines.push_back("FAST");
-        prog = shaders_.program(kFullscreenVs, pass.shader, defines);
-    } else {
-        prog = shaders_.program(kFullscreenVs, pass.shader, pass.defines);
-    }
+    // A pass that writes at another size than the internal targets' (the output at a render scale other
+    // than 1) resamples them; at scale 1 it reads them texel for texel.
+    if (!(ctx.extent == graph_.scaledExtent())) defines.push_back("RESAMPLE");
+    // The code of a control channel's effect only when something in the scene drives it.
+    for (ControlChannel c : pass.controls)
+        if (live_.test(static_cast<size_t>(c.index()))) defines.push_back("LIVE_" + controlDefineStem(c));
+    const gpu::Program* prog = shaders_.program(kFullscreenVs, pass.shader, defines);
     if (!prog) return; // never compiled: the diagnostic is shown; the target keeps its last contents
     prog->use();
     int unit = 0;

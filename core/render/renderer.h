@@ -8,6 +8,7 @@
 #include "render/pass_graph.h"
 #include "render/scene_pass.h"
 #include "scene/camera_view.h"
+#include "scene/live_controls.h"
 #include "scene/scene.h"
 #include "style/quality.h"
 #include "style/style.h"
@@ -38,6 +39,7 @@ struct RenderCounts {
     size_t targetBytes = 0;
     size_t shaderVariants = 0;
     size_t shaderCompiles = 0;
+    size_t passesSkipped = 0; // in the last frame: no live control drives them (PassDecl::skipUnless)
     UploadStats uploads;
     // Bytes uploaded for the last frame: from the end of the frame before (painted ranges the editor
     // uploads between frames) to the end of this one (primitives uploaded on first use).
@@ -92,6 +94,13 @@ class Renderer {
     void setQuality(const RenderQuality& q);
     const RenderQuality& quality() const { return quality_; }
 
+    // The control channels live in the last frame (scene/live_controls.h): passes compute only their effects
+    // and skip when none of theirs is (PassDecl::controls). On, every channel counts as live, as in a scene
+    // that paints all of them: for comparisons and for what a fully art-directed scene costs.
+    const ControlSet& liveControls() const { return live_; }
+    void setAllControlsLive(bool on) { allControlsLive_ = on; }
+    bool allControlsLive() const { return allControlsLive_; }
+
     // Drops GPU copies of meshes and textures (call when the scene is replaced or its topology changes).
     void invalidateScene();
 
@@ -135,6 +144,8 @@ class Renderer {
     size_t frames_ = 0, graphBuilds_ = 0;
     size_t bytesUploadedBefore_ = 0, frameBytesUploaded_ = 0;
     RenderQuality quality_;
+    ControlSet live_;
+    bool allControlsLive_ = false;
     TargetPrecision builtPrecision_ = TargetPrecision::Declared;
 };
 

@@ -1,5 +1,7 @@
 #include "scene/control.h"
 
+#include <cctype>
+
 namespace easel {
 namespace {
 constexpr std::array<std::string_view, kControlChannelCount> kChannelNames = {
@@ -18,6 +20,21 @@ std::optional<ControlChannel> parseControlChannel(std::string_view name) {
     for (int i = 0; i < kControlChannelCount; ++i)
         if (kChannelNames[static_cast<size_t>(i)] == name) return ControlChannel::fromIndex(i);
     return std::nullopt;
+}
+
+std::string controlDefineStem(ControlChannel c) {
+    std::string_view n = controlChannelName(c);
+    std::string out;
+    for (char ch : n) {
+        if (ch == '.')
+            out += '_';
+        else if (std::isupper(static_cast<unsigned char>(ch))) {
+            out += '_';
+            out += ch;
+        } else
+            out += static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+    }
+    return out;
 }
 
 std::string_view controlMapName(ControlMap m) {

@@ -2,6 +2,7 @@
 // Control semantics shared by every style: four signed RGB control maps, twelve channels.
 #include <array>
 #include <optional>
+#include <string>
 #include <string_view>
 
 namespace easel {
@@ -22,6 +23,9 @@ struct ControlChannel {
 // Canonical names: "pigment.variation", ... "abstraction.blending".
 std::string_view controlChannelName(ControlChannel c);
 std::optional<ControlChannel> parseControlChannel(std::string_view name);
+// The preprocessor stem of a channel: "pigment.density" -> "PIGMENT_DENSITY", "substrate.uInclination"
+// -> "SUBSTRATE_U_INCLINATION" (NoiseFX defines NOISE_<stem>_<SPACE>, style passes LIVE_<stem>).
+std::string controlDefineStem(ControlChannel c);
 // Map names: "pigment", "substrate", "edge", "abstraction".
 std::string_view controlMapName(ControlMap m);
 std::optional<ControlMap> parseControlMap(std::string_view name);

@@ -34,6 +34,13 @@ PassDecl pass(std::string name, std::string label, std::string shader, std::vect
     return p;
 }
 
+PassDecl withControls(PassDecl p, std::vector<ControlChannel> controls,
+                      std::vector<ControlChannel> skipUnless) {
+    p.controls = std::move(controls);
+    p.skipUnless = std::move(skipUnless);
+    return p;
+}
+
 void markUnbounded(std::vector<TargetDecl>& targets, const std::vector<std::string>& names) {
     for (auto& t : targets)
         if (std::find(names.begin(), names.end(), t.name) != names.end()) t.unbounded = true;

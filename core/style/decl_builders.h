@@ -20,6 +20,11 @@ PassDecl pass(std::string name, std::string label, std::string shader, std::vect
               std::vector<std::string> outputs, std::vector<std::string> defines = {},
               std::string enabledBy = "");
 
+// The control channels a pass computes effects for (PassDecl::controls), and those without which it
+// changes nothing (PassDecl::skipUnless).
+PassDecl withControls(PassDecl p, std::vector<ControlChannel> controls,
+                      std::vector<ControlChannel> skipUnless = {});
+
 // Marks the named targets as holding values outside 0..1 (TargetDecl::unbounded).
 void markUnbounded(std::vector<TargetDecl>& targets, const std::vector<std::string>& names);
 // Marks a parameter as a cost knob with the values the ladder measures (ParamDecl::ladder).

@@ -212,21 +212,6 @@ bool parseMaterialKind(const std::string& name, MaterialKind& out) {
     return true;
 }
 
-std::string noiseDefineStem(int channelIndex) {
-    std::string_view n = controlChannelName(ControlChannel::fromIndex(channelIndex));
-    std::string out;
-    for (char c : n) {
-        if (c == '.')
-            out += '_';
-        else if (std::isupper(static_cast<unsigned char>(c))) {
-            out += '_';
-            out += c;
-        } else
-            out += static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-    }
-    return out;
-}
-
 std::vector<std::string> materialDefines(const Material& m, const Scene& scene) {
     std::vector<std::string> d;
     const ParamValues& v = m.painterly;
@@ -277,7 +262,7 @@ std::vector<std::string> materialDefines(const Material& m, const Scene& scene) 
         std::string space = noiseSpaceName(n.space);
         std::transform(space.begin(), space.end(), space.begin(),
                        [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
-        d.push_back("NOISE_" + noiseDefineStem(i) + "_" + space);
+        d.push_back("NOISE_" + controlDefineStem(ControlChannel::fromIndex(i)) + "_" + space);
     }
     if (anyNoise) d.push_back("USE_NOISE");
     std::sort(d.begin(), d.end());

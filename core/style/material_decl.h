@@ -85,9 +85,6 @@ bool parseMaterialKind(const std::string& name, MaterialKind& out);
 //                                            NOISE_SUBSTRATE_U_INCLINATION_WORLD
 std::vector<std::string> materialDefines(const Material& material, const Scene& scene);
 
-// The define stem of a control channel: "pigment.density" -> "PIGMENT_DENSITY".
-std::string noiseDefineStem(int channelIndex);
-
 // Validates every value in material.painterly against the declarations of its kind: values are clamped
 // into range (one warning each), unknown names are removed (one warning each). Returns an error message
 // (naming the attribute and the problem) and changes nothing when a value has the wrong type.

@@ -145,6 +145,12 @@ std::vector<PassDecl> framePasses(const StyleDecl& style) {
             throw std::invalid_argument("style '" + style.name + "': two passes replace '" + p.replaces +
                                         "'");
     }
+    for (const auto& p : style.passes)
+        if (!p.skipUnless.empty() &&
+            (p.inputs.empty() || p.outputs.empty() || p.inputs.front() != p.outputs.front()))
+            throw std::invalid_argument("style '" + style.name + "': pass '" + p.name +
+                                        "' is skipped without live controls, so it must read and write its "
+                                        "first target in place");
     std::vector<PassDecl> out;
     auto addFramework = [&](const std::vector<PassDecl>& list) {
         for (const auto& f : list) {

@@ -44,6 +44,13 @@ struct PassDecl {
     // A style pass that names a framework pass here runs in that pass's place instead of among the style
     // passes (oil's impasto lighting replaces substrate lighting). See framePasses().
     std::string replaces;
+    // Control channels whose effects the pass computes (scene/live_controls.h). Its program variant gets
+    // the define LIVE_<stem> (controlDefineStem: LIVE_ABSTRACTION_BLENDING) for each of them that is live in
+    // the frame and leaves out the code of the others, whose value is then 0 in every pixel.
+    std::vector<ControlChannel> controls;
+    // Where none of these channels is live the pass changes nothing: it is then skipped. Such a pass reads
+    // and writes its first target in place (framePasses checks it). Empty: the pass always runs.
+    std::vector<ControlChannel> skipUnless;
 };
 
 // A control channel under the style's own effect name ("Bleeding" -> abstraction.blending).
@@ -75,8 +82,9 @@ struct FrameworkDecl {
 const FrameworkDecl& frameworkDecl();
 // Every pass of a frame with `style`, in order: the framework's passes before the style, the style's own
 // passes, the framework's passes after it; a style pass with `replaces` set runs in place of the framework
-// pass of that name. Throws std::invalid_argument when `replaces` names no framework pass, or two style
-// passes replace the same one.
+// pass of that name. Throws std::invalid_argument when `replaces` names no framework pass, two style
+// passes replace the same one, or a pass with `skipUnless` does not read and write its first target in
+// place.
 std::vector<PassDecl> framePasses(const StyleDecl& style);
 // Every registered style, in menu order; "framework" (no style passes) is always the first.
 const std::vector<StyleDecl>& styleDecls();

@@ -9,6 +9,7 @@ using decl::costKnob;
 using decl::integer;
 using decl::number;
 using decl::pass;
+using decl::withControls;
 
 StyleDecl makeWatercolorStyle() {
     StyleDecl s;
@@ -23,25 +24,41 @@ StyleDecl makeWatercolorStyle() {
     decl::markUnbounded(s.targets, {"edgeBlur"}); // R: the raw Sobel magnitude
     const std::vector<std::string> sepIn = {"stylization", "edges", "linearDepth", "edgeCtrl",
                                             "abstractionCtrl"};
+    // The control channels each pass computes effects for: the code of a channel nothing in the scene
+    // drives is left out, and bleeding and gaps/overlaps, which change nothing without theirs, are skipped.
+    const ControlChannel variation{ControlMap::Pigment, 0}, application{ControlMap::Pigment, 1},
+        density{ControlMap::Pigment, 2}, distortion{ControlMap::Substrate, 0}, darkening{ControlMap::Edge, 0},
+        width{ControlMap::Edge, 1}, transition{ControlMap::Edge, 2}, shape{ControlMap::Abstraction, 1},
+        blending{ControlMap::Abstraction, 2};
     s.passes = {
-        pass("pigmentDensity", "Pigment density", "watercolor/pigment_density.frag",
-             {"stylization", "pigmentCtrl"}, {"stylization"}),
-        pass("separableH", "Separable H", "watercolor/separable.frag", sepIn, {"bleeding", "edgeBlur"},
-             {"HORIZONTAL"}),
-        pass("separableV", "Separable V", "watercolor/separable.frag",
-             {"bleeding", "edgeBlur", "linearDepth", "edgeCtrl"}, {"bleeding", "edgeBlur"}, {"VERTICAL"}),
-        pass("bleeding", "Bleeding", "watercolor/bleeding.frag", {"stylization", "bleeding", "substrate"},
-             {"stylization"}),
-        pass("edgeDarkening", "Edge darkening", "watercolor/edge_darkening.frag",
-             {"stylization", "edgeBlur", "edgeCtrl", "bleeding", "linearDepth"}, {"stylization"}),
-        pass("gapsOverlaps", "Gaps and overlaps", "watercolor/gaps_overlaps.frag",
-             {"stylization", "edgeBlur", "edgeCtrl", "bleeding"}, {"stylization"}),
-        pass("pigmentApplication", "Pigment application", "watercolor/pigment_application.frag",
-             {"stylization", "substrate", "pigmentCtrl"}, {"stylization"}),
-        pass("substrateDistortion", "Substrate distortion and hand tremor",
-             "watercolor/substrate_distortion.frag",
-             {"stylization", "substrate", "substrateCtrl", "abstractionCtrl", "linearDepth"},
-             {"stylization"}),
+        withControls(pass("pigmentDensity", "Pigment density", "watercolor/pigment_density.frag",
+                          {"stylization", "pigmentCtrl"}, {"stylization"}),
+                     {variation, density}),
+        withControls(pass("separableH", "Separable H", "watercolor/separable.frag", sepIn,
+                          {"bleeding", "edgeBlur"}, {"HORIZONTAL"}),
+                     {blending, width}),
+        withControls(pass("separableV", "Separable V", "watercolor/separable.frag",
+                          {"bleeding", "edgeBlur", "linearDepth", "edgeCtrl"}, {"bleeding", "edgeBlur"},
+                          {"VERTICAL"}),
+                     {blending, width}),
+        withControls(pass("bleeding", "Bleeding", "watercolor/bleeding.frag",
+                          {"stylization", "bleeding", "substrate"}, {"stylization"}),
+                     {}, {blending}),
+        withControls(pass("edgeDarkening", "Edge darkening", "watercolor/edge_darkening.frag",
+                          {"stylization", "edgeBlur", "edgeCtrl", "bleeding", "linearDepth"},
+                          {"stylization"}),
+                     {darkening, blending}),
+        withControls(pass("gapsOverlaps", "Gaps and overlaps", "watercolor/gaps_overlaps.frag",
+                          {"stylization", "edgeBlur", "edgeCtrl", "bleeding"}, {"stylization"}),
+                     {transition, blending}, {transition}),
+        withControls(pass("pigmentApplication", "Pigment application", "watercolor/pigment_application.frag",
+                          {"stylization", "substrate", "pigmentCtrl"}, {"stylization"}),
+                     {application}),
+        withControls(pass("substrateDistortion", "Substrate distortion and hand tremor",
+                          "watercolor/substrate_distortion.frag",
+                          {"stylization", "substrate", "substrateCtrl", "abstractionCtrl", "linearDepth"},
+                          {"stylization"}),
+                     {distortion, shape}),
     };
     const std::string g = "Watercolor";
     s.params = ParamSet({

@@ -38,7 +38,11 @@ vec4 alongAxis(ivec2 p, float o) {
 
 void main() {
     ivec2 p = pixelCoord();
+#if defined(LIVE_ABSTRACTION_DETAIL) || defined(LIVE_ABSTRACTION_SHAPE)
     vec4 ctrl = controlAt(u_abstractionCtrl, p);
+#else
+    const vec4 ctrl = vec4(0.0); // nothing drives detail or shape
+#endif
     float sigma = clamp(2.0 * sane(u_paintStrokeWidth, 0.0, 1e3) * max(1.0 + ctrl.r, 0.1), 0.5, 40.0);
     float fidelity = clamp(sane(u_paintStrokeFidelity, 0.0, 1.2) * (1.0 - clamp(ctrl.g, -1.0, 1.0)), 0.0, 2.4);
     float tau = fidelity > 1e-3 ? 0.1 / fidelity : 1e9;

@@ -50,24 +50,26 @@ void main() {
     ivec2 p = pixelCoord();
     vec4 centre = finiteOr0(texelFetch(SOURCE, p, 0));
     float sigmaR = sane(u_paintSmoothing, 0.0, 10.0);
-    if (sigmaR <= 1e-4) {
-        writeResult(centre);
-        return;
-    }
-    float sigmaD = sane(u_renderScale, 0.25, 2.0);
-    int radius = int(clamp(ceil(2.0 * sigmaD), 1.0, 4.0));
-    float inv2r2 = 0.5 / (sigmaR * sigmaR);
-    vec3 sum = centre.rgb;
-    float wsum = 1.0;
-    for (int i = 1; i <= radius; ++i) {
-        float wd = gaussian(float(i), sigmaD);
-        for (int s = -1; s <= 1; s += 2) {
-            vec4 q = finiteOr0(fetchClamped(SOURCE, p + s * i * kAxis));
-            vec4 diff = q - centre;
-            float w = wd * exp(-dot(diff, diff) * inv2r2);
-            sum += w * q.rgb;
-            wsum += w;
+    // One writeResult at the end (an early return would compile the Lab conversion twice, and a SIMD
+    // rasteriser such as llvmpipe runs both).
+    vec4 result = centre;
+    if (sigmaR > 1e-4) {
+        float sigmaD = sane(u_renderScale, 0.25, 2.0);
+        int radius = int(clamp(ceil(2.0 * sigmaD), 1.0, 4.0));
+        float inv2r2 = 0.5 / (sigmaR * sigmaR);
+        vec3 sum = centre.rgb;
+        float wsum = 1.0;
+        for (int i = 1; i <= radius; ++i) {
+            float wd = gaussian(float(i), sigmaD);
+            for (int s = -1; s <= 1; s += 2) {
+                vec4 q = finiteOr0(fetchClamped(SOURCE, p + s * i * kAxis));
+                vec4 diff = q - centre;
+                float w = wd * exp(-dot(diff, diff) * inv2r2);
+                sum += w * q.rgb;
+                wsum += w;
+            }
         }
+        result = finiteOr0(vec4(sum / wsum, centre.a));
     }
-    writeResult(finiteOr0(vec4(sum / wsum, centre.a)));
+    writeResult(result);
 }

@@ -32,7 +32,11 @@ layout(location = 2) out vec4 o_paintMask;
 
 vec4 smoothAlongFlow(ivec2 p) {
     vec4 centre = finiteOr0(texelFetch(u_paint, p, 0));
+#if defined(LIVE_ABSTRACTION_BLENDING)
     float len = controlAt(u_abstractionCtrl, p).b;
+#else
+    const float len = 0.0; // nothing in the scene drives abstraction.blending
+#endif
     float sigma = clamp(sane(u_paintStrokeLength, 0.0, 1e3) * max(1.0 + len, 0.0), 0.0, 80.0);
     if (sigma < 0.3) return centre;
     float reach = 1.5 * sigma;
@@ -42,18 +46,28 @@ vec4 smoothAlongFlow(ivec2 p) {
     ivec2 size = textureSize(u_flow, 0);
     vec4 sum = centre;
     float wsum = 1.0;
+    // Each direction: the first half of the steps along the pixel's own flow, then the flow where the
+    // first half ended (sign kept) for the rest. Two loops rather than one with a test inside: a SIMD
+    // rasteriser such as llvmpipe runs a loop body's branches for every step, fetch included.
+    const int halfSteps = steps / 2;
     for (int s = -1; s <= 1; s += 2) {
         vec2 x = vec2(p) + 0.5;
         vec2 t = float(s) * t0;
-        for (int i = 1; i <= steps; ++i) {
+        for (int i = 1; i <= halfSteps; ++i) {
             x += t * h;
             float w = gaussian(float(i) * h, sigma);
             sum += w * finiteOr0(textureLod(u_paint, x / u_targetSize, 0.0));
             wsum += w;
-            if (i == steps / 2) {
-                vec2 tn = finiteOr0(texelFetch(u_flow, clamp(ivec2(floor(x)), ivec2(0), size - 1), 0)).xy;
-                t = dot(tn, t) < 0.0 ? -tn : tn;
-            }
+        }
+        if (halfSteps >= 1) {
+            vec2 tn = finiteOr0(texelFetch(u_flow, clamp(ivec2(floor(x)), ivec2(0), size - 1), 0)).xy;
+            t = dot(tn, t) < 0.0 ? -tn : tn;
+        }
+        for (int i = halfSteps + 1; i <= steps; ++i) {
+            x += t * h;
+            float w = gaussian(float(i) * h, sigma);
+            sum += w * finiteOr0(textureLod(u_paint, x / u_targetSize, 0.0));
+            wsum += w;
         }
     }
     return finiteOr0(sum / wsum);
@@ -64,7 +78,11 @@ void main() {
     vec4 paint = smoothAlongFlow(p);
     o_paint = paint;
     float mask = sane(texelFetch(u_paintMask, p, 0).r, 0.0, 4.0);
+#if defined(LIVE_PIGMENT_APPLICATION)
     float a = controlAt(u_pigmentCtrl, p).g;
+#else
+    const float a = 0.0; // nothing in the scene drives pigment.application
+#endif
     vec3 rgb = clamp(paint.rgb, 0.0, 1.0);
     if (a < 0.0 && mask > 0.0) {
         float h = clamp(finiteOr0(texelFetch(u_substrate, p, 0)).b, 0.0, 1.0);

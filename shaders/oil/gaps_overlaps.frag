@@ -30,7 +30,11 @@ void main() {
     ivec2 p = pixelCoord();
     vec4 c = finiteOr0(texelFetch(u_stylization, p, 0));
     float mask = clamp(c.a, 0.0, 1.0);
+#if defined(LIVE_EDGE_TRANSITION)
     float ctrl = controlAt(u_edgeCtrl, p).b;
+#else
+    const float ctrl = 0.0; // nothing in the scene drives edge.transition
+#endif
     float reach = sane(u_gapsOverlapsWidth, 0.0, 80.0) * min(abs(ctrl), 4.0);
     vec3 rgb = clamp(c.rgb, 0.0, 1.0);
     if (mask > 0.01 && reach >= 0.5) { // most pixels of most frames skip this
@@ -51,7 +55,11 @@ void main() {
             mask += t;
         }
     }
+#if defined(LIVE_PIGMENT_VARIATION) || defined(LIVE_PIGMENT_DENSITY)
     vec4 pigment = controlAt(u_pigmentCtrl, p);
+#else
+    const vec4 pigment = vec4(0.0); // nothing drives variation or density
+#endif
     float variation = clamp(pigment.r, -1.5, 1.5);
     if (variation != 0.0) {
         const mat3 toYiq = mat3(0.299, 0.596, 0.211, 0.587, -0.274, -0.523, 0.114, -0.322, 0.312);

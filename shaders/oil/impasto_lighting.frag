@@ -28,20 +28,20 @@ float heightAt(ivec2 q) { return clamp(finiteOr0(fetchClamped(u_paint, q)).a, -4
 
 // (slope x, slope y, saturate(mask)) of the paint under this pixel.
 vec3 relief() {
-    ivec2 size = textureSize(u_paint, 0);
     float mask;
     vec2 g;
-    if (size == textureSize(u_output, 0)) {
-        ivec2 p = pixelCoord();
-        mask = sane(texelFetch(u_paintMask, p, 0).r, 0.0, 4.0);
-        g = 0.5 * vec2(heightAt(p + ivec2(1, 0)) - heightAt(p - ivec2(1, 0)),
-                       heightAt(p + ivec2(0, 1)) - heightAt(p - ivec2(0, 1)));
-    } else {
-        vec2 d = 1.0 / vec2(size);
-        mask = sane(textureLod(u_paintMask, v_uv, 0.0).r, 0.0, 4.0);
-        g = 0.5 * vec2(heightAt(v_uv + vec2(d.x, 0.0)) - heightAt(v_uv - vec2(d.x, 0.0)),
-                       heightAt(v_uv + vec2(0.0, d.y)) - heightAt(v_uv - vec2(0.0, d.y)));
-    }
+#if !defined(RESAMPLE)
+    // The internal targets are at the output size (render scale 1): texel for texel.
+    ivec2 p = pixelCoord();
+    mask = sane(texelFetch(u_paintMask, p, 0).r, 0.0, 4.0);
+    g = 0.5 * vec2(heightAt(p + ivec2(1, 0)) - heightAt(p - ivec2(1, 0)),
+                   heightAt(p + ivec2(0, 1)) - heightAt(p - ivec2(0, 1)));
+#else
+    vec2 d = 1.0 / vec2(textureSize(u_paint, 0));
+    mask = sane(textureLod(u_paintMask, v_uv, 0.0).r, 0.0, 4.0);
+    g = 0.5 * vec2(heightAt(v_uv + vec2(d.x, 0.0)) - heightAt(v_uv - vec2(d.x, 0.0)),
+                   heightAt(v_uv + vec2(0.0, d.y)) - heightAt(v_uv - vec2(0.0, d.y)));
+#endif
     float bump = sane(u_impasto, 0.0, 1e4) / 10.0 * sane(u_renderScale, 0.25, 2.0) * min(mask, 2.0);
     vec2 slope = bump > 0.0 ? clamp(bump * g, vec2(-64.0), vec2(64.0)) : vec2(0.0);
     return finiteOr0(vec4(slope, clamp(mask, 0.0, 1.0), 0.0)).xyz;

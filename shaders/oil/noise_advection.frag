@@ -29,8 +29,16 @@ layout(location = 1) out vec4 o_brushNoise;
 
 float brushNoise(ivec2 p, vec2 q) {
     q = clamp(q, vec2(-1e7), vec2(1e7));
+#if defined(LIVE_ABSTRACTION_DETAIL)
     float width = controlAt(u_abstractionCtrl, p).r;
+#else
+    const float width = 0.0; // nothing in the scene drives abstraction.detail
+#endif
+#if defined(LIVE_PIGMENT_DENSITY)
     float density = controlAt(u_pigmentCtrl, p).b;
+#else
+    const float density = 0.0; // nothing in the scene drives pigment.density
+#endif
     float cell = sane(u_brushScale, 0.01, 100.0) * sane(u_paintStrokeWidth, 0.0, 1e3) * max(1.0 + width, 0.1);
     cell = clamp(cell, 0.5, 400.0);
     vec2 x = q / cell;

@@ -35,7 +35,11 @@ void main() {
               (1.0 + 4.0 * w);
     n = clamp(n, -4.0, 5.0);
     float mask = sane(texelFetch(u_paintMask, p, 0).r, 0.0, 4.0);
+#if defined(LIVE_PIGMENT_APPLICATION) || defined(LIVE_PIGMENT_DENSITY)
     vec4 pigment = controlAt(u_pigmentCtrl, p);
+#else
+    const vec4 pigment = vec4(0.0); // nothing drives application or density
+#endif
     float thin = clamp(-pigment.b, 0.0, 1.0);
     if (mask > 0.0) {
         mask += 0.5 * max(pigment.g, 0.0);

@@ -18,7 +18,11 @@ layout(location = 0) out vec4 o_stylization;
 void main() {
     ivec2 p = pixelCoord();
     vec4 c = finiteOr0(texelFetch(u_stylization, p, 0));
+#if defined(LIVE_SUBSTRATE_DISTORTION)
     float ctrl = controlAt(u_substrateCtrl, p).r;
+#else
+    const float ctrl = 0.0; // nothing in the scene drives substrate.distortion
+#endif
     float edge = sane(texelFetch(u_flowEdges, p, 0).r, 0.0, 1e3);
     float amount = sane(u_substrateDistortion, 0.0, 1e4) * 5.0 * clamp(ctrl + 0.2, 0.0, 1.0) *
                    clamp(3.0 * edge, 0.0, 1.0);

@@ -29,7 +29,11 @@ uniform float u_paintStrokeWidth; // px, x render scale
 
 void main() {
     ivec2 p = pixelCoord();
+#if defined(LIVE_ABSTRACTION_DETAIL)
     float width = controlAt(u_abstractionCtrl, p).r;
+#else
+    const float width = 0.0; // nothing in the scene drives abstraction.detail
+#endif
     float sigma = clamp(sane(u_paintStrokeWidth, 0.0, 1e3) * max(1.0 + width, 0.1), 0.5, 40.0);
     int radius = int(ceil(1.5 * sigma));
     ivec2 last = textureSize(SOURCE, 0) - 1;

@@ -5,7 +5,7 @@
 //   t = m > 0 ? saturate(5 m + 0.8 B n) : 0 (B = bleedingBloom; 0 gives the reference's t = saturate(5 m));
 //   rgb = lerp(c, bleed.rgb, t);
 //   darker rim where the flow stops (pigment carried by the water piles up at its front):
-//   rim = 4 t (1 - t) B; rgb = rgb^(1 + 0.8 rim);
+//   rim = 4 t (1 - t) B; rgb = rgb^(1 + 0.8 rim) where rim > 0;
 //   alpha = saturate(alpha + m) (colour bled over the paper counts as painted in later passes).
 #include "../common/common.glsl"
 #include "screen_noise.glsl"
@@ -32,6 +32,9 @@ void main() {
     }
     vec3 rgb = mix(c.rgb, b.rgb, t);
     float rim = 4.0 * t * (1.0 - t) * bloom;
-    rgb = pow(max(clamp(rgb, 0.0, 1.0), vec3(1e-6)), vec3(1.0 + 0.8 * rim));
+    rgb = clamp(rgb, 0.0, 1.0);
+    // Where nothing bleeds (t = 0) the pixel passes unchanged (pow(x, 1) is not exactly x), as it does when
+    // the pass is skipped because nothing in the scene bleeds.
+    if (rim > 0.0) rgb = pow(max(rgb, vec3(1e-6)), vec3(1.0 + 0.8 * rim));
     o_stylization = finiteOr0(vec4(rgb, clamp(c.a + mask, 0.0, 1.0)));
 }

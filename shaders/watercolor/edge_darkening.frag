@@ -34,8 +34,16 @@ void main() {
     ivec2 p = pixelCoord();
     vec4 c = texelFetch(u_stylization, p, 0);
     float edge = max(finiteOr0(texelFetch(u_edgeBlur, p, 0)).g, 0.0);
+#if defined(LIVE_EDGE_INTENSITY)
     float k = clamp(finiteOr0(texelFetch(u_edgeCtrl, p, 0)).r, -10.0, 10.0);
+#else
+    float k = 0.0; // nothing in the scene drives edge.intensity
+#endif
+#if defined(LIVE_ABSTRACTION_BLENDING)
     float bleed = clamp(finiteOr0(texelFetch(u_bleeding, p, 0)).a, 0.0, 1.0);
+#else
+    const float bleed = 0.0; // nothing bleeds in this scene
+#endif
     float intensity = clamp(isnan(u_edgeDarkeningIntensity) ? 0.0 : u_edgeDarkeningIntensity, 0.0, 1e4);
     float limit = clamp(isnan(u_edgeDarkeningLimit) ? 1.0 : u_edgeDarkeningLimit, 0.0, 63.0);
     if (k > 0.0) k *= 5.0;

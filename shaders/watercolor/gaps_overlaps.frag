@@ -82,11 +82,19 @@ void main() {
     vec4 c = finiteOr0(texelFetch(u_stylization, p, 0));
     o_stylization = c;
     float edge = tentEdge(p);
+#if defined(LIVE_ABSTRACTION_BLENDING)
     float bleed = finiteOr0(texelFetch(u_bleeding, p, 0)).a;
+#else
+    const float bleed = 0.0; // nothing bleeds in this scene
+#endif
     if (c.a <= 0.1 || bleed >= 0.01 || edge <= 0.1) return;
 
     float rgo = clamp(isnan(u_gapsOverlapsWidth) ? 1.0 : u_gapsOverlapsWidth, 1e-3, float(kMaxSteps));
+#if defined(LIVE_EDGE_TRANSITION)
     float ctrl = clamp(finiteOr0(texelFetch(u_edgeCtrl, p, 0)).b, -10.0, 10.0);
+#else
+    const float ctrl = 0.0; // the pass is skipped then (PassDecl::skipUnless); kept for a forced run
+#endif
     float g = ctrl * rgo;
     if (abs(g) <= 0.1) return;
 

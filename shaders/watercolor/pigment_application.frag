@@ -34,7 +34,11 @@ void main() {
     o_stylization = c;
     if (c.a < 0.01) return;
     float h = heightAt(p);
+#if defined(LIVE_PIGMENT_APPLICATION)
     float a = clamp(finiteOr0(texelFetch(u_pigmentCtrl, p, 0)).g, -10.0, 10.0);
+#else
+    const float a = 0.0; // nothing in the scene drives pigment.application: no dry brush
+#endif
     vec3 paper = clamp(u_substrateColor, 0.0, 1.0);
     vec3 rgb = clamp(c.rgb, 0.0, 1.0);
     if (h + a >= 0.0) {

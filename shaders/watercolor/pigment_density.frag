@@ -14,7 +14,11 @@ layout(location = 0) out vec4 o_stylization;
 void main() {
     ivec2 p = pixelCoord();
     vec4 c = texelFetch(u_stylization, p, 0);
+#if defined(LIVE_PIGMENT_VARIATION) || defined(LIVE_PIGMENT_DENSITY)
     vec4 ctrl = finiteOr0(texelFetch(u_pigmentCtrl, p, 0));
+#else
+    const vec4 ctrl = vec4(0.0); // nothing in the scene drives variation or density: 0 in every pixel
+#endif
     float density = clamp(ctrl.b, -10.0, 10.0);
     float rho = density + 1.0;
     vec3 rgb = clamp(c.rgb, 0.0, 1.0);

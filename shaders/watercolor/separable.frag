@@ -54,7 +54,9 @@ vec3 colourAt(ivec2 q) {
 
 // The bleed control, 0..1 (negative or unpainted: no bleeding; 1 already reaches the full radius).
 float bleedAt(ivec2 q) {
-#if defined(HORIZONTAL)
+#if !defined(LIVE_ABSTRACTION_BLENDING)
+    return 0.0; // nothing in the scene drives abstraction.blending
+#elif defined(HORIZONTAL)
     return sane(texelFetch(u_abstractionCtrl, clampTexel(q), 0).b, 0.0, 1.0);
 #else
     return sane(texelFetch(u_bleeding, clampTexel(q), 0).a, 0.0, 1.0);
@@ -97,6 +99,10 @@ void bleedTap(ivec2 p, int a, float w, vec4 dst, bool dstBleeds, float dstDepth,
 }
 
 vec4 bleedBlur(ivec2 p) {
+#if !defined(LIVE_ABSTRACTION_BLENDING)
+    // Nothing bleeds anywhere in the frame: the destination itself (what the loops below give there).
+    return vec4(colourAt(p), 0.0);
+#endif
     float R = sane(u_bleedingRadius, 0.0, float(kMaxRadius));
     int taps = int(floor(R + 0.5));
     float reach = max(R, 0.5);
@@ -130,7 +136,11 @@ vec4 bleedBlur(ivec2 p) {
 // per tap: returns (width blur, tent blur).
 vec2 edgeBlurs(ivec2 p, float kgo) {
     float K = sane(u_edgeDarkeningWidth, 0.0, float(kMaxRadius));
+#if defined(LIVE_EDGE_WIDTH)
     float ctrl = sane(texelFetch(u_edgeCtrl, p, 0).g, -10.0, 10.0);
+#else
+    const float ctrl = 0.0; // nothing in the scene drives edge.width
+#endif
     float r = clamp(K * (1.0 + 3.0 * ctrl), 1.0, float(kMaxRadius));
     float sigma = 0.5 * r;
     int widthTaps = int(ceil(r)), tentTaps = int(ceil(kgo)) - 1; // the tent is 0 at |a| = kgo

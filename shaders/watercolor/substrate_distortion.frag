@@ -43,7 +43,11 @@ void main() {
     ivec2 size = textureSize(u_stylization, 0);
 
     // Hand tremor: a smooth warp.
+#if defined(LIVE_ABSTRACTION_SHAPE)
     float shape = clamp(finiteOr0(texelFetch(u_abstractionCtrl, p, 0)).g, -10.0, 10.0);
+#else
+    const float shape = 0.0; // nothing in the scene drives abstraction.shape
+#endif
     float tremor = sane(u_handTremor, 0.0, 200.0) * max(1.0 + shape, 0.0);
     float wavelength = sane(u_handTremorWavelength, 1.0, 1e4);
     vec2 warp = vec2(0.0);
@@ -55,7 +59,11 @@ void main() {
 
     // Substrate distortion from the warped position.
     vec2 n = clamp(finiteOr0(texelFetch(u_substrate, w, 0)).rg, 0.0, 1.0) * 2.0 - 1.0;
+#if defined(LIVE_SUBSTRATE_DISTORTION)
     float ctrl = clamp(finiteOr0(texelFetch(u_substrateCtrl, w, 0)).r, -10.0, 10.0);
+#else
+    const float ctrl = 0.0; // nothing in the scene drives substrate.distortion
+#endif
     float distortion = sane(u_substrateDistortion, 0.0, 1e4);
     float amount = distortion * 5.0 * clamp(ctrl + 0.2, 0.0, 1.0);
     ivec2 q = mirrored(w + ivec2(floor(n * amount + 0.5)), size);
