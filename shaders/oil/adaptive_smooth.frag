@@ -1,7 +1,10 @@
 // Oil 7-8/12, structure-tensor smoothing adapted to the image, edge-stopped, separable (HORIZONTAL, then
 // VERTICAL): a Gaussian of sigma = 2 x paintStrokeWidth x max(1 + abstraction.R, 0.1) (x render scale,
-// 0.5..40 px) over the smoothed tensor, read at 3 evenly spaced taps a side out to 2 sigma
-// (each linearly interpolated between two texels). Walking
+// 0.5..40 px) over the smoothed tensor, read at 3 taps a side out to 2 sigma: at the texels nearest to
+// 2 sigma k / 3 (k = 1..3; at least k px), weighted by the Gaussian at their offsets (one texel each: on
+// llvmpipe a fetch costs more than the arithmetic, and interpolating between two texels per tap cost
+// 7 ms a pass at 960x540; the image moved by 51 dB on the demo, 41 dB on the 294k-triangle scene, where
+// strokes turned a little differently, not less cleanly). Walking
 // out from the pixel, a side stops at the first tap whose lightness (Lab L/100, carried in the tensor's A)
 // differs from the pixel's by more than tau = 0.1 / f, f = paintStrokeFidelity x (1 - abstraction.G)
 // (0..2.4): at high fidelity the flow of one region does not leak into its neighbour, so strokes stop at
@@ -28,14 +31,6 @@ uniform float u_paintStrokeFidelity;
 
 // The source linearly interpolated at offset o px along the axis from the pixel's centre: two texel fetches
 // (clamp addressing; on llvmpipe a bilinear fetch reads four texels, and its weights have 1/256 steps).
-vec4 alongAxis(ivec2 p, float o) {
-    float i0 = floor(o);
-    float f = o - i0;
-    ivec2 q = p + int(i0) * kAxis, last = textureSize(SOURCE, 0) - 1;
-    return mix(finiteOr0(texelFetch(SOURCE, clamp(q, ivec2(0), last), 0)),
-               finiteOr0(texelFetch(SOURCE, clamp(q + kAxis, ivec2(0), last), 0)), f);
-}
-
 void main() {
     ivec2 p = pixelCoord();
 #if defined(LIVE_ABSTRACTION_DETAIL) || defined(LIVE_ABSTRACTION_SHAPE)
@@ -50,12 +45,14 @@ void main() {
     vec3 sum = centre.rgb;
     float wsum = 1.0;
     const int kTaps = 3;
+    ivec2 last = textureSize(SOURCE, 0) - 1;
     float step = 2.0 * sigma / float(kTaps);
     for (int s = -1; s <= 1; s += 2) {
         for (int i = 1; i <= kTaps; ++i) {
-            vec4 t = alongAxis(p, float(s) * float(i) * step);
+            float o = max(floor(float(i) * step + 0.5), float(i));
+            vec4 t = finiteOr0(texelFetch(SOURCE, clamp(p + s * int(o) * kAxis, ivec2(0), last), 0));
             if (abs(t.a - centre.a) > tau) break;
-            float w = gaussian(float(i) * step, sigma);
+            float w = gaussian(o, sigma);
             sum += w * t.rgb;
             wsum += w;
         }

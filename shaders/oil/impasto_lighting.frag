@@ -53,7 +53,11 @@ void main() {
     float tilt = sane(u_substrateLightTilt, 0.0, 89.0) / 89.0;
 
     // The canvas: the framework's substrate shading.
+#if !defined(RESAMPLE)
+    vec2 slope = texelFetch(u_substrate, pixelCoord(), 0).rg; // the texel a bilinear fetch would return
+#else
     vec2 slope = textureLod(u_substrate, v_uv, 0.0).rg;
+#endif
     vec3 Lc = vec3(sin(th), cos(th), tilt);
     vec3 Nc = vec3(-(slope - 0.5), 1.0);
     float shading = sane(u_substrateShading, 0.0, 1e4);

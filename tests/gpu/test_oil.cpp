@@ -214,7 +214,8 @@ TEST_F(Oil, StructureTensorItsSmoothingAndTheFlowMatchCpuReferences) {
     Image smooth = renderer->readTarget("tensor");
     // The adaptive flow: the edge-stopped smoothing of the smoothed tensor and its tangent flow, written by
     // one pass (adaptiveSmoothV). With fidelity 0 no tap stops, so the reference is the plain separable
-    // Gaussian of sigma 2 x width at 3 bilinear taps a side out to 2 sigma (clamp addressing), then the flow.
+    // Gaussian of sigma 2 x width at 3 taps a side out to 2 sigma, at the texels nearest to 2 sigma k / 3
+    // (clamp addressing), then the flow.
     scene.stylization.params["paintStrokeFidelity"] = 0.0;
     enableUpTo("adaptiveSmoothV");
     renderFrame(scene, w, h);
@@ -241,22 +242,17 @@ TEST_F(Oil, StructureTensorItsSmoothingAndTheFlowMatchCpuReferences) {
         y = std::clamp(y, 0, h - 1);
         return v[static_cast<size_t>((y * w + x) * 3 + c)];
     };
-    // Linear interpolation along one axis at a position in pixels (texel centres at +0.5), clamp-to-edge.
-    auto lerpAt = [&](const std::function<double(int)>& texel, double pos) {
-        double f = pos - 0.5;
-        int i0 = static_cast<int>(std::floor(f));
-        double a = f - i0;
-        return texel(i0) * (1.0 - a) + texel(i0 + 1) * a;
-    };
+    // The tap offsets: the texel nearest to k x step, at least k px.
+    auto tapAt = [&](int i) { return std::max(static_cast<int>(std::floor(i * stepA + 0.5)), i); };
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x)
             for (int c = 0; c < 3; ++c) {
                 double sum = S.at(x, y, c), ws = 1.0;
                 for (int sgn = -1; sgn <= 1; sgn += 2)
                     for (int i = 1; i <= 3; ++i) {
-                        double wt = std::exp(-0.5 * (i * stepA) * (i * stepA) / (sigmaA * sigmaA));
-                        sum += wt * lerpAt([&](int xi) { return static_cast<double>(S.at(xi, y, c)); },
-                                           x + 0.5 + sgn * i * stepA);
+                        const int o = tapAt(i);
+                        double wt = std::exp(-0.5 * o * o / (sigmaA * sigmaA));
+                        sum += wt * S.at(std::clamp(x + sgn * o, 0, w - 1), y, c);
                         ws += wt;
                     }
                 adaptH[static_cast<size_t>((y * w + x) * 3 + c)] = sum / ws;
@@ -279,9 +275,9 @@ TEST_F(Oil, StructureTensorItsSmoothingAndTheFlowMatchCpuReferences) {
                 ws = 1.0;
                 for (int sgn = -1; sgn <= 1; sgn += 2)
                     for (int i = 1; i <= 3; ++i) {
-                        double wt = std::exp(-0.5 * (i * stepA) * (i * stepA) / (sigmaA * sigmaA));
-                        sum += wt * lerpAt([&](int yi) { return at(adaptH, x, yi, c); },
-                                           y + 0.5 + sgn * i * stepA);
+                        const int o = tapAt(i);
+                        double wt = std::exp(-0.5 * o * o / (sigmaA * sigmaA));
+                        sum += wt * at(adaptH, x, y + sgn * o, c);
                         ws += wt;
                     }
                 adapted[c] = sum / ws;
