@@ -17,7 +17,9 @@ option(EASEL_BENCHMARKS "Build the benchmarks" ON)
 option(EASEL_FUZZ "Build the fuzz harnesses (needs -DCMAKE_CXX_COMPILER=clang++-14)" OFF)
 
 if(EASEL_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # -O1 -g1 after the build type's flags: a sanitized build at -O2 -g compiles 2-3x slower (see
+  # third_party/bootstrap.sh test-asan), and -O1 keeps ASan's reports exact.
+  add_compile_options(-O1 -g1 -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

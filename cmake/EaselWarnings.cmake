@@ -14,7 +14,7 @@ function(easel_target_warnings target)
       target_compile_options(${target} PRIVATE -Wno-error=restrict)
     endif()
   endif()
-  if(EASEL_SANITIZE)
+  if(EASEL_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
     # GCC 12's -Wmaybe-uninitialized reports false positives inside libstdc++ and OpenMesh templates when
     # ASan instruments them; the normal build keeps the warning as an error.
     target_compile_options(${target} PRIVATE -Wno-maybe-uninitialized)

@@ -42,7 +42,9 @@ TEST(Primitives, WindingFacesOutward) {
     prims.emplace_back("plane", makePlane(2.0f, 2.0f, 3));
     prims.emplace_back("torus", makeTorus(1.0f, 0.3f, 16, 8));
     prims.emplace_back("cylinder", makeCylinder(0.5f, 2.0f, 16));
-    for (const auto& [name, p] : prims) {
+    for (const auto& entry : prims) {
+        const char* name = entry.first;
+        const Primitive& p = entry.second; // a named reference: clang 14 lambdas cannot capture a binding
         int wrong = 0;
         for (const auto& t : p.triangles) {
             auto pt = [&](uint32_t i) {

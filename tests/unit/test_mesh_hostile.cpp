@@ -255,7 +255,9 @@ TEST(MeshHostile, ByteFlipsAndTruncationsAreRefusedCleanly) {
         {MeshFormat::Off, kOff},      {MeshFormat::Obj, kObj},
         {MeshFormat::Stl, kAsciiStl}, {MeshFormat::Stl, binaryStl(2, 2)}};
     size_t tried = 0, refused = 0;
-    for (const auto& [format, sample] : samples) {
+    for (const auto& entry : samples) {
+        const MeshFormat format = entry.first; // not a binding: clang 14 lambdas cannot capture one
+        const std::string& sample = entry.second;
         auto check = [&](const std::string& bytes) {
             ++tried;
             try {
