@@ -271,38 +271,38 @@ std::string PassGraph::overwrittenBy(const std::string& name) const {
     return s.owner == name ? std::string() : s.owner;
 }
 
+int PassGraph::indexOf(const std::string& pass) const {
+    for (size_t i = 0; i < passes_.size(); ++i)
+        if (passes_[i].decl.name == pass) return static_cast<int>(i);
+    return -1;
+}
+
 bool PassGraph::setEnabled(const std::string& pass, bool enabled) {
-    for (size_t i = 0; i < passes_.size(); ++i)
-        if (passes_[i].decl.name == pass) {
-            if (passes_[i].enabled != enabled) planDirty_ = true;
-            passes_[i].enabled = enabled;
-            timings_[i].enabled = enabled;
-            return true;
-        }
-    return false;
-}
-
-bool PassGraph::setSkipped(const std::string& pass, bool skipped) {
-    for (size_t i = 0; i < passes_.size(); ++i)
-        if (passes_[i].decl.name == pass) {
-            if (passes_[i].skipped != skipped) planDirty_ = true;
-            passes_[i].skipped = skipped;
-            timings_[i].skipped = skipped;
-            return true;
-        }
-    return false;
-}
-
-bool PassGraph::isSkipped(const std::string& pass) const {
-    for (const auto& p : passes_)
-        if (p.decl.name == pass) return p.skipped;
-    return false;
+    const int i = indexOf(pass);
+    if (i < 0) return false;
+    GraphPass& p = passes_[static_cast<size_t>(i)];
+    if (p.enabled != enabled) planDirty_ = true;
+    p.enabled = timings_[static_cast<size_t>(i)].enabled = enabled;
+    return true;
 }
 
 bool PassGraph::isEnabled(const std::string& pass) const {
-    for (const auto& p : passes_)
-        if (p.decl.name == pass) return p.enabled;
-    return false;
+    const int i = indexOf(pass);
+    return i >= 0 && passes_[static_cast<size_t>(i)].enabled;
+}
+
+bool PassGraph::setSkipped(const std::string& pass, bool skipped) {
+    const int i = indexOf(pass);
+    if (i < 0) return false;
+    GraphPass& p = passes_[static_cast<size_t>(i)];
+    if (p.skipped != skipped) planDirty_ = true;
+    p.skipped = timings_[static_cast<size_t>(i)].skipped = skipped;
+    return true;
+}
+
+bool PassGraph::isSkipped(const std::string& pass) const {
+    const int i = indexOf(pass);
+    return i >= 0 && passes_[static_cast<size_t>(i)].skipped;
 }
 
 void PassGraph::bindOutputs(const GraphPass& p, std::vector<int>& writeIndex) {

@@ -143,6 +143,7 @@ class PassGraph {
         friend bool operator==(const Plan&, const Plan&) = default;
     };
     Plan plan() const;
+    int indexOf(const std::string& pass) const; // -1 when no pass has that name
     void allocate(bool reuse = false);
     void replanIfNeeded();
     SlotKey keyOf(const TargetDecl& d) const;

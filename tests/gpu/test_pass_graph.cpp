@@ -190,6 +190,32 @@ TEST_F(PassGraphTest, DisabledPassIsSkippedOrPassesItsInputThrough) {
     EXPECT_FALSE(g.timings()[1].enabled);
 }
 
+// The renderer skips a pass whose effects no live control drives: like a disabled pass, whatever the
+// user's switch, which it leaves alone; unskipped, the pass runs again.
+TEST_F(PassGraphTest, ASkippedPassRunsNoMoreUntilUnskippedAndKeepsItsEnabledState) {
+    std::vector<std::string> log;
+    PassGraph g;
+    std::vector<GraphPass> passes;
+    passes.push_back(fill("source", {}, {"a"}, 1.0f, log));
+    passes.push_back(fill("inPlace", {"a"}, {"a"}, 3.0f, log));
+    g.build(std::move(passes), {target("a")}, {4, 4}, {4, 4});
+    ASSERT_TRUE(g.setSkipped("inPlace", true));
+    EXPECT_FALSE(g.setSkipped("nosuchpass", true));
+    g.execute();
+    EXPECT_EQ(log, (std::vector<std::string>{"source"}));
+    EXPECT_FLOAT_EQ(g.target("a")->readRGBA()[0], 1.0f);
+    EXPECT_TRUE(g.isEnabled("inPlace"));
+    EXPECT_TRUE(g.isSkipped("inPlace"));
+    EXPECT_TRUE(g.timings()[1].enabled);
+    EXPECT_TRUE(g.timings()[1].skipped);
+    EXPECT_EQ(g.timings()[1].gpuMs, 0.0);
+    ASSERT_TRUE(g.setSkipped("inPlace", false));
+    log.clear();
+    g.execute();
+    EXPECT_EQ(log, (std::vector<std::string>{"source", "inPlace"}));
+    EXPECT_FLOAT_EQ(g.target("a")->readRGBA()[0], 3.0f);
+}
+
 TEST_F(PassGraphTest, EveryPassIsTimed) {
     std::vector<std::string> log;
     PassGraph g;
