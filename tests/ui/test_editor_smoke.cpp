@@ -16,8 +16,16 @@ std::string easel() {
     return std::string(EASEL_BINARY_DIR) + "/app/easel";
 }
 
+// The log of this test's run: one file per test, since ctest runs the cases of this file in parallel.
+std::string logPath() {
+    return (std::filesystem::temp_directory_path() /
+            ("easel_smoke_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
+             ".log"))
+        .string();
+}
+
 int run(const std::string& args) {
-    std::string cmd = easel() + " " + args + " > /tmp/easel_smoke.log 2>&1";
+    std::string cmd = easel() + " " + args + " > " + logPath() + " 2>&1";
     int rc = std::system(cmd.c_str());
     return WIFEXITED(rc) ? WEXITSTATUS(rc) : 128;
 }
@@ -130,7 +138,7 @@ TEST(EditorScript, PaintDensityOnTheSphereSaveAndCompare) {
           << "{\"op\":\"screenshot\",\"path\":\"" << after << "\"}\n"
           << "{\"op\":\"quit\"}\n";
     }
-    ASSERT_EQ(run("--script " + script), 0) << "see /tmp/easel_smoke.log";
+    ASSERT_EQ(run("--script " + script), 0) << "see " << logPath();
     easel::Scene scene = easel::loadScene(saved);
     int sphere = -1;
     for (size_t i = 0; i < scene.nodes.size(); ++i)
@@ -155,7 +163,7 @@ TEST(EditorScript, FailingLineIsNamed) {
     std::ofstream(script)
         << "{\"op\":\"style\",\"name\":\"watercolor\"}\n{\"op\":\"flood\",\"channel\":\"nope\"}\n";
     EXPECT_NE(run("--script " + script), 0);
-    std::ifstream log("/tmp/easel_smoke.log");
+    std::ifstream log(logPath());
     std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
     EXPECT_NE(text.find("easel_bad.jsonl:2:"), std::string::npos) << text; // file:line of the failing command
 }
