@@ -101,6 +101,33 @@ constexpr uint64_t kMaxZeroAccessorFloats = uint64_t(1) << 28;
 // component types, strides, sparse substitutions. Every range is checked in 64-bit arithmetic with
 // overflow tests before any memory is allocated or touched. `what` names the element that uses the
 // accessor (a JSON pointer such as /meshes/0/primitives/1/attributes/POSITION).
+// One component as a float: FLOAT as stored, the integer types normalised (glTF: signed ones clamped to -1).
+inline float decodeComponent(const unsigned char* p, int type) {
+    switch (type) {
+    case TINYGLTF_COMPONENT_TYPE_FLOAT: {
+        float f;
+        std::memcpy(&f, p, 4);
+        return f;
+    }
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+        return static_cast<float>(*p) / 255.0f;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+        uint16_t v;
+        std::memcpy(&v, p, 2);
+        return static_cast<float>(v) / 65535.0f;
+    }
+    case TINYGLTF_COMPONENT_TYPE_BYTE:
+        return std::max(static_cast<float>(static_cast<int8_t>(*p)) / 127.0f, -1.0f);
+    case TINYGLTF_COMPONENT_TYPE_SHORT: {
+        int16_t v;
+        std::memcpy(&v, p, 2);
+        return std::max(static_cast<float>(v) / 32767.0f, -1.0f);
+    }
+    default:
+        return 0.0f;
+    }
+}
+
 class AccessorReader {
   public:
     explicit AccessorReader(const tinygltf::Model& model) : model_(model) {}
@@ -129,8 +156,8 @@ class AccessorReader {
         std::vector<float> out(count * static_cast<size_t>(components), 0.0f);
         auto decode = [&](const unsigned char* src, float* dst) {
             for (int c = 0; c < components; ++c)
-                dst[c] =
-                    component(src + static_cast<size_t>(c) * componentSize(a.componentType), a.componentType);
+                dst[c] = decodeComponent(src + static_cast<size_t>(c) * componentSize(a.componentType),
+                                         a.componentType);
         };
         forEachElement(a, components, out.data(), decode);
         for (size_t i = 0; i < out.size(); ++i)
@@ -197,32 +224,6 @@ class AccessorReader {
     }
 
   private:
-    static float component(const unsigned char* p, int type) {
-        switch (type) {
-        case TINYGLTF_COMPONENT_TYPE_FLOAT: {
-            float f;
-            std::memcpy(&f, p, 4);
-            return f;
-        }
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
-            return static_cast<float>(*p) / 255.0f;
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
-            uint16_t v;
-            std::memcpy(&v, p, 2);
-            return static_cast<float>(v) / 65535.0f;
-        }
-        case TINYGLTF_COMPONENT_TYPE_BYTE:
-            return std::max(static_cast<float>(static_cast<int8_t>(*p)) / 127.0f, -1.0f);
-        case TINYGLTF_COMPONENT_TYPE_SHORT: {
-            int16_t v;
-            std::memcpy(&v, p, 2);
-            return std::max(static_cast<float>(v) / 32767.0f, -1.0f);
-        }
-        default:
-            return 0.0f;
-        }
-    }
-
     // A buffer view, checked against its buffer (the bytes tinygltf actually holds).
     const tinygltf::BufferView& view(int index, const std::string& where) const {
         if (index < 0 || static_cast<size_t>(index) >= model_.bufferViews.size())

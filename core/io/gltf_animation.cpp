@@ -1,5 +1,7 @@
 #include "io/gltf_animation.h"
 
+#include "io/gltf_accessor.h"
+
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
@@ -27,32 +29,6 @@ size_t componentBytes(int type) {
         return 4;
     default:
         return 0;
-    }
-}
-
-float decodeComponent(const unsigned char* p, int type) {
-    switch (type) {
-    case TINYGLTF_COMPONENT_TYPE_FLOAT: {
-        float f;
-        std::memcpy(&f, p, 4);
-        return f;
-    }
-    case TINYGLTF_COMPONENT_TYPE_BYTE:
-        return std::max(static_cast<float>(static_cast<int8_t>(*p)) / 127.0f, -1.0f);
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
-        return static_cast<float>(*p) / 255.0f;
-    case TINYGLTF_COMPONENT_TYPE_SHORT: {
-        int16_t v;
-        std::memcpy(&v, p, 2);
-        return std::max(static_cast<float>(v) / 32767.0f, -1.0f);
-    }
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
-        uint16_t v;
-        std::memcpy(&v, p, 2);
-        return static_cast<float>(v) / 65535.0f;
-    }
-    default:
-        return 0.0f;
     }
 }
 
@@ -96,7 +72,7 @@ std::vector<float> readFloats(const tinygltf::Model& m, int index, int component
     auto decode = [&](const unsigned char* src, size_t i) {
         for (int c = 0; c < n; ++c)
             out[i * static_cast<size_t>(n) + static_cast<size_t>(c)] =
-                decodeComponent(src + static_cast<size_t>(c) * cs, a.componentType);
+                gltfread::decodeComponent(src + static_cast<size_t>(c) * cs, a.componentType);
     };
     if (a.bufferView >= 0) {
         size_t length = 0, stride = 0;
