@@ -16,6 +16,8 @@
 #include <cstdio>
 #include <iostream>
 #include <map>
+#include <memory>
+#include <vector>
 
 namespace easel::app {
 namespace {
@@ -130,40 +132,50 @@ int runRender(const Options& o) {
 
 namespace {
 
-// Times `frames` frames after three warm-up frames: per-pass GPU/CPU medians.
-nlohmann::json timeFrames(Headless& h, const Options& o, const ViewCamera& cam, double& gpuTotal,
-                          double& fullscreenTotal, double& frameMedian) {
-    render::Renderer& renderer = h.renderer;
-    const int warmup = 3;
+// One renderer and the scene it draws, timed by timeFrames.
+struct Timed {
+    render::Renderer& renderer;
+    const Scene& scene;
     std::map<std::string, std::vector<double>> gpuMs, cpuMs;
     std::vector<double> frameMs;
+    double gpuTotal = 0.0, fullscreenTotal = 0.0, frameMedian = 0.0;
+    nlohmann::json passes = nlohmann::json::array();
+};
+
+// Times `frames` frames of each renderer after three warm-up frames, one frame of each in turn, so that
+// every one sees the same machine: a software rasteriser's speed drifts from one second to the next, and
+// timing the style's frames before the framework's put that drift into their ratio. Per-pass GPU/CPU
+// medians.
+void timeFrames(std::vector<Timed*> timed, const Options& o, const ViewCamera& cam) {
+    const int warmup = 3;
     for (int f = 0; f < warmup + o.frames; ++f) {
-        auto t0 = std::chrono::steady_clock::now();
-        renderer.render(h.scene, cam, {o.width, o.height}, o.scale);
-        glFinish();
-        auto t1 = std::chrono::steady_clock::now();
-        if (f < warmup) continue;
-        frameMs.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
-        for (const auto& t : renderer.graph().timings()) {
-            gpuMs[t.name].push_back(t.gpuMs);
-            cpuMs[t.name].push_back(t.cpuMs);
+        for (Timed* t : timed) {
+            auto t0 = std::chrono::steady_clock::now();
+            t->renderer.render(t->scene, cam, {o.width, o.height}, o.scale);
+            glFinish();
+            auto t1 = std::chrono::steady_clock::now();
+            if (f < warmup) continue;
+            t->frameMs.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+            for (const auto& p : t->renderer.graph().timings()) {
+                t->gpuMs[p.name].push_back(p.gpuMs);
+                t->cpuMs[p.name].push_back(p.cpuMs);
+            }
         }
     }
-    nlohmann::json passes = nlohmann::json::array();
-    gpuTotal = fullscreenTotal = 0.0;
-    for (const auto& t : renderer.graph().timings()) {
-        double g = median(gpuMs[t.name]);
-        const bool ran = t.enabled && !t.skipped;
-        gpuTotal += ran ? g : 0.0;
-        if (t.name != "scene") fullscreenTotal += ran ? g : 0.0;
-        passes.push_back({{"name", t.name},
-                          {"enabled", t.enabled},
-                          {"skipped", t.skipped},
-                          {"gpuMs", g},
-                          {"cpuMs", median(cpuMs[t.name])}});
+    for (Timed* t : timed) {
+        for (const auto& p : t->renderer.graph().timings()) {
+            const double g = median(t->gpuMs[p.name]);
+            const bool ran = p.enabled && !p.skipped;
+            t->gpuTotal += ran ? g : 0.0;
+            if (p.name != "scene") t->fullscreenTotal += ran ? g : 0.0;
+            t->passes.push_back({{"name", p.name},
+                                 {"enabled", p.enabled},
+                                 {"skipped", p.skipped},
+                                 {"gpuMs", g},
+                                 {"cpuMs", median(t->cpuMs[p.name])}});
+        }
+        t->frameMedian = median(t->frameMs);
     }
-    frameMedian = median(frameMs);
-    return passes;
 }
 
 } // namespace
@@ -175,8 +187,29 @@ int runBench(const Options& o) {
     gpu::ShaderLibrary& shaders = h.shaders;
     render::Renderer& renderer = h.renderer;
     const ViewCamera cam = cameraFor(scene, o.width, o.height);
-    double gpuTotal = 0.0, fullscreenTotal = 0.0, frameMedian = 0.0;
-    nlohmann::json passes = timeFrames(h, o, cam, gpuTotal, fullscreenTotal, frameMedian);
+    // The same frame with the framework alone, in a renderer of its own with the same settings: the
+    // style's cost over the whole frame and over the full-screen passes only (on a GPU the scene pass is a
+    // smaller share than on a software rasteriser).
+    const StyleDecl* style = findStyle(scene.stylization.style);
+    const bool compare = style && style->name != "framework";
+    Scene frameworkScene;
+    std::unique_ptr<render::Renderer> framework;
+    Timed styled{renderer, scene, {}, {}, {}};
+    std::vector<Timed*> timed{&styled};
+    std::unique_ptr<Timed> fw;
+    if (compare) {
+        frameworkScene = scene;
+        frameworkScene.stylization.style = "framework";
+        framework = std::make_unique<render::Renderer>(shaders);
+        framework->setAllControlsLive(renderer.allControlsLive());
+        framework->setQuality(renderer.quality());
+        fw = std::make_unique<Timed>(Timed{*framework, frameworkScene, {}, {}, {}});
+        timed.push_back(fw.get());
+    }
+    timeFrames(timed, o, cam);
+    const double gpuTotal = styled.gpuTotal, fullscreenTotal = styled.fullscreenTotal;
+    nlohmann::json passes = styled.passes;
+    const double frameMedian = styled.frameMedian;
     checkShaders(shaders);
     nlohmann::json j;
     j["renderer"] = context->rendererName();
@@ -213,17 +246,13 @@ int runBench(const Options& o) {
     j["uploads"] = {{"primitives", counts.uploads.primitivesUploaded},
                     {"controlRanges", counts.uploads.controlRangeUploads},
                     {"bytes", counts.uploads.bytesUploaded}};
-    // The same frame with the framework alone: the style's cost over the whole frame and over the
-    // full-screen passes only (on a GPU the scene pass is a smaller share than on a software rasteriser).
-    if (renderer.styleName() != "framework") {
-        const std::string style = scene.stylization.style;
-        scene.stylization.style = "framework";
-        double fwGpu = 0.0, fwFullscreen = 0.0, fwFrame = 0.0;
-        timeFrames(h, o, cam, fwGpu, fwFullscreen, fwFrame);
-        scene.stylization.style = style;
-        j["framework"] = {{"gpuMsTotal", fwGpu}, {"fullscreenMsTotal", fwFullscreen}, {"frameMs", fwFrame}};
-        j["ratioWholeFrame"] = fwGpu > 0.0 ? gpuTotal / fwGpu : 0.0;
-        j["ratioFullscreen"] = fwFullscreen > 0.0 ? fullscreenTotal / fwFullscreen : 0.0;
+    if (fw) {
+        j["framework"] = {{"gpuMsTotal", fw->gpuTotal},
+                          {"fullscreenMsTotal", fw->fullscreenTotal},
+                          {"frameMs", fw->frameMedian},
+                          {"passes", fw->passes}};
+        j["ratioWholeFrame"] = fw->gpuTotal > 0.0 ? gpuTotal / fw->gpuTotal : 0.0;
+        j["ratioFullscreen"] = fw->fullscreenTotal > 0.0 ? fullscreenTotal / fw->fullscreenTotal : 0.0;
     }
     std::cout << j.dump(2) << "\n";
     return 0;

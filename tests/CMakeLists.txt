@@ -41,7 +41,7 @@ endif()
 
 # Editor smoke tests and command-line tests: they run the easel executable (a display is needed).
 easel_add_test_dir(ui ui easel_model)
-foreach(t test_editor_smoke test_editor_workflow test_cli_sequence test_viewport_render)
+foreach(t test_editor_smoke test_editor_workflow test_cli_sequence test_cli_bench test_viewport_render)
   if(TARGET ${t})
     add_dependencies(${t} easel)
   endif()
