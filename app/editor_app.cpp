@@ -75,6 +75,7 @@ ui::RenderReport EditorApp::report() const {
     r.shaderCompiles = c.shaderCompiles;
     r.liveControls = controlNames(renderer_.liveControls());
     r.passesSkipped = c.passesSkipped;
+    r.parametersBaked = c.parametersBaked;
     r.framesRendered = c.framesRendered;
     r.primitivesUploaded = c.uploads.primitivesUploaded;
     r.controlRangeUploads = c.uploads.controlRangeUploads;
@@ -155,6 +156,9 @@ void EditorApp::renderSceneIfNeeded(int w, int h) {
     frameTimes_.push_back(static_cast<float>(lastFrameMs_));
     if (frameTimes_.size() > 120) frameTimes_.pop_front();
     sceneDirty_ = presentDirty_ = false;
+    // Parameters that changed in this frame are uniforms in it; if they hold, one more frame compiles them
+    // in (the same image, faster frames from then on: render::Renderer::setBakePolicy).
+    if (renderer_.counts().parametersHeldBack > 0) sceneDirty_ = true;
 }
 
 void EditorApp::frame() {

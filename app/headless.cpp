@@ -38,6 +38,7 @@ Headless::Headless(const Options& o)
     : scene(openScene(o.scene)), context(gpu::createHeadlessContext()), shaders(shaderRoot()),
       renderer(shaders) {
     renderer.setAllControlsLive(o.allControls);
+    if (o.noBake) renderer.setBakePolicy(render::Renderer::BakePolicy::Off);
     applyOverrides(scene, o);
     qualityLevel = applyQualityLevel(o, scene, renderer);
 }
@@ -110,6 +111,8 @@ int runRender(const Options& o) {
     render::Renderer& renderer = h.renderer;
     const ViewCamera cam = cameraFor(scene, o.width, o.height);
     renderer.keepTargets({o.target});
+    // One frame's parameters: compiled in from the first frame, not after it (Renderer::setBakePolicy).
+    if (!o.noBake) renderer.setBakePolicy(render::Renderer::BakePolicy::Always);
     // Two frames: the second has a valid previous-frame depth and velocity.
     renderer.render(scene, cam, {o.width, o.height}, o.scale);
     renderer.render(scene, cam, {o.width, o.height}, o.scale);
@@ -202,6 +205,7 @@ int runBench(const Options& o) {
         frameworkScene.stylization.style = "framework";
         framework = std::make_unique<render::Renderer>(shaders);
         framework->setAllControlsLive(renderer.allControlsLive());
+        framework->setBakePolicy(renderer.bakePolicy());
         framework->setQuality(renderer.quality());
         fw = std::make_unique<Timed>(Timed{*framework, frameworkScene, {}, {}, {}});
         timed.push_back(fw.get());
@@ -243,6 +247,7 @@ int runBench(const Options& o) {
     j["liveControls"] = controlNames(renderer.liveControls());
     j["allControls"] = renderer.allControlsLive();
     j["passesSkipped"] = counts.passesSkipped;
+    j["parametersBaked"] = counts.parametersBaked;
     j["uploads"] = {{"primitives", counts.uploads.primitivesUploaded},
                     {"controlRanges", counts.uploads.controlRangeUploads},
                     {"bytes", counts.uploads.bytesUploaded}};

@@ -48,10 +48,12 @@ std::string usage() {
            "      render a sequence (#### = the frame number, zero padded); keys and glTF animations are\n"
            "      evaluated per frame; without --frames an output with #### renders the scene's frame range\n"
            "  easel bench [SCENE] [--size WxH] [--style NAME] [--frames N] [--scale S] [--quality Q]\n"
-           "              [--all-controls]\n"
+           "              [--all-controls] [--no-bake]\n"
            "      time every pass, and the same frame with the framework alone; prints JSON;\n"
            "      --all-controls: every control channel counts as painted (passes skip none of their "
            "effects)\n"
+           "      --no-bake: every parameter stays a uniform (by default one that holds still is compiled "
+           "in)\n"
            "  easel bench --ladder [SCENE] [--size WxH] [--style NAME] [--frames N] [--output F.json]\n"
            "               [--plot F.png] [--write-levels F.json]\n"
            "      frame time against PSNR/SSIM for every speed/accuracy setting; JSON, plots, quality "
@@ -194,6 +196,9 @@ Options parseOptions(int argc, char** argv) {
             o.ladder = true;
         } else if (a == "--all-controls") {
             o.allControls = true;
+            passOn(start);
+        } else if (a == "--no-bake") {
+            o.noBake = true;
             passOn(start);
         } else if (a == "--plot") {
             o.plot = value(a);

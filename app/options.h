@@ -29,6 +29,7 @@ struct Options {
     std::string quality;      // render, bench: a measured quality level (Draft, Preview, Final)
     bool ladder = false;      // bench: the speed/accuracy ladder (app/bench_ladder.h)
     bool allControls = false; // render, bench: every control channel counts as live (a fully painted scene)
+    bool noBake = false;      // render, bench: no parameter compiled in (render::Renderer::setBakePolicy)
     std::string plot;         // bench --ladder: the plot's PNG
     std::string writeLevels;  // bench --ladder: write the derived quality levels (JSON) here
 

@@ -106,6 +106,8 @@ DebugActions drawDebugPanel(const RenderReport& r, DebugState& s) {
         ImGui::TextWrapped("Live control channels: %zu of 12 (%s); passes skipped: %zu",
                            r.liveControls.size(), live.empty() ? "none painted or driven" : live.c_str(),
                            r.passesSkipped);
+        ImGui::TextWrapped("Parameters compiled in: %zu (the values that held still, as constants)",
+                           r.parametersBaked);
         ImGui::Text("Targets allocated: %zu in %zu textures (%s; shared textures counted once)",
                     r.targets.size(), r.textureCount, formatBytes(r.textureBytes).c_str());
         for (const auto& t : r.targets)

@@ -49,6 +49,7 @@ struct RenderReport {
     size_t paintedBytes = 0, paintedMaps = 0, meshMaps = 0;
     std::vector<std::string> liveControls; // channels something in the scene drives (scene/live_controls.h)
     size_t passesSkipped = 0;
+    size_t parametersBaked = 0; // compiled into the passes' programs (render::Renderer::setBakePolicy)
     std::vector<float> frameMs; // the last rendered frames' times, oldest first
 };
 struct DebugActions {

@@ -1,5 +1,6 @@
 #include "gpu/shader_library.h"
 
+#include <algorithm>
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -185,10 +186,29 @@ const Program* ShaderLibrary::program(const std::string& vertex, const std::stri
     return it->second->program ? &it->second->program : nullptr;
 }
 
+const std::vector<std::string>& ShaderLibrary::bakeableUniforms(const std::string& fragment) {
+    auto it = bakeable_.find(fragment);
+    if (it != bakeable_.end()) return it->second;
+    std::vector<std::string> names;
+    try {
+        std::vector<std::string> files;
+        const std::string src = expand(fragment, {}, files, "FRAGMENT_SHADER");
+        static const std::regex baked(R"(\bBAKED_(u_[A-Za-z0-9_]+))");
+        for (auto m = std::sregex_iterator(src.begin(), src.end(), baked); m != std::sregex_iterator(); ++m)
+            names.push_back((*m)[1].str());
+    } catch (const std::runtime_error&) {
+        // A missing file: the program request reports it; nothing is baked.
+    }
+    std::sort(names.begin(), names.end());
+    names.erase(std::unique(names.begin(), names.end()), names.end());
+    return bakeable_.emplace(fragment, std::move(names)).first->second;
+}
+
 int ShaderLibrary::reloadChanged() {
     int n = 0;
     for (auto& [key, v] : variants_) {
         if (newestStamp(v->files) == v->stamp) continue;
+        bakeable_.clear(); // an edited file may guard other uniforms now
         // A failed build leaves v->program as it was: the last good program keeps running.
         if (build(*v)) ++n;
     }
@@ -196,6 +216,7 @@ int ShaderLibrary::reloadChanged() {
 }
 
 int ShaderLibrary::reloadAll() {
+    bakeable_.clear();
     int n = 0;
     for (auto& [key, v] : variants_)
         if (build(*v)) ++n;

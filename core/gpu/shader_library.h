@@ -33,6 +33,19 @@ class ShaderLibrary {
     // Recompiles everything (the "reload" button).
     int reloadAll();
 
+    // The uniforms a shader lets its user compile in as constants: every u_<name> for which the file (its
+    // includes expanded) tests the macro BAKED_u_<name>, whose value then replaces the uniform, for
+    // example
+    //     #ifdef BAKED_u_paintStrokeLength
+    //     const float u_paintStrokeLength = float(BAKED_u_paintStrokeLength);
+    //     #else
+    //     uniform float u_paintStrokeLength;
+    //     #endif
+    // A loop whose count follows from such a constant then has a fixed count, which the compiler unrolls
+    // (on llvmpipe a loop of uniform count costs about as much per step as a texture fetch). Sorted, read
+    // once per file; a reload reads the files again. Empty when the file cannot be read.
+    const std::vector<std::string>& bakeableUniforms(const std::string& fragment);
+
     const std::vector<ShaderDiagnostic>& diagnostics() const { return diagnostics_; }
     size_t variantCount() const { return variants_.size(); }
     size_t compileCount() const { return compiles_; } // successful compiles since start
@@ -58,6 +71,7 @@ class ShaderLibrary {
 
     std::filesystem::path root_;
     std::map<std::string, std::unique_ptr<Variant>> variants_;
+    std::map<std::string, std::vector<std::string>> bakeable_; // fragment file -> bakeable uniforms
     std::vector<ShaderDiagnostic> diagnostics_;
     size_t compiles_ = 0;
 };

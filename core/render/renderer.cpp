@@ -6,7 +6,9 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <stdexcept>
 
@@ -76,6 +78,8 @@ RenderCounts Renderer::counts() const {
     c.uploads = meshes_.stats();
     c.frameBytesUploaded = frameBytesUploaded_;
     for (const GraphPass& p : graph_.passes()) c.passesSkipped += p.skipped ? 1 : 0;
+    c.parametersBaked = parametersBaked_;
+    c.parametersHeldBack = parametersHeldBack_;
     return c;
 }
 
@@ -155,6 +159,7 @@ void Renderer::render(const Scene& scene, const ViewCamera& camera, Extent viewp
     glDisable(GL_SCISSOR_TEST);
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_CULL_FACE);
+    parametersBaked_ = parametersHeldBack_ = 0;
     graph_.execute();
     previousViewProj_ = camera.projection * camera.view;
     ++frames_;
@@ -191,6 +196,49 @@ void Renderer::updatePaper() {
     paperSource_ = source;
 }
 
+std::optional<float> Renderer::numberUniform(const ParamDecl& d) const {
+    if (d.type != ParamType::Float && d.type != ParamType::Int) return std::nullopt;
+    double v = paramNumber(scene_->stylization.params, d);
+    if (d.scalesWithRenderScale) v *= renderScale_;
+    return static_cast<float>(v);
+}
+
+void Renderer::bakeParameters(const PassDecl& pass, std::vector<std::string>& defines) {
+    if (bakePolicy_ == BakePolicy::Off) return;
+    const std::vector<std::string>& names = shaders_.bakeableUniforms(pass.shader);
+    if (names.empty()) return;
+    std::map<std::string, Held>& held = held_[pass.name];
+    std::vector<std::string> baked;
+    for (const std::string& u : names) {
+        const ParamDecl* d = findParam(*style_, u.substr(2));
+        const std::optional<float> v = d ? numberUniform(*d) : std::nullopt;
+        if (!v || !std::isfinite(*v)) continue;
+        auto it = held.find(u);
+        const bool same =
+            it != held.end() && std::bit_cast<uint32_t>(it->second.value) == std::bit_cast<uint32_t>(*v);
+        if (!same) held[u] = {*v, frames_};
+        if (bakePolicy_ == BakePolicy::WhenHeld && (!same || it->second.since == frames_)) {
+            // It changed this frame: a uniform, baked next frame if it holds and the pass has room.
+            parametersHeldBack_ += bakedSets_[pass.name].size() < kMaxBakedVariants ? 1 : 0;
+            continue;
+        }
+        // Nine significant digits give back the same float, which the shader converts with float().
+        char text[32];
+        std::snprintf(text, sizeof text, "%.9g", static_cast<double>(*v));
+        baked.push_back("BAKED_" + u + "=" + text);
+    }
+    if (baked.empty()) return;
+    std::string key;
+    for (const auto& b : baked) key += b + " ";
+    std::set<std::string>& sets = bakedSets_[pass.name];
+    if (!sets.count(key)) {
+        if (sets.size() >= kMaxBakedVariants) return; // values that keep changing: uniforms from now on
+        sets.insert(key);
+    }
+    defines.insert(defines.end(), baked.begin(), baked.end());
+    parametersBaked_ += baked.size();
+}
+
 void Renderer::setParameters(const gpu::Program& program) const {
     const ParamValues& values = scene_->stylization.params;
     auto apply = [&](const ParamDecl& d) {
@@ -198,12 +246,9 @@ void Renderer::setParameters(const gpu::Program& program) const {
         if (!program.has(u)) return;
         switch (d.type) {
         case ParamType::Float:
-        case ParamType::Int: {
-            double v = paramNumber(values, d);
-            if (d.scalesWithRenderScale) v *= renderScale_;
-            program.set(u, static_cast<float>(v));
+        case ParamType::Int:
+            program.set(u, *numberUniform(d));
             break;
-        }
         case ParamType::Bool:
             program.set(u, paramBool(values, d) ? 1 : 0);
             break;
@@ -234,6 +279,8 @@ void Renderer::runFullscreen(const PassDecl& pass, PassContext& ctx) {
     // The code of a control channel's effect only when something in the scene drives it.
     for (ControlChannel c : pass.controls)
         if (live_.test(static_cast<size_t>(c.index()))) defines.push_back("LIVE_" + controlDefineStem(c));
+    // Parameters that hold still are compiled in (setBakePolicy).
+    bakeParameters(pass, defines);
     const gpu::Program* prog = shaders_.program(kFullscreenVs, pass.shader, defines);
     if (!prog) return; // never compiled: the diagnostic is shown; the target keeps its last contents
     prog->use();

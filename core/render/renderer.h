@@ -40,6 +40,12 @@ struct RenderCounts {
     size_t shaderVariants = 0;
     size_t shaderCompiles = 0;
     size_t passesSkipped = 0; // in the last frame: no live control drives them (PassDecl::skipUnless)
+    // In the last frame: parameter uniforms compiled into the passes' programs as constants (see
+    // Renderer::setBakePolicy), summed over the passes.
+    size_t parametersBaked = 0;
+    // In the last frame, under BakePolicy::WhenHeld: values left uniforms because they changed in that
+    // frame, which the next frame bakes if they hold (the editor renders once more for them when idle).
+    size_t parametersHeldBack = 0;
     UploadStats uploads;
     // Bytes uploaded for the last frame: from the end of the frame before (painted ranges the editor
     // uploads between frames) to the end of this one (primitives uploaded on first use).
@@ -100,6 +106,17 @@ class Renderer {
     const ControlSet& liveControls() const { return live_; }
     void setAllControlsLive(bool on) { allControlsLive_ = on; }
     bool allControlsLive() const { return allControlsLive_; }
+    // A number uniform that a pass's shader lets be compiled in (gpu::ShaderLibrary::bakeableUniforms) is
+    // compiled into the pass's program as a constant, so that the loops it
+    // sizes get fixed counts: the same image, faster on llvmpipe. WhenHeld (the default, for the editor and
+    // sequences): once the value has held since an earlier frame, so a value that is changing (a slider
+    // being dragged, an animated parameter) stays a uniform and compiles nothing. Always (a single frame):
+    // from the first frame. At most kMaxBakedVariants sets of baked values are compiled per pass; later
+    // ones stay uniforms. Off: every value is a uniform (for comparisons and tests).
+    enum class BakePolicy { Off, WhenHeld, Always };
+    void setBakePolicy(BakePolicy p) { bakePolicy_ = p; }
+    BakePolicy bakePolicy() const { return bakePolicy_; }
+    static constexpr size_t kMaxBakedVariants = 8;
 
     // Drops GPU copies of meshes and textures (call when the scene is replaced or its topology changes).
     void invalidateScene();
@@ -118,6 +135,10 @@ class Renderer {
     void ensureGraph(const StyleDecl& style, Extent scaled, Extent output);
     void runFullscreen(const PassDecl& pass, PassContext& ctx);
     void setParameters(const gpu::Program& program) const;
+    // The value the uniform u_<name> of a Float or Int parameter gets this frame (x render scale where the
+    // parameter scales with it); nullopt for other parameters and unknown names.
+    std::optional<float> numberUniform(const ParamDecl& d) const;
+    void bakeParameters(const PassDecl& pass, std::vector<std::string>& defines);
     void updatePaper();
 
     gpu::ShaderLibrary& shaders_;
@@ -146,6 +167,14 @@ class Renderer {
     RenderQuality quality_;
     ControlSet live_;
     bool allControlsLive_ = false;
+    BakePolicy bakePolicy_ = BakePolicy::WhenHeld;
+    struct Held {
+        float value = 0.0f;
+        size_t since = 0; // the frame it took this value
+    };
+    std::map<std::string, std::map<std::string, Held>> held_; // pass -> uniform -> its value
+    std::map<std::string, std::set<std::string>> bakedSets_;  // pass -> baked define sets compiled
+    size_t parametersBaked_ = 0, parametersHeldBack_ = 0;     // this frame
     TargetPrecision builtPrecision_ = TargetPrecision::Declared;
 };
 

@@ -35,7 +35,11 @@ vec4 labOf(vec4 c) {
 }
 #endif
 
+#ifdef BAKED_u_paintSmoothing // a constant when baked (Renderer::setBakePolicy)
+const float u_paintSmoothing = float(BAKED_u_paintSmoothing);
+#else
 uniform float u_paintSmoothing;
+#endif
 
 void writeResult(vec4 c) {
 #ifdef HORIZONTAL

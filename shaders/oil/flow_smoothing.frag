@@ -23,7 +23,11 @@ uniform sampler2D u_substrate;
 uniform sampler2D u_pigmentCtrl;
 uniform sampler2D u_paintMask;
 uniform vec3 u_substrateColor;
-uniform float u_paintStrokeLength; // px, x render scale
+#ifdef BAKED_u_paintStrokeLength // a constant when baked (Renderer::setBakePolicy)
+const float u_paintStrokeLength = float(BAKED_u_paintStrokeLength); // px, x render scale
+#else
+uniform float u_paintStrokeLength;
+#endif
 uniform float u_drybrushThreshold;
 
 layout(location = 0) out vec4 o_paint;

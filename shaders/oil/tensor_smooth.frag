@@ -25,7 +25,11 @@ layout(location = 0) out vec4 o_tensor;
 layout(location = 1) out vec4 o_flowEdges;
 #endif
 uniform sampler2D u_abstractionCtrl;
-uniform float u_paintStrokeWidth; // px, x render scale
+#ifdef BAKED_u_paintStrokeWidth // a constant when baked (Renderer::setBakePolicy)
+const float u_paintStrokeWidth = float(BAKED_u_paintStrokeWidth); // px, x render scale
+#else
+uniform float u_paintStrokeWidth;
+#endif
 
 void main() {
     ivec2 p = pixelCoord();

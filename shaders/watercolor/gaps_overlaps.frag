@@ -14,7 +14,11 @@ uniform sampler2D u_stylization;
 uniform sampler2D u_edgeBlur;
 uniform sampler2D u_edgeCtrl;
 uniform sampler2D u_bleeding;
-uniform float u_gapsOverlapsWidth; // x render scale
+#ifdef BAKED_u_gapsOverlapsWidth // a constant when baked (Renderer::setBakePolicy)
+const float u_gapsOverlapsWidth = float(BAKED_u_gapsOverlapsWidth); // x render scale
+#else
+uniform float u_gapsOverlapsWidth;
+#endif
 uniform vec3 u_substrateColor;
 
 layout(location = 0) out vec4 o_stylization;

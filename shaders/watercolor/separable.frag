@@ -28,9 +28,21 @@ uniform sampler2D u_linearDepth;
 uniform sampler2D u_edgeCtrl;
 
 uniform float u_bleedingThreshold;
-uniform float u_bleedingRadius;     // x render scale
-uniform float u_edgeDarkeningWidth; // x render scale
-uniform float u_gapsOverlapsWidth;  // x render scale
+#ifdef BAKED_u_bleedingRadius // a constant when baked (Renderer::setBakePolicy)
+const float u_bleedingRadius = float(BAKED_u_bleedingRadius);     // x render scale
+#else
+uniform float u_bleedingRadius;
+#endif
+#ifdef BAKED_u_edgeDarkeningWidth // a constant when baked (Renderer::setBakePolicy)
+const float u_edgeDarkeningWidth = float(BAKED_u_edgeDarkeningWidth); // x render scale
+#else
+uniform float u_edgeDarkeningWidth;
+#endif
+#ifdef BAKED_u_gapsOverlapsWidth // a constant when baked (Renderer::setBakePolicy)
+const float u_gapsOverlapsWidth = float(BAKED_u_gapsOverlapsWidth);  // x render scale
+#else
+uniform float u_gapsOverlapsWidth;
+#endif
 
 layout(location = 0) out vec4 o_bleeding;
 layout(location = 1) out vec4 o_edgeBlur;
