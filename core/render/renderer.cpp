@@ -207,7 +207,8 @@ void Renderer::bakeParameters(const PassDecl& pass, std::vector<std::string>& de
     if (bakePolicy_ == BakePolicy::Off) return;
     const std::vector<std::string>& names = shaders_.bakeableUniforms(pass.shader);
     if (names.empty()) return;
-    std::map<std::string, Held>& held = held_[pass.name];
+    const std::string where = pass.name + " " + pass.shader; // styles share pass names, not shaders
+    std::map<std::string, Held>& held = held_[where];
     std::vector<std::string> baked;
     for (const std::string& u : names) {
         const ParamDecl* d = findParam(*style_, u.substr(2));
@@ -219,7 +220,7 @@ void Renderer::bakeParameters(const PassDecl& pass, std::vector<std::string>& de
         if (!same) held[u] = {*v, frames_};
         if (bakePolicy_ == BakePolicy::WhenHeld && (!same || it->second.since == frames_)) {
             // It changed this frame: a uniform, baked next frame if it holds and the pass has room.
-            parametersHeldBack_ += bakedSets_[pass.name].size() < kMaxBakedVariants ? 1 : 0;
+            parametersHeldBack_ += bakedSets_[where].size() < kMaxBakedVariants ? 1 : 0;
             continue;
         }
         // Nine significant digits give back the same float, which the shader converts with float().
@@ -230,7 +231,7 @@ void Renderer::bakeParameters(const PassDecl& pass, std::vector<std::string>& de
     if (baked.empty()) return;
     std::string key;
     for (const auto& b : baked) key += b + " ";
-    std::set<std::string>& sets = bakedSets_[pass.name];
+    std::set<std::string>& sets = bakedSets_[where];
     if (!sets.count(key)) {
         if (sets.size() >= kMaxBakedVariants) return; // values that keep changing: uniforms from now on
         sets.insert(key);

@@ -172,8 +172,8 @@ class Renderer {
         float value = 0.0f;
         size_t since = 0; // the frame it took this value
     };
-    std::map<std::string, std::map<std::string, Held>> held_; // pass -> uniform -> its value
-    std::map<std::string, std::set<std::string>> bakedSets_;  // pass -> baked define sets compiled
+    std::map<std::string, std::map<std::string, Held>> held_; // pass and shader -> uniform -> value
+    std::map<std::string, std::set<std::string>> bakedSets_;  // pass and shader -> baked sets compiled
     size_t parametersBaked_ = 0, parametersHeldBack_ = 0;     // this frame
     TargetPrecision builtPrecision_ = TargetPrecision::Declared;
 };
