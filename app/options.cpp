@@ -42,6 +42,7 @@ std::string usage() {
            "  easel render [SCENE] --output PATH [--size WxH] [--scale S] [--target NAME]\n"
            "               [--preset FILE] [--material-preset FILE] [--style NAME] [--param NAME=VALUE]...\n"
            "               [--quality Draft|Preview|Final|none] (default Final: the measured levels)\n"
+           "               [--no-bake] (every parameter a uniform; by default they are compiled in)\n"
            "      render headless; PNG for display targets, EXR for float targets (negative values kept)\n"
            "  easel render [SCENE] --frames A-B[:STEP] --output shot.####.png|.exr [--fps F] [--resume]\n"
            "               [--progress bar|lines|json|none] [--aov NAME[,NAME...]|all] [render options]\n"
