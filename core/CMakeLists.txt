@@ -1,5 +1,5 @@
 # easel_model: the GL-free model (scene, paint, style, io, edit). It links no OpenGL, EGL, GLFW or ImGui,
-# and cmake/CheckGlFree.cmake (run at configure time and as a test) fails the build if one of its files
+# and core/CheckGlFree.cmake (run at configure time and as a test) fails the build if one of its files
 # includes their headers.
 file(GLOB_RECURSE EASEL_MODEL_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/scene/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/paint/*.cpp
@@ -13,11 +13,11 @@ target_compile_definitions(easel_model PUBLIC GLM_ENABLE_EXPERIMENTAL EASEL_SOUR
 easel_target_warnings(easel_model)
 
 set(EASEL_GL_FREE_DIRS scene paint style io edit)
-include(${EASEL_SOURCE_DIR}/cmake/CheckGlFree.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/CheckGlFree.cmake)
 easel_check_gl_free("${CMAKE_CURRENT_SOURCE_DIR}" "${EASEL_GL_FREE_DIRS}")
 
-# One direction of dependency inside core/ (the order is written once, in cmake/CheckCoreOrder.cmake).
-include(${EASEL_SOURCE_DIR}/cmake/CheckCoreOrder.cmake)
+# One direction of dependency inside core/ (the order is written once, in core/CheckCoreOrder.cmake).
+include(${CMAKE_CURRENT_SOURCE_DIR}/CheckCoreOrder.cmake)
 easel_check_core_order("${CMAKE_CURRENT_SOURCE_DIR}")
 
 # easel_render: the only code that speaks OpenGL (gpu/) and the renderer built on it (render/).

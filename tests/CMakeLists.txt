@@ -19,15 +19,15 @@ endfunction()
 easel_add_test_dir(unit unit easel_model)
 
 add_test(NAME model_is_gl_free
-         COMMAND ${CMAKE_COMMAND} -DROOT=${EASEL_SOURCE_DIR}/core -P ${EASEL_SOURCE_DIR}/cmake/CheckGlFree.cmake)
+         COMMAND ${CMAKE_COMMAND} -DROOT=${EASEL_SOURCE_DIR}/core -P ${EASEL_SOURCE_DIR}/core/CheckGlFree.cmake)
 set_tests_properties(model_is_gl_free PROPERTIES LABELS unit)
 add_test(NAME core_dependency_order
-         COMMAND ${CMAKE_COMMAND} -DROOT=${EASEL_SOURCE_DIR}/core -P ${EASEL_SOURCE_DIR}/cmake/CheckCoreOrder.cmake)
+         COMMAND ${CMAKE_COMMAND} -DROOT=${EASEL_SOURCE_DIR}/core -P ${EASEL_SOURCE_DIR}/core/CheckCoreOrder.cmake)
 set_tests_properties(core_dependency_order PROPERTIES LABELS unit)
 # The check itself must fail on a tree where a lower folder includes a higher one (scene -> style).
 add_test(NAME core_dependency_order_refuses_upward_include
          COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/data/core_order_violation
-                 -P ${EASEL_SOURCE_DIR}/cmake/CheckCoreOrder.cmake)
+                 -P ${EASEL_SOURCE_DIR}/core/CheckCoreOrder.cmake)
 set_tests_properties(core_dependency_order_refuses_upward_include
                      PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "scene/upward.h: #include \"style/param.h\"")
 
