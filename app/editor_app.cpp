@@ -246,7 +246,7 @@ int EditorApp::run() {
         if (fw == 0 || fh == 0) continue; // minimised: nothing to draw, nothing to crash on
         if (Clock::now() - lastReloadCheck_ > std::chrono::milliseconds(500)) {
             lastReloadCheck_ = Clock::now();
-            if (shaders_.reloadChanged() > 0 || !shaders_.diagnostics().empty()) sceneDirty_ = true;
+            if (shaders_.reloadChanged() > 0) sceneDirty_ = true;
             if (modified()) recovery_.maybeAutosave(scene_);
         }
         frame();

@@ -126,13 +126,35 @@ void Texture2D::setFilter(GLenum minFilter, GLenum magFilter) {
     glTextureParameteri(id(), GL_TEXTURE_MAG_FILTER, static_cast<GLint>(magFilter));
 }
 
-std::vector<float> Texture2D::readRGBA() const {
+int maxTextureSize() {
+    GLint size = 0;
+    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &size);
+    return size > 0 ? size : 16384;
+}
+
+void Texture2D::readRows(GLenum dataFormat, GLenum dataType, size_t bytesPerTexel, void* out,
+                         size_t maxBytesPerCall) const {
+    // In bands of rows: one call's byte count is a GLsizei, and a float 16384x8640 target is 2.26 GB.
+    if (width_ <= 0 || height_ <= 0) return;
+    const size_t rowBytes = static_cast<size_t>(width_) * bytesPerTexel;
+    const int bandRows =
+        static_cast<int>(std::clamp<size_t>(maxBytesPerCall / rowBytes, 1, static_cast<size_t>(height_)));
+    auto* dst = static_cast<unsigned char*>(out);
+    for (int y = 0; y < height_; y += bandRows) {
+        const int rows = std::min(bandRows, height_ - y);
+        const size_t bytes = rowBytes * static_cast<size_t>(rows);
+        glGetTextureSubImage(id(), 0, 0, y, 0, width_, rows, 1, dataFormat, dataType,
+                             static_cast<GLsizei>(bytes), dst);
+        dst += bytes;
+    }
+}
+
+std::vector<float> Texture2D::readRGBA(size_t maxBytesPerCall) const {
     std::vector<float> out(static_cast<size_t>(width_) * static_cast<size_t>(height_) * 4);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     if (format_ == Format::Depth32F) {
         std::vector<float> d(static_cast<size_t>(width_) * static_cast<size_t>(height_));
-        glGetTextureImage(id(), 0, GL_DEPTH_COMPONENT, GL_FLOAT,
-                          static_cast<GLsizei>(d.size() * sizeof(float)), d.data());
+        readRows(GL_DEPTH_COMPONENT, GL_FLOAT, sizeof(float), d.data(), maxBytesPerCall);
         for (size_t i = 0; i < d.size(); ++i)
             out[i * 4] = out[i * 4 + 1] = out[i * 4 + 2] = d[i], out[i * 4 + 3] = 1.0f;
         return out;
@@ -141,15 +163,13 @@ std::vector<float> Texture2D::readRGBA() const {
         // Bytes, converted here: a quarter of the data to read back, and the driver's fast path (llvmpipe
         // converts to float row by row). The same values: b / 255.
         std::vector<unsigned char> bytes(out.size());
-        glGetTextureImage(id(), 0, GL_RGBA, GL_UNSIGNED_BYTE, static_cast<GLsizei>(bytes.size()),
-                          bytes.data());
+        readRows(GL_RGBA, GL_UNSIGNED_BYTE, 4, bytes.data(), maxBytesPerCall);
         float table[256];
         for (int b = 0; b < 256; ++b) table[b] = static_cast<float>(b) / 255.0f;
         for (size_t i = 0; i < bytes.size(); ++i) out[i] = table[bytes[i]];
         return out;
     }
-    glGetTextureImage(id(), 0, GL_RGBA, GL_FLOAT, static_cast<GLsizei>(out.size() * sizeof(float)),
-                      out.data());
+    readRows(GL_RGBA, GL_FLOAT, 4 * sizeof(float), out.data(), maxBytesPerCall);
     return out;
 }
 

@@ -53,6 +53,8 @@ GLenum internalFormat(Format f);
 size_t bytesPerPixel(Format f);
 bool isFloatFormat(Format f);
 const char* formatName(Format f);
+// The largest texture width or height the current context allows (GL_MAX_TEXTURE_SIZE).
+int maxTextureSize();
 
 class Texture2D {
   public:
@@ -70,10 +72,13 @@ class Texture2D {
     void setWrap(GLenum wrap);
     void setFilter(GLenum minFilter, GLenum magFilter);
     void bind(int unit) const { glBindTextureUnit(static_cast<GLuint>(unit), handle_.id()); }
-    // Reads the whole level 0 as float RGBA, row 0 at the bottom (GL convention).
-    std::vector<float> readRGBA() const;
+    // Reads the whole level 0 as float RGBA, row 0 at the bottom (GL convention), in bands of whole rows
+    // of at most maxBytesPerCall (at least one row): a single call's size is a GLsizei.
+    std::vector<float> readRGBA(size_t maxBytesPerCall = size_t{1} << 30) const;
 
   private:
+    void readRows(GLenum dataFormat, GLenum dataType, size_t bytesPerTexel, void* out,
+                  size_t maxBytesPerCall) const;
     Handle<deleteTexture> handle_;
     int width_ = 0, height_ = 0;
     Format format_ = Format::RGBA8;

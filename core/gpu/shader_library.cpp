@@ -142,6 +142,12 @@ bool ShaderLibrary::build(Variant& v) {
         if (!flog.empty()) log += translateLog(flog, ffiles);
     } catch (const std::exception& e) {
         log = e.what();
+        // The files read up to the failure (the one with the missing include among them): the variant is
+        // built again when one of them changes, not on every reload check.
+        all = vfiles;
+        all.insert(all.end(), ffiles.begin(), ffiles.end());
+        v.files = all;
+        v.stamp = newestStamp(all);
     }
     if (vs && fsh) {
         GLuint p = glCreateProgram();
@@ -210,9 +216,15 @@ int ShaderLibrary::reloadChanged() {
         if (newestStamp(v->files) == v->stamp) continue;
         bakeable_.clear(); // an edited file may guard other uniforms now
         // A failed build leaves v->program as it was: the last good program keeps running.
-        if (build(*v)) ++n;
+        build(*v);
+        ++n;
     }
     return n;
+}
+
+size_t ShaderLibrary::variantCount() const {
+    return static_cast<size_t>(std::count_if(variants_.begin(), variants_.end(),
+                                             [](const auto& kv) { return bool(kv.second->program); }));
 }
 
 int ShaderLibrary::reloadAll() {
@@ -226,6 +238,7 @@ int ShaderLibrary::reloadAll() {
 std::vector<std::string> ShaderLibrary::variantNames() const {
     std::vector<std::string> names;
     for (const auto& [key, v] : variants_) {
+        if (!v->program) continue; // never compiled: only in diagnostics()
         std::string n = v->fragment;
         for (const auto& d : v->defines) n += " " + d;
         names.push_back(n);

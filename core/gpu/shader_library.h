@@ -28,7 +28,8 @@ class ShaderLibrary {
                            const std::vector<std::string>& defines = {});
 
     // Recompiles every variant whose files (or included files) changed on disk. A failing variant keeps its
-    // previous program. Returns the number of variants recompiled successfully.
+    // previous program (and its diagnostic is replaced). Returns the number of variants rebuilt, failed or
+    // not: the frame needs rendering again only then.
     int reloadChanged();
     // Recompiles everything (the "reload" button).
     int reloadAll();
@@ -47,7 +48,8 @@ class ShaderLibrary {
     const std::vector<std::string>& bakeableUniforms(const std::string& fragment);
 
     const std::vector<ShaderDiagnostic>& diagnostics() const { return diagnostics_; }
-    size_t variantCount() const { return variants_.size(); }
+    // Variants that hold a program (a variant that never compiled is only in diagnostics()).
+    size_t variantCount() const;
     size_t compileCount() const { return compiles_; } // successful compiles since start
     std::vector<std::string> variantNames() const;
 

@@ -305,13 +305,14 @@ bool PassGraph::isSkipped(const std::string& pass) const {
     return i >= 0 && passes_[static_cast<size_t>(i)].skipped;
 }
 
-void PassGraph::bindOutputs(const GraphPass& p, std::vector<int>& writeIndex) {
+void PassGraph::bindOutputs(const GraphPass& p, const std::vector<std::string>& outputs,
+                            std::vector<int>& writeIndex) {
     writeIndex.clear();
     int colour = 0;
     glNamedFramebufferTexture(fbo_.id(), GL_DEPTH_ATTACHMENT, 0, 0);
     for (int i = 0; i < 8; ++i)
         glNamedFramebufferTexture(fbo_.id(), static_cast<GLenum>(GL_COLOR_ATTACHMENT0 + i), 0, 0);
-    for (const auto& name : p.decl.outputs) {
+    for (const auto& name : outputs) {
         Physical& ph = physical_.at(name);
         // A target this pass also reads is written into its other copy (ping-pong).
         int w = ph.readAndWritten &&
@@ -345,11 +346,18 @@ void PassGraph::execute() {
             t.cpuMs = 0.0;
             continue;
         }
+        // A pass passed through reads its first input and writes its first output only, as plan() counts
+        // it: its other outputs keep their textures and contents (binding them would flip a ping-pong
+        // target to the copy nobody wrote, and leave undefined values in the rest).
+        const std::vector<std::string> reads =
+            passThrough ? std::vector<std::string>{p.decl.inputs.front()} : p.decl.inputs;
+        const std::vector<std::string> writes =
+            passThrough ? std::vector<std::string>{p.decl.outputs.front()} : p.decl.outputs;
         PassContext ctx{*this, {}, {}};
-        for (const auto& name : p.decl.inputs) ctx.inputs[name] = target(name);
+        for (const auto& name : reads) ctx.inputs[name] = target(name);
         queries_[i].begin();
-        bindOutputs(p, writeIndex);
-        const Physical& first = physical_.at(p.decl.outputs.front());
+        bindOutputs(p, writes, writeIndex);
+        const Physical& first = physical_.at(writes.front());
         ctx.extent = extentOf(first.decl);
         glViewport(0, 0, ctx.extent.width, ctx.extent.height);
         if (passThrough) {
@@ -358,8 +366,7 @@ void PassGraph::execute() {
             p.execute(ctx);
         }
         queries_[i].end();
-        for (size_t o = 0; o < p.decl.outputs.size(); ++o)
-            physical_.at(p.decl.outputs[o]).current = writeIndex[o];
+        for (size_t o = 0; o < writes.size(); ++o) physical_.at(writes[o]).current = writeIndex[o];
         auto cpu1 = std::chrono::steady_clock::now();
         t.cpuMs = std::chrono::duration<double, std::milli>(cpu1 - cpu0).count();
         double g = queries_[i].lastMs();

@@ -151,7 +151,9 @@ class PassGraph {
         if (d.size == TargetSize::Fixed) return {std::max(d.width, 1), std::max(d.height, 1)};
         return d.size == TargetSize::Output ? output_ : scaled_;
     }
-    void bindOutputs(const GraphPass& p, std::vector<int>& writeIndex);
+    // Attaches `outputs` (of pass p) for writing; writeIndex gets the copy each one writes.
+    void bindOutputs(const GraphPass& p, const std::vector<std::string>& outputs,
+                     std::vector<int>& writeIndex);
 
     std::vector<GraphPass> passes_;
     std::map<std::string, Physical> physical_;

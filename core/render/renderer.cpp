@@ -131,8 +131,16 @@ void Renderer::render(const Scene& scene, const ViewCamera& camera, Extent viewp
     scale = std::clamp(std::isfinite(scale) ? scale : 1.0f, 0.25f, 2.0f);
     viewport.width = std::clamp(viewport.width, 1, 16384);
     viewport.height = std::clamp(viewport.height, 1, 16384);
-    Extent scaled{std::max(1, static_cast<int>(std::lround(viewport.width * scale))),
-                  std::max(1, static_cast<int>(std::lround(viewport.height * scale)))};
+    // The internal targets must fit the driver's texture limit: a render scale above 1 on a large
+    // viewport (8K at 2x) is lowered to the largest that fits, and the parameters scale with it.
+    const float largest = static_cast<float>(gpu::maxTextureSize());
+    scale = std::min(
+        {scale, largest / static_cast<float>(viewport.width), largest / static_cast<float>(viewport.height)});
+    const auto fit = [&](int size) {
+        return std::clamp(static_cast<int>(std::lround(static_cast<float>(size) * scale)), 1,
+                          static_cast<int>(largest));
+    };
+    Extent scaled{fit(viewport.width), fit(viewport.height)};
     scene_ = &scene;
     style_ = style;
     camera_ = camera;
@@ -358,8 +366,12 @@ const gpu::Texture2D& Renderer::present(const DebugView& view, const EditorOverl
         if (!editorOverlay->selection.empty())
             drawSelectionOutline(*editorOverlay->scene, editorOverlay->selection);
     }
-    if (!editorOverlay || editorOverlay->selection.empty())
-        selectionMask_ = gpu::Texture2D(); // nothing selected: no mask
+    if (!editorOverlay || editorOverlay->selection.empty()) {
+        // Nothing selected: no mask. The framebuffer goes first: a texture deleted while attached to a
+        // framebuffer that is not bound keeps its storage until it is detached.
+        selectionFbo_ = gpu::Framebuffer();
+        selectionMask_ = gpu::Texture2D();
+    }
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     return present_;
 }

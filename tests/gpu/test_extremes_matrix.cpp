@@ -9,6 +9,7 @@
 #include "render_helpers.h"
 #include "scene/primitives.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <functional>
 #include <sstream>
@@ -72,6 +73,12 @@ TEST_F(ExtremesMatrix, SizesAndScales) {
         // Large: a 4096-wide strip at scale 2 (8192-texel kernels' rows) and a 2048x2048 output.
         expectFinite(renderer, shaders, scene, 4096, 8, 2.0f, "4096x8 scale 2", true);
         expectFinite(renderer, shaders, scene, 2048, 2048, 0.25f, "2048x2048 scale 0.25", true);
+        // Beyond the driver's texture limit: a viewport as wide as the limit at scale 2 renders at the limit
+        // (the scale lowered to fit), with no GL error (the fixture fails on one).
+        const int limit = gpu::maxTextureSize(), wide = std::min(limit, 16384);
+        expectFinite(renderer, shaders, scene, wide, 2, 2.0f, std::to_string(wide) + "x2 scale 2", true);
+        EXPECT_LE(renderer.graph().scaledExtent().width, limit);
+        EXPECT_EQ(renderer.graph().scaledExtent().width, std::min(limit, 2 * wide));
     }
 }
 

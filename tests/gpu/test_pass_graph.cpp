@@ -190,6 +190,39 @@ TEST_F(PassGraphTest, DisabledPassIsSkippedOrPassesItsInputThrough) {
     EXPECT_FALSE(g.timings()[1].enabled);
 }
 
+// A switched-off pass with several outputs (like the framework's adjustLoad: stylization, linearDepth,
+// substrate) passes its first input to its first output and leaves the others alone: a ping-pong output it
+// also reads keeps the copy the earlier pass wrote, frame after frame, and nothing else is drawn into.
+TEST_F(PassGraphTest, ADisabledPassWithSeveralOutputsWritesOnlyItsFirst) {
+    PassGraph g;
+    g.setCopyFunction([](const gpu::Texture2D&, Extent) {
+        const float v[4] = {7, 7, 7, 7};
+        glClearBufferfv(GL_COLOR, 0, v);
+    });
+    GraphPass source;
+    source.decl.name = source.decl.label = "source";
+    source.decl.outputs = {"s", "d"};
+    source.execute = [](PassContext&) {
+        const float one[4] = {1, 1, 1, 1}, two[4] = {2, 2, 2, 2};
+        glClearBufferfv(GL_COLOR, 0, one);
+        glClearBufferfv(GL_COLOR, 1, two);
+    };
+    std::vector<std::string> log;
+    std::vector<GraphPass> passes;
+    passes.push_back(std::move(source));
+    passes.push_back(fill("adjust", {"s", "d"}, {"t", "d", "sub"}, 5.0f, log));
+    passes.push_back(fill("after", {"t", "d", "sub"}, {"out"}, 6.0f, log));
+    g.build(std::move(passes), {target("s"), target("d"), target("t"), target("sub"), target("out")}, {4, 4},
+            {4, 4});
+    ASSERT_TRUE(g.setEnabled("adjust", false));
+    for (int frame = 0; frame < 3; ++frame) {
+        g.execute();
+        EXPECT_FLOAT_EQ(g.target("t")->readRGBA()[0], 7.0f) << "frame " << frame; // passed through
+        EXPECT_FLOAT_EQ(g.target("d")->readRGBA()[0], 2.0f) << "frame " << frame; // source's copy
+    }
+    EXPECT_EQ(log, (std::vector<std::string>{"after", "after", "after"}));
+}
+
 // The renderer skips a pass whose effects no live control drives: like a disabled pass, whatever the
 // user's switch, which it leaves alone; unskipped, the pass runs again.
 TEST_F(PassGraphTest, ASkippedPassRunsNoMoreUntilUnskippedAndKeepsItsEnabledState) {

@@ -62,7 +62,7 @@ TEST_F(ShaderLibraryTest, BrokenEditKeepsLastGoodProgramAndReportsFileAndLine) {
     write("lib/colour.glsl", "vec4 colour() {\n  return vec4(COLOUR_VALUE) +* ;\n}\n");
     ASSERT_NE(before, fs::last_write_time(root / "lib/colour.glsl"));
     int reloaded = lib.reloadChanged();
-    EXPECT_EQ(reloaded, 0);
+    EXPECT_EQ(reloaded, 1); // rebuilt, and failed
     const gpu::Program* after = lib.program("fs.vert", "pass.frag");
     ASSERT_NE(after, nullptr);
     EXPECT_EQ(after->id(), good); // the last good program keeps running
@@ -85,4 +85,15 @@ TEST_F(ShaderLibraryTest, MissingIncludeAndRecursionAreReported) {
     ASSERT_EQ(lib.diagnostics().size(), 2u);
     EXPECT_NE(lib.diagnostics()[0].log.find("missing.frag:1"), std::string::npos);
     EXPECT_NE(lib.diagnostics()[1].log.find("recursive"), std::string::npos);
+    EXPECT_EQ(lib.variantCount(), 0u); // nothing compiled
+    // Nothing changed on disk: nothing is built again (the editor checks twice a second).
+    EXPECT_EQ(lib.reloadChanged(), 0);
+    EXPECT_EQ(lib.reloadChanged(), 0);
+    // Fixing the file with the missing include builds that variant.
+    write("missing.frag", "out vec4 o; void main() { o = vec4(1); }\n");
+    EXPECT_EQ(lib.reloadChanged(), 1);
+    EXPECT_NE(lib.program("fs.vert", "missing.frag"), nullptr);
+    EXPECT_EQ(lib.variantCount(), 1u);
+    ASSERT_EQ(lib.diagnostics().size(), 1u);
+    EXPECT_NE(lib.diagnostics()[0].log.find("recursive"), std::string::npos);
 }
