@@ -33,10 +33,9 @@ void EditorApp::replaceScene(Scene scene, const std::string& path) {
     painting_ = false;
     lastParam_.clear();
     lastParamTarget_ = "style";
-    dragName_.clear();
-    dragStart_.reset();
-    transformBeforeEdit_.reset();
-    colourBeforeEdit_.reset();
+    styleEdit_.reset();
+    transformEdit_.reset();
+    materialEdit_.reset();
     message_.clear();
     sceneDirty_ = presentDirty_ = true;
 }
@@ -88,6 +87,10 @@ void EditorApp::newScene() {
 }
 
 void EditorApp::requestQuit() {
+    if (renderJob_ && renderJob_->running()) {
+        askStopRender_ = true; // File > Render is still writing frames: ask before they stop
+        return;
+    }
     requestDiscard([this] {
         recovery_.discard(); // the user chose to leave without saving: the autosave goes too
         quit_ = true;

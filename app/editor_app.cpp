@@ -51,6 +51,9 @@ EditorApp::EditorApp(const Options& o)
 }
 
 EditorApp::~EditorApp() {
+    // A File > Render still running owns GL objects: it ends (its last frame written) while the context
+    // it was made in is still there; the members after it, the window among them, go before it.
+    if (renderJob_) renderJob_->cancel(), renderJob_->finish(), renderJob_.reset();
     ImGui_ImplOpenGL3_Shutdown();
     ImGui_ImplGlfw_Shutdown();
     ImGui::DestroyContext();
@@ -243,7 +246,15 @@ int EditorApp::run() {
             glfwWaitEventsTimeout(loading ? 0.05 : 0.5); // a load in the background: look again soon
         int fw = 0, fh = 0;
         window_.framebufferSize(fw, fh);
-        if (fw == 0 || fh == 0) continue; // minimised: nothing to draw, nothing to crash on
+        if (fw == 0 || fh == 0) {
+            // Minimised: nothing to draw. A close asked from the taskbar brings the window back to ask
+            // about unsaved changes; else the loop sleeps between events (a render still steps).
+            if (closeRequested_)
+                glfwRestoreWindow(window_.window());
+            else if (!renderJob_)
+                glfwWaitEventsTimeout(0.1);
+            continue;
+        }
         if (Clock::now() - lastReloadCheck_ > std::chrono::milliseconds(500)) {
             lastReloadCheck_ = Clock::now();
             if (shaders_.reloadChanged() > 0) sceneDirty_ = true;

@@ -56,6 +56,15 @@ void EditorApp::handleViewportInput(ImVec2 origin, ImVec2 size) {
     bool hovered = ImGui::IsItemHovered();
     ImVec2 m = io.MousePos;
     glm::vec2 uv((m.x - origin.x) / std::max(size.x, 1.0f), (m.y - origin.y) / std::max(size.y, 1.0f));
+    // The tool changed while the button was down (B, W/E/R, the brush's checkbox): what the old tool was
+    // doing ends here, since its release will never reach it. A stroke keeps what it painted (one undo
+    // step, as a release would make); a handle drag is cancelled, as Esc does.
+    if (!brushPanel_.active() && (painting_ || editor_.inStroke())) {
+        if (editor_.inStroke()) editor_.endStroke();
+        pointerStroke_.reset();
+        painting_ = false;
+    }
+    if (brushPanel_.active() && gizmo_.dragging()) gizmo_.cancel(editor_), sceneDirty_ = true;
     if (hovered && (io.KeyAlt || io.MouseWheel != 0.0f) && lookThrough_ >= 0) leaveLookThrough();
     if (hovered && io.KeyAlt) {
         if (ImGui::IsMouseDown(ImGuiMouseButton_Left))
@@ -122,7 +131,9 @@ void EditorApp::setTool(GizmoMode mode) {
 
 void EditorApp::handleShortcuts() {
     ImGuiIO& io = ImGui::GetIO();
-    if (io.WantTextInput) return;
+    // Typing, or a dialog open (file browser, unsaved changes, loading): the keys are the dialog's, and the
+    // scene behind it must not change under it.
+    if (io.WantTextInput || ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId)) return;
     bool ctrl = io.KeyCtrl;
     if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_Z)) io.KeyShift ? editor_.redo() : editor_.undo();
     if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_Y)) editor_.redo();
@@ -133,10 +144,12 @@ void EditorApp::handleShortcuts() {
     if (ImGui::IsKeyPressed(GLFW_KEY_F1)) showHelp_ = !showHelp_;
     if (ImGui::IsKeyPressed(GLFW_KEY_F12)) openRenderDialog();
     if (!ctrl && ImGui::IsKeyPressed(GLFW_KEY_F)) frameNodes(editor_.selection());
-    if (ImGui::IsKeyPressed(GLFW_KEY_DELETE) && !editor_.selection().empty()) {
+    // Not while a handle drag or a stroke holds a node: deleting or duplicating renumbers the nodes.
+    const bool holding = gizmo_.dragging() || editor_.inStroke();
+    if (!holding && ImGui::IsKeyPressed(GLFW_KEY_DELETE) && !editor_.selection().empty()) {
         if (auto err = editor_.deleteNodes(editor_.selection())) setMessage(*err);
     }
-    if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_D) && !editor_.selection().empty()) {
+    if (!holding && ctrl && ImGui::IsKeyPressed(GLFW_KEY_D) && !editor_.selection().empty()) {
         if (auto err = editor_.duplicateNodes(editor_.selection())) setMessage(*err);
     }
     if (!ctrl && ImGui::IsKeyPressed(GLFW_KEY_B)) brushPanel_.toggle();

@@ -16,6 +16,19 @@
 #include <filesystem>
 
 namespace easel::app {
+namespace {
+
+// Every number of a transform is finite (a typed value can overflow to inf): only such a one is previewed.
+bool finite(const Transform& t) {
+    const glm::mat4 trs(glm::vec4(t.translation, 1.0f), glm::vec4(t.scale, 1.0f),
+                        glm::vec4(t.rotation.x, t.rotation.y, t.rotation.z, t.rotation.w), glm::vec4(1.0f));
+    for (const glm::mat4& m : {trs, t.matrix})
+        for (int c = 0; c < 4; ++c)
+            if (glm::any(glm::isnan(m[c])) || glm::any(glm::isinf(m[c]))) return false;
+    return true;
+}
+
+} // namespace
 
 void EditorApp::drawMenu() {
     if (!ImGui::BeginMainMenuBar()) return;
@@ -171,18 +184,7 @@ void EditorApp::drawLeftPanel(float top, float height) {
             int n = editor_.selection().front();
             const Node& node = scene_.nodes[static_cast<size_t>(n)];
             ImGui::Text("%s", node.name.c_str());
-            if (auto t = ui::drawTransform(scene_, n)) {
-                scene_.nodes[static_cast<size_t>(n)].transform = t->transform; // live preview
-                sceneDirty_ = true;
-                if (t->commit) {
-                    scene_.nodes[static_cast<size_t>(n)].transform =
-                        transformBeforeEdit_.value_or(t->transform);
-                    editor_.setTransform(n, t->transform);
-                    transformBeforeEdit_.reset();
-                } else if (!transformBeforeEdit_) {
-                    transformBeforeEdit_ = node.transform;
-                }
-            }
+            if (auto t = ui::drawTransform(scene_, n)) editTransform(n, t->transform, t->commit);
             if (node.mesh >= 0 && !scene_.meshes[static_cast<size_t>(node.mesh)].primitives.empty()) {
                 int mi = scene_.meshes[static_cast<size_t>(node.mesh)].primitives.front().material;
                 if (mi >= 0 && static_cast<size_t>(mi) < scene_.materials.size()) {
@@ -191,15 +193,14 @@ void EditorApp::drawLeftPanel(float top, float height) {
                     // A colour drag previews live and becomes one undo step when it ends.
                     glm::vec4 base = m.baseColorFactor;
                     if (ImGui::ColorEdit4("Base colour", &base.x)) {
-                        if (!colourBeforeEdit_) colourBeforeEdit_ = m.baseColorFactor;
+                        materialEdit_.preview(m);
                         m.baseColorFactor = base;
                         editor_.changes().markMaterial(mi);
                     }
-                    if (ImGui::IsItemDeactivatedAfterEdit() && colourBeforeEdit_) {
+                    if (ImGui::IsItemDeactivatedAfterEdit() && materialEdit_.active()) {
                         Material edited = m;
-                        m.baseColorFactor = *colourBeforeEdit_;
-                        colourBeforeEdit_.reset();
-                        editor_.setMaterial(mi, edited, "Base colour");
+                        m = materialEdit_.finish(m);
+                        if (auto err = editor_.setMaterial(mi, edited, "Base colour")) setMessage(*err);
                     }
                     materialPanel_.drawEmission(editor_, mi);
                     const ui::ParamKeyMarks materialKeys{
@@ -207,13 +208,7 @@ void EditorApp::drawLeftPanel(float top, float height) {
                         keyFrame(scene_.timeline.time, scene_.timeline.fps)};
                     for (const auto& e :
                          ui::drawParamSet(materialParams(m.kind), m.painterly, "material", &materialKeys)) {
-                        if (e.commit) {
-                            editor_.setMaterialParam(mi, e.name, e.value);
-                            lastParam_ = e.name;
-                            lastParamTarget_ = "material:" + std::to_string(mi);
-                        } else {
-                            m.painterly[e.name] = e.value, editor_.changes().markMaterial(mi);
-                        }
+                        editMaterialParam(mi, e);
                     }
                     if (ImGui::TreeNode("NoiseFX")) {
                         materialPanel_.drawNoise(editor_, findStyle(scene_.stylization.style), mi);
@@ -234,6 +229,53 @@ void EditorApp::drawLeftPanel(float top, float height) {
         }
     }
     ImGui::End();
+}
+
+// A drag writes its live values into the scene for the renderer; its release puts back the value from before
+// the drag and edits through the Editor, which records before and after: one undo step.
+void EditorApp::editStyleParam(const ui::ParamEdit& e) {
+    ParamValues& live = scene_.stylization.params;
+    if (!e.commit) {
+        styleEdit_.preview(live);
+        live[e.name] = e.value;
+        editor_.changes().markStylization();
+        return;
+    }
+    live = styleEdit_.finish(live);
+    std::string warning;
+    if (auto err = editor_.setParam(e.name, e.value, &warning))
+        setMessage(*err);
+    else if (!warning.empty())
+        setMessage(warning);
+    lastParam_ = e.name;
+    lastParamTarget_ = "style";
+}
+
+void EditorApp::editMaterialParam(int material, const ui::ParamEdit& e) {
+    Material& live = scene_.materials.at(static_cast<size_t>(material));
+    if (!e.commit) {
+        materialEdit_.preview(live);
+        live.painterly[e.name] = e.value;
+        editor_.changes().markMaterial(material);
+        return;
+    }
+    live = materialEdit_.finish(live);
+    if (auto err = editor_.setMaterialParam(material, e.name, e.value)) setMessage(*err);
+    lastParam_ = e.name;
+    lastParamTarget_ = "material:" + std::to_string(material);
+}
+
+void EditorApp::editTransform(int node, const Transform& t, bool commit) {
+    Transform& live = scene_.nodes.at(static_cast<size_t>(node)).transform;
+    sceneDirty_ = true;
+    if (!commit) {
+        if (!finite(t)) return; // a typed 1e39 (inf) is never shown; the release refuses it with a message
+        transformEdit_.preview(live);
+        live = t;
+        return;
+    }
+    live = transformEdit_.finish(live);
+    if (auto err = editor_.setTransform(node, t)) setMessage(*err);
 }
 
 void EditorApp::drawCreatePanel() {
@@ -282,33 +324,8 @@ void EditorApp::drawRightPanel(float top, float height) {
             const ui::ParamKeyMarks styleKeys{keyedParams(scene_, "style"),
                                               keyFrame(scene_.timeline.time, scene_.timeline.fps)};
             auto edit = [&](const ParamSet& set, const char* id) {
-                for (const auto& e : ui::drawParamSet(set, scene_.stylization.params, id, &styleKeys)) {
-                    if (dragName_ != e.name) {
-                        auto it = scene_.stylization.params.find(e.name);
-                        dragStart_ =
-                            it == scene_.stylization.params.end() ? std::nullopt : std::optional(it->second);
-                        dragName_ = e.name;
-                    }
-                    if (e.commit) {
-                        // Put back the value from before the drag so that the history records before/after.
-                        if (dragStart_)
-                            scene_.stylization.params[e.name] = *dragStart_;
-                        else
-                            scene_.stylization.params.erase(e.name);
-                        std::string warning;
-                        if (auto err = editor_.setParam(e.name, e.value, &warning))
-                            setMessage(*err);
-                        else if (!warning.empty())
-                            setMessage(warning);
-                        lastParam_ = e.name;
-                        lastParamTarget_ = "style";
-                        dragName_.clear();
-                        dragStart_.reset();
-                    } else {
-                        scene_.stylization.params[e.name] = e.value; // live preview while dragging
-                        editor_.changes().markStylization();
-                    }
-                }
+                for (const auto& e : ui::drawParamSet(set, scene_.stylization.params, id, &styleKeys))
+                    editStyleParam(e);
             };
             if (style && !style->params.decls().empty()) {
                 sectionTitle(style->label.c_str());
@@ -417,7 +434,8 @@ void EditorApp::drawModals() {
         }
         browserIntent_ = BrowserIntent::None;
     }
-    if (!browser_.isOpen() && browserIntent_ == BrowserIntent::None && !askOverwrite_ && pendingAfterSave_) {
+    if (!browser_.isOpen() && browserIntent_ == BrowserIntent::None && !askOverwrite_ &&
+        !ImGui::IsPopupOpen("Overwrite?") && pendingAfterSave_) {
         // Save As on behalf of the unsaved-changes prompt ended: go on only if the scene was saved.
         auto then = std::move(pendingAfterSave_);
         pendingAfterSave_ = nullptr;
@@ -432,6 +450,23 @@ void EditorApp::drawModals() {
         if (ImGui::Button("Replace")) saveTo(overwritePath_), ImGui::CloseCurrentPopup();
         ImGui::SameLine();
         if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape)))
+            ImGui::CloseCurrentPopup();
+        ImGui::EndPopup();
+    }
+    if (askStopRender_) {
+        ImGui::OpenPopup("Render running");
+        askStopRender_ = false;
+    }
+    if (ImGui::BeginPopupModal("Render running", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+        ImGui::TextUnformatted("File > Render is still writing frames. Stop it and quit?");
+        ImGui::TextDisabled("The frame being written completes; the frames already written stay.");
+        if (ImGui::Button("Stop and quit")) {
+            ImGui::CloseCurrentPopup();
+            if (renderJob_) renderJob_->cancel(), renderJob_->finish();
+            requestQuit(); // on to the unsaved-changes question, if any
+        }
+        ImGui::SameLine();
+        if (ImGui::Button("Keep rendering") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape)))
             ImGui::CloseCurrentPopup();
         ImGui::EndPopup();
     }

@@ -113,6 +113,7 @@ class AppScriptHost : public ScriptHost {
             if (op == "pointer") return pointer(command);
             if (op == "tool") return tool(command);
             if (op == "drag") return drag(command);
+            if (op == "slide") return slide(command);
             if (op == "quit") {
                 app_.quit_ = true;
                 return std::nullopt;
@@ -341,6 +342,54 @@ class AppScriptHost : public ScriptHost {
         for (int k = 1; k <= 4; ++k) {
             glm::vec2 p = start + by * (static_cast<float>(k) / 4.0f);
             app_.queuePointer(k < 4 ? PointerEvent::Kind::Move : PointerEvent::Kind::Release, p.x, p.y);
+        }
+        return std::nullopt;
+    }
+
+    // {"op":"slide","param":NAME,"values":[v, ...]}: a style (or framework) parameter's slider dragged
+    // through the values, one editor frame each, and released at the last, through the code the panel runs;
+    // with "material":NAME|INDEX the material attribute of that name. {"op":"slide","transform":
+    // "translation"|"scale","values":[[x,y,z], ...]}: the Attributes panel's field of the one selected node.
+    EditError slide(const nlohmann::json& command) {
+        const nlohmann::json values = command.value("values", nlohmann::json());
+        if (!values.is_array() || values.empty())
+            return std::string("field 'values' must be a non-empty array");
+        if (command.contains("transform")) {
+            const std::string field = command.value("transform", std::string());
+            if (field != "translation" && field != "scale")
+                return "field 'transform': '" + field + "' is not translation or scale";
+            if (app_.editor_.selection().size() != 1)
+                return std::string("slide a transform: select one node");
+            const int node = app_.editor_.selection().front();
+            for (size_t i = 0; i < values.size(); ++i) {
+                const auto& v = values[i];
+                if (!v.is_array() || v.size() != 3 || !v[0].is_number() || !v[1].is_number() ||
+                    !v[2].is_number())
+                    return std::string("each value must be [x, y, z]");
+                Transform t = app_.scene_.nodes[static_cast<size_t>(node)].transform;
+                (field == "translation" ? t.translation : t.scale) =
+                    glm::vec3(v[0].get<float>(), v[1].get<float>(), v[2].get<float>());
+                app_.editTransform(node, t, i + 1 == values.size());
+                afterCommand();
+            }
+            return std::nullopt;
+        }
+        const std::string name = command.value("param", std::string());
+        if (name.empty()) return std::string("missing field 'param' (or 'transform')");
+        int material = -1;
+        if (command.contains("material")) {
+            const auto& m = command["material"];
+            for (size_t i = 0; i < app_.scene_.materials.size(); ++i)
+                if ((m.is_string() && app_.scene_.materials[i].name == m.get<std::string>()) ||
+                    (m.is_number_integer() && m.get<int>() == static_cast<int>(i)))
+                    material = static_cast<int>(i);
+            if (material < 0) return "no material " + m.dump();
+        }
+        for (size_t i = 0; i < values.size(); ++i) {
+            if (!values[i].is_number()) return std::string("each value must be a number");
+            const ui::ParamEdit e{name, values[i].get<double>(), i + 1 == values.size()};
+            material < 0 ? app_.editStyleParam(e) : app_.editMaterialParam(material, e);
+            afterCommand();
         }
         return std::nullopt;
     }

@@ -9,6 +9,7 @@
 //   editor_render.cpp       File > Render: the dialog and the render job it steps, one renderer call a frame
 //   editor_script_host.cpp  script commands that need the application (open, save, screenshot, quit)
 #include "brush_panel.h"
+#include "drag_preview.h"
 #include "edit/editor.h"
 #include "edit/gizmo.h"
 #include "edit/pointer_stroke.h"
@@ -166,7 +167,7 @@ class EditorApp {
     std::function<void()> pendingDiscard_;   // what "Discard" (or a successful "Save") goes on to do
     std::function<void()> pendingAfterSave_; // set while Save As runs on behalf of the unsaved-changes prompt
     std::string overwritePath_;              // Save As chose an existing file: confirm first
-    bool askDiscard_ = false, askOverwrite_ = false, quit_ = false;
+    bool askDiscard_ = false, askOverwrite_ = false, askStopRender_ = false, quit_ = false;
     std::string title_;
     float leftW_ = 300.0f, rightW_ = 390.0f; // side panel widths (the artist can drag them)
     bool showHelp_ = false, showWarnings_ = false;
@@ -200,13 +201,18 @@ class EditorApp {
     Clock::time_point lastReloadCheck_ = Clock::now();
     uint64_t savedRevision_ = 0;
     std::string message_;
-    std::optional<ParamValue> dragStart_; // parameter value before a slider drag (live preview)
-    std::string dragName_;
     int framesRun_ = 0;
     bool painting_ = false;
     bool closeRequested_ = false; // the window manager asked to close: ask about unsaved changes first
-    std::optional<Transform> transformBeforeEdit_;
-    std::optional<glm::vec4> colourBeforeEdit_; // base colour before a colour drag
+    // Panel edits (editor_panels.cpp), from the widgets and from the script op "slide": live values while a
+    // widget is dragged, then its release (commit), one undo step from the value before the drag.
+    void editStyleParam(const ui::ParamEdit& e);
+    void editMaterialParam(int material, const ui::ParamEdit& e);
+    void editTransform(int node, const Transform& t, bool commit);
+    // What the panels' drags preview live, as it was before the drag.
+    DragPreview<ParamValues> styleEdit_;
+    DragPreview<Transform> transformEdit_;
+    DragPreview<Material> materialEdit_; // base colour and material attributes
 
     // View > Quality: the measured levels of the scene's style (presets/quality/<style>.json), read once
     // per style. A level sets the renderer's settings (view state) and the scene's render scale (an edit).

@@ -245,7 +245,9 @@ int collect(const Options& o) {
                                  " task(s) still pending or running; wait for them (easel farm status) or "
                                  "cancel them (scancel) before --resubmit");
     const auto chunks = chunkSpecs(missing, m["step"].get<int>(), m["chunk"].get<int>());
-    const std::string id = submitArray(m, o.jobDir, chunks, "resubmit" + std::to_string(m["jobs"].size()));
+    // Absolute, as submit writes it: Slurm resolves the scripts' log paths against the submit-time folder.
+    const std::string id = submitArray(m, fs::absolute(o.jobDir).string(), chunks,
+                                       "resubmit" + std::to_string(m["jobs"].size()));
     m["jobs"].push_back(id);
     writeText((fs::path(o.jobDir) / kManifest).string(), m.dump(2) + "\n");
     std::printf("resubmitted %zu frames as job %s (%zu array tasks)\n", missing.size(), id.c_str(),

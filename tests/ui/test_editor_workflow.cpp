@@ -4,6 +4,7 @@
 #include "editor_script.h"
 #include "io/image.h"
 #include "io/scene_io.h"
+#include "scene/primitives.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -66,6 +67,37 @@ TEST(EditorWorkflow, PointerStrokeInOneFramePaintsToTheReleasePoint) {
     EXPECT_LE(byPointer.size(), byStroke.size() * 105 / 100);
 }
 
+// A tool change while the button is still down (W here; B or the brush's checkbox alike) ends the stroke
+// there, keeping what it painted as one undo step: the brush, turned on again, does not paint on with the
+// button up, and the release that never came leaves nothing half done.
+TEST(EditorWorkflow, AToolChangeMidStrokeEndsTheStroke) {
+    ASSERT_NE(std::getenv("DISPLAY"), nullptr) << "the editor tests need a display (xvfb-run)";
+    const fs::path dir = freshDir("easel_tool_mid_stroke");
+    const std::string after = (dir / "after.glb").string(), undone = (dir / "undone.glb").string();
+    std::string s;
+    s += "{\"op\":\"select\",\"name\":\"Sphere\"}\n";
+    s += "{\"op\":\"brush\",\"channel\":\"pigment.density\",\"mode\":\"add\",\"radius_px\":14,\"strength\":1}"
+         "\n";
+    s += "{\"op\":\"pointer\",\"events\":[[\"press\",0.35,0.55],[\"move\",0.40,0.55]]}\n";
+    s += "{\"op\":\"tool\",\"tool\":\"move\"}\n{\"op\":\"idle\",\"frames\":2}\n";
+    s += "{\"op\":\"brush\",\"channel\":\"edge.intensity\"}\n";
+    s += "{\"op\":\"pointer\",\"events\":[[\"move\",0.55,0.57],[\"move\",0.62,0.58]]}\n";
+    s += "{\"op\":\"save\",\"path\":\"" + after + "\"}\n";
+    s += "{\"op\":\"undo\"}\n{\"op\":\"save\",\"path\":\"" + undone + "\"}\n{\"op\":\"quit\"}\n";
+    ASSERT_EQ(runScript(dir, s), 0) << "see " << (dir / "log.txt");
+    auto sphere = [](const std::string& file) {
+        easel::Scene scene = easel::loadScene(file);
+        for (const auto& n : scene.nodes)
+            if (n.name == "Sphere") return scene.meshes.at(static_cast<size_t>(n.mesh)).primitives.at(0);
+        ADD_FAILURE() << "no Sphere in " << file;
+        return easel::Primitive{};
+    };
+    const easel::Primitive a = sphere(after), b = sphere(undone);
+    EXPECT_GT(paintedVertices(a, easel::ControlMap::Pigment, 2).size(), 0u) << "the stroke's paint is kept";
+    EXPECT_EQ(paintedVertices(a, easel::ControlMap::Edge, 0).size(), 0u) << "painted with the button up";
+    EXPECT_EQ(paintedVertices(b, easel::ControlMap::Pigment, 2).size(), 0u) << "the stroke is one undo step";
+}
+
 // W / E / R: the handles move, rotate and scale the selected node through the real window's input path
 // (raw events queued, consumed by the next frame), each drag one undo step.
 TEST(EditorWorkflow, MoveRotateScaleHandlesEditTheSelectionOneUndoStepEach) {
@@ -106,6 +138,67 @@ TEST(EditorWorkflow, MoveRotateScaleHandlesEditTheSelectionOneUndoStepEach) {
     EXPECT_NEAR(c.scale.x, 1.0f, 1e-6f);
 }
 
+// The panels' widgets (a slider dragged, then released) go through the same code as the script op "slide":
+// the scene previews every value, and the release is one undo step from the value before the drag, for a
+// node's transform, a material attribute and a style parameter alike. A typed non-finite value is refused.
+TEST(EditorWorkflow, PanelDragsAreOneUndoStepFromTheValueBeforeTheDrag) {
+    ASSERT_NE(std::getenv("DISPLAY"), nullptr) << "the editor tests need a display (xvfb-run)";
+    const fs::path dir = freshDir("easel_panel_drags");
+    const std::string first = (dir / "first.glb").string(), dragged = (dir / "dragged.glb").string(),
+                      undone = (dir / "undone.glb").string(), refused = (dir / "refused.glb").string();
+    const easel::Scene demo = easel::makeDemoScene();
+    int sphereMaterial = -1;
+    easel::Transform sphereBefore;
+    for (const auto& n : demo.nodes)
+        if (n.name == "Sphere") {
+            sphereMaterial = demo.meshes.at(static_cast<size_t>(n.mesh)).primitives.at(0).material;
+            sphereBefore = n.transform;
+        }
+    ASSERT_GE(sphereMaterial, 0);
+    const std::string mat = std::to_string(sphereMaterial);
+    std::string s;
+    s += "{\"op\":\"select\",\"name\":\"Sphere\"}\n{\"op\":\"save\",\"path\":\"" + first + "\"}\n";
+    s +=
+        "{\"op\":\"slide\",\"transform\":\"translation\",\"values\":[[-1.5,1,0.3],[-1,1,0.3],[0.5,1,0.3]]}\n";
+    s += "{\"op\":\"slide\",\"material\":" + mat + ",\"param\":\"cangiante\",\"values\":[0.5,0.7,0.9]}\n";
+    s += "{\"op\":\"slide\",\"param\":\"pigmentDensity\",\"values\":[6,7,8]}\n";
+    s += "{\"op\":\"save\",\"path\":\"" + dragged + "\"}\n";
+    s += "{\"op\":\"undo\",\"count\":3}\n{\"op\":\"save\",\"path\":\"" + undone + "\"}\n";
+    s += "{\"op\":\"slide\",\"transform\":\"scale\",\"values\":[[2,2,2],[1e39,1,1]]}\n";
+    s += "{\"op\":\"save\",\"path\":\"" + refused + "\"}\n{\"op\":\"quit\"}\n";
+    ASSERT_EQ(runScript(dir, s), 0) << "see " << (dir / "log.txt");
+    struct Seen {
+        easel::Transform sphere;
+        double cangiante = -99.0, pigmentDensity = -99.0;
+    };
+    auto read = [&](const std::string& file) {
+        easel::Scene scene = easel::loadScene(file);
+        Seen out;
+        for (const auto& n : scene.nodes)
+            if (n.name == "Sphere") out.sphere = n.transform;
+        const auto& painterly = scene.materials.at(static_cast<size_t>(sphereMaterial)).painterly;
+        if (auto it = painterly.find("cangiante"); it != painterly.end())
+            out.cangiante = std::get<double>(it->second);
+        const auto& params = scene.stylization.params;
+        if (auto it = params.find("pigmentDensity"); it != params.end())
+            out.pigmentDensity = std::get<double>(it->second);
+        return out;
+    };
+    const Seen start = read(first), a = read(dragged), b = read(undone), c = read(refused);
+    EXPECT_NEAR(a.sphere.translation.x, 0.5f, 1e-6f);
+    EXPECT_NEAR(a.cangiante, 0.9, 1e-6);
+    EXPECT_NEAR(a.pigmentDensity, 8.0, 1e-6);
+    // Three drags, three undo steps, each back to the value before its drag (not its first live value).
+    EXPECT_NEAR(b.sphere.translation.x, start.sphere.translation.x, 1e-6f);
+    EXPECT_DOUBLE_EQ(b.cangiante, start.cangiante);
+    EXPECT_DOUBLE_EQ(b.pigmentDensity, start.pigmentDensity);
+    EXPECT_NE(start.cangiante, 0.5);
+    EXPECT_NE(start.pigmentDensity, 6.0);
+    // The release of a non-finite scale is refused (with a message) and the node keeps its scale.
+    EXPECT_NEAR(c.sphere.scale.x, sphereBefore.scale.x, 1e-6f);
+    EXPECT_TRUE(std::isfinite(c.sphere.scale.y));
+}
+
 // The window manager's close with unsaved changes asks first: the editor stays open (the script goes on
 // and can still save), and the autosave is not thrown away on a close nobody confirmed.
 TEST(EditorWorkflow, CloseWithUnsavedChangesAsksInsteadOfExiting) {
@@ -125,6 +218,17 @@ TEST(EditorWorkflow, CloseWithUnsavedChangesAsksInsteadOfExiting) {
     const std::string never = (dir2 / "never.glb").string();
     ASSERT_EQ(runScript(dir2, "{\"op\":\"close\"}\n{\"op\":\"save\",\"path\":\"" + never + "\"}\n"), 0);
     EXPECT_FALSE(fs::exists(never)) << "the window should have closed at once";
+
+    // Nothing unsaved but File > Render still writing a sequence: the close asks before stopping it.
+    const fs::path dir3 = freshDir("easel_close_rendering");
+    const std::string kept = (dir3 / "kept.glb").string();
+    std::string r;
+    r += "{\"op\":\"render\",\"path\":\"" + (dir3 / "f####.png").string() +
+         "\",\"size\":[32,18],\"frames\":\"1-500\",\"background\":true}\n";
+    r += "{\"op\":\"close\"}\n{\"op\":\"save\",\"path\":\"" + kept + "\"}\n";
+    r += "{\"op\":\"cancel\"}\n{\"op\":\"wait\"}\n{\"op\":\"quit\"}\n";
+    ASSERT_EQ(runScript(dir3, r), 0) << "see " << (dir3 / "log.txt");
+    EXPECT_TRUE(fs::exists(kept)) << "the editor closed under a running render without asking";
 }
 
 // File > Open loads on a worker thread: the result replaces the scene when it is done; a cancelled load
