@@ -104,7 +104,9 @@ class AppScriptHost : public ScriptHost {
                                     {"framesRendered", c.framesRendered},
                                     {"frameBytesUploaded", c.frameBytesUploaded},
                                     {"bytesUploaded", c.uploads.bytesUploaded},
-                                    {"controlRangeUploads", c.uploads.controlRangeUploads}};
+                                    {"controlRangeUploads", c.uploads.controlRangeUploads},
+                                    {"recoveryOffered", app_.recovery_.path()},
+                                    {"recoveryFile", app_.recovery_.ownPath()}};
                 std::ofstream out(p);
                 out << j.dump(2) << "\n";
                 if (!out) return "stats: cannot write '" + p + "'";

@@ -3,10 +3,14 @@
 #include "io/files.h"
 #include "io/scene_io.h"
 
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+
+#include <signal.h>
+#include <unistd.h>
 
 namespace easel::app {
 namespace fs = std::filesystem;
@@ -21,19 +25,64 @@ std::string stateDirectory() {
     return dir.string();
 }
 
-Recovery::Recovery() : dir_(stateDirectory()), lock_(dir_ + "/session.lock"), file_(dir_ + "/recovery.glb") {}
+namespace {
+
+// A process of that id runs (kill(pid, 0) succeeds, or is refused because another user owns it).
+bool running(long pid) {
+    return pid > 0 && (::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM);
+}
+
+} // namespace
+
+Recovery::Recovery() : dir_(stateDirectory()) {
+    const std::string pid = std::to_string(::getpid());
+    own_ = {dir_ + "/session-" + pid + ".lock", dir_ + "/recovery-" + pid + ".glb"};
+}
 
 void Recovery::start() {
+    // The newest recovery file of a session whose process is gone (a lock with no recovery file is only
+    // stale: removed). "session.lock" + "recovery.glb" are the files of editors before per-session files.
     std::error_code ec;
-    pending_ = fs::exists(lock_, ec) && fs::exists(file_, ec);
-    std::ofstream(lock_) << "running\n";
+    fs::file_time_type newest = fs::file_time_type::min();
+    for (const auto& entry : fs::directory_iterator(dir_, ec)) {
+        const std::string name = entry.path().filename().string();
+        long pid = -1;
+        Session s;
+        if (name == "session.lock") {
+            s = {entry.path().string(), dir_ + "/recovery.glb"};
+        } else if (name.starts_with("session-") && name.ends_with(".lock")) {
+            const std::string id = name.substr(8, name.size() - 13);
+            if (id.empty() || id.find_first_not_of("0123456789") != std::string::npos || id.size() > 9)
+                continue;
+            pid = std::stol(id);
+            if (pid == ::getpid() || running(pid)) continue; // another editor's session, still open
+            s = {entry.path().string(), dir_ + "/recovery-" + id + ".glb"};
+        } else {
+            continue;
+        }
+        if (!fs::is_regular_file(s.file, ec)) {
+            if (pid > 0) fs::remove(s.lock, ec);
+            continue;
+        }
+        const auto t = fs::last_write_time(s.file, ec);
+        if (!ec && (crashed_.file.empty() || t > newest)) newest = t, crashed_ = s;
+    }
+    pending_ = !crashed_.file.empty();
+    std::ofstream(own_.lock) << ::getpid() << "\n";
     last_ = std::chrono::steady_clock::now();
 }
 
-void Recovery::stop(bool keepAutosave) {
+void Recovery::remove(Session& s, bool file) {
     std::error_code ec;
-    fs::remove(lock_, ec);
-    if (!pending_ && !keepAutosave) fs::remove(file_, ec); // an unanswered offer keeps the file too
+    if (!s.lock.empty()) fs::remove(s.lock, ec);
+    if (file && !s.file.empty()) fs::remove(s.file, ec);
+}
+
+void Recovery::stop(bool keepAutosave) {
+    remove(own_, !keepAutosave);
+    // A recovered session's files go with this one's, unless unsaved work keeps them; an unanswered offer
+    // keeps them for the next start.
+    if (!pending_ && !keepAutosave) remove(crashed_, true);
 }
 
 bool Recovery::offer() {
@@ -44,7 +93,9 @@ bool Recovery::offer() {
 
 void Recovery::discard() {
     std::error_code ec;
-    fs::remove(file_, ec);
+    fs::remove(own_.file, ec);
+    remove(crashed_, true);
+    crashed_ = {};
     pending_ = false;
 }
 
@@ -53,7 +104,9 @@ void Recovery::maybeAutosave(const Scene& scene) {
     if (now - last_ < kInterval) return;
     last_ = now;
     try {
-        saveScene(scene, file_);
+        saveScene(scene, own_.file);
+        // This session's autosave now holds the work: a crashed session it recovered is done with.
+        if (!pending_ && !crashed_.file.empty()) remove(crashed_, true), crashed_ = {};
     } catch (const std::exception& e) {
         std::fprintf(stderr, "easel: autosave failed: %s\n", e.what());
     }

@@ -1,7 +1,9 @@
 #pragma once
-// Crash recovery: a lock file marks a running session; while the scene has unsaved changes it is autosaved
-// to a recovery file every few minutes. A start that finds the lock of a session that did not exit cleanly
-// (and its recovery file) offers to open it.
+// Crash recovery, one session per running editor: a lock file (session-<pid>.lock) marks it, and while the
+// scene has unsaved changes it is autosaved to its own recovery file (recovery-<pid>.glb) every few
+// minutes. A start that finds the lock of a session whose process is gone, with its recovery file, offers
+// to open it; the locks and files of editors still running are never touched, so two editors at once keep
+// each other's autosaves.
 #include "scene/scene.h"
 
 #include <chrono>
@@ -14,19 +16,29 @@ class Recovery {
   public:
     Recovery();
     void start();
-    // Clean exit: removes the lock, and the recovery file unless `keepAutosave` (the scene still has unsaved
-    // changes: nobody chose to discard them) or an offer from a crashed session was never answered.
+    // Clean exit: removes this session's lock, and its recovery file unless `keepAutosave` (the scene still
+    // has unsaved changes: nobody chose to discard them). A crashed session's files stay while its offer is
+    // unanswered; once recovered they go with this session's (or at its first autosave).
     void stop(bool keepAutosave = false);
     // True once when a recovery file from a crashed session is waiting.
     bool offer();
     void offered() { pending_ = false; }
+    // The artist chose to throw away unsaved work: this session's autosave and the crashed one it offered.
     void discard();
-    const std::string& path() const { return file_; }
+    // The crashed session's recovery file (what the offer opens).
+    const std::string& path() const { return crashed_.file; }
+    // This session's recovery file.
+    const std::string& ownPath() const { return own_.file; }
     void maybeAutosave(const Scene& scene);
     static constexpr std::chrono::minutes kInterval{3};
 
   private:
-    std::string dir_, lock_, file_;
+    struct Session {
+        std::string lock, file;
+    };
+    void remove(Session& s, bool file);
+    std::string dir_;
+    Session own_, crashed_;
     bool pending_ = false, asked_ = false;
     std::chrono::steady_clock::time_point last_;
 };

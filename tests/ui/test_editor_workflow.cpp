@@ -18,6 +18,9 @@
 #include <set>
 #include <string>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 namespace fs = std::filesystem;
 using easel::testing::freshDir;
 using easel::testing::runScript;
@@ -229,6 +232,56 @@ TEST(EditorWorkflow, CloseWithUnsavedChangesAsksInsteadOfExiting) {
     r += "{\"op\":\"cancel\"}\n{\"op\":\"wait\"}\n{\"op\":\"quit\"}\n";
     ASSERT_EQ(runScript(dir3, r), 0) << "see " << (dir3 / "log.txt");
     EXPECT_TRUE(fs::exists(kept)) << "the editor closed under a running render without asking";
+}
+
+// Crash recovery is per editor: a start offers the autosave of a session whose process is gone, never
+// that of an editor still running, and neither its exit nor the offer touches the other session's files.
+TEST(EditorWorkflow, RecoveryOffersOnlyACrashedSessionsAutosave) {
+    ASSERT_NE(std::getenv("DISPLAY"), nullptr) << "the editor tests need a display (xvfb-run)";
+    const fs::path dir = freshDir("easel_recovery");
+    const fs::path state = dir / "state" / "easel";
+    fs::create_directories(state);
+    // A crashed editor: a process that has exited (its id is free) left its lock and autosave.
+    const pid_t gone = ::fork();
+    if (gone == 0) ::_exit(0);
+    ASSERT_GT(gone, 0);
+    ::waitpid(gone, nullptr, 0);
+    const std::string crashed = (state / ("recovery-" + std::to_string(gone) + ".glb")).string();
+    easel::saveScene(easel::makeDemoScene(), crashed);
+    std::ofstream(state / ("session-" + std::to_string(gone) + ".lock")) << gone << "\n";
+    // An editor still running (this test's own process stands in for it), with its autosave.
+    const std::string live = (state / ("recovery-" + std::to_string(::getpid()) + ".glb")).string();
+    const fs::path liveLock = state / ("session-" + std::to_string(::getpid()) + ".lock");
+    easel::saveScene(easel::makeDemoScene(), live);
+    std::ofstream(liveLock) << ::getpid() << "\n";
+    // A crashed editor that had nothing to autosave (a stale lock: removed), and a running one (pid 1).
+    const pid_t gone2 = ::fork();
+    if (gone2 == 0) ::_exit(0);
+    ASSERT_GT(gone2, 0);
+    ::waitpid(gone2, nullptr, 0);
+    const fs::path staleLock = state / ("session-" + std::to_string(gone2) + ".lock");
+    std::ofstream(staleLock) << gone2 << "\n";
+    std::ofstream(state / "session-1.lock") << "1\n";
+    const std::string stats = (dir / "stats.json").string();
+    ASSERT_EQ(runScript(dir, "{\"op\":\"stats\",\"path\":\"" + stats + "\"}\n{\"op\":\"quit\"}\n"), 0)
+        << "see " << (dir / "log.txt");
+    std::ifstream in(stats);
+    const nlohmann::json j = nlohmann::json::parse(in);
+    EXPECT_EQ(j.at("recoveryOffered").get<std::string>(), crashed);
+    const std::string own = j.at("recoveryFile").get<std::string>();
+    EXPECT_NE(own, crashed);
+    EXPECT_NE(own, live);
+    // The running editor's files are untouched; the unanswered offer keeps the crashed session's files;
+    // the editor's own lock went with its clean exit.
+    EXPECT_TRUE(fs::exists(live));
+    EXPECT_TRUE(fs::exists(liveLock));
+    EXPECT_TRUE(fs::exists(crashed));
+    EXPECT_TRUE(fs::exists(state / ("session-" + std::to_string(gone) + ".lock")));
+    EXPECT_TRUE(fs::exists(state / "session-1.lock")) << "pid 1 runs: its lock is not stale";
+    EXPECT_FALSE(fs::exists(staleLock));
+    size_t locks = 0;
+    for (const auto& e : fs::directory_iterator(state)) locks += e.path().extension() == ".lock";
+    EXPECT_EQ(locks, 3u);
 }
 
 // File > Open loads on a worker thread: the result replaces the scene when it is done; a cancelled load
