@@ -1,5 +1,6 @@
 // `easel render` of sequences: keys and glTF animations per frame, determinism (a frame alone, in a
 // sequence, after a skip), --resume, SIGINT, progress, AOVs in multi-part EXR. Runs the easel executable.
+#include "editor_script.h"
 #include "io/image.h"
 #include "io/scene_io.h"
 #include "scene/animation.h"
@@ -42,12 +43,12 @@ std::string dir() {
     return d;
 }
 
-// Runs easel with `args`; stdout to OUT, stderr to ERR (in the test folder). Returns the exit status.
+// Runs easel with `args`; stdout to OUT, stderr to ERR (in the test folder). Returns the exit status (a
+// crash: 128 + the signal).
 int run(const std::string& args, const std::string& tag = "run") {
     std::string cmd =
         easelExe() + " " + args + " > " + dir() + "/" + tag + ".out 2> " + dir() + "/" + tag + ".err";
-    int rc = std::system(cmd.c_str());
-    return WIFEXITED(rc) ? WEXITSTATUS(rc) : 128;
+    return easel::testing::shellStatus(std::system(cmd.c_str()));
 }
 
 std::string slurp(const std::string& path) {
@@ -305,24 +306,33 @@ TEST(CliSequence, AovsAreLayersOfOneMultiPartExr) {
     }
 }
 
+// Each bad sequence option: status 1 (not a crash) and one line on stderr naming the option and the problem.
 TEST(CliSequence, BadSequenceOptionsFailWithAReason) {
+    using easel::testing::failedWithOneLine;
     const std::string& scene = animatedScene();
     ASSERT_FALSE(scene.empty());
-    EXPECT_NE(run("render " + scene + " --frames 5-1 --output " + dir() + "/x.####.png" + kSize, "bad"), 0);
-    EXPECT_NE(slurp(dir() + "/bad.err").find("--frames"), std::string::npos);
-    EXPECT_NE(run("render " + scene + " --frames a-b --output " + dir() + "/x.####.png" + kSize, "bad"), 0);
-    EXPECT_NE(run("render " + scene + " --frames 1-3:0 --output " + dir() + "/x.####.png" + kSize, "bad"), 0);
-    EXPECT_NE(run("render " + scene + " --frames 1-3 --output " + dir() + "/x.png" + kSize, "bad"), 0);
-    EXPECT_NE(slurp(dir() + "/bad.err").find("pattern"), std::string::npos);
-    EXPECT_NE(run("render " + scene + " --frames 1 --aov nosuch --output " + dir() + "/x.exr" + kSize, "bad"),
-              0);
-    EXPECT_NE(slurp(dir() + "/bad.err").find("no target 'nosuch'"), std::string::npos);
-    EXPECT_NE(
+    const std::string err = dir() + "/bad.err";
+    EXPECT_TRUE(failedWithOneLine(
+        run("render " + scene + " --frames 5-1 --output " + dir() + "/x.####.png" + kSize, "bad"), err,
+        {"--frames: the last frame comes before the first in '5-1'"}));
+    EXPECT_TRUE(failedWithOneLine(
+        run("render " + scene + " --frames a-b --output " + dir() + "/x.####.png" + kSize, "bad"), err,
+        {"--frames: expected A-B[:STEP] or N", "got 'a-b'"}));
+    EXPECT_TRUE(failedWithOneLine(
+        run("render " + scene + " --frames 1-3:0 --output " + dir() + "/x.####.png" + kSize, "bad"), err,
+        {"--frames: STEP must be at least 1, got '1-3:0'"}));
+    EXPECT_TRUE(failedWithOneLine(
+        run("render " + scene + " --frames 1-3 --output " + dir() + "/x.png" + kSize, "bad"), err,
+        {"--output: 3 frames need a frame-number pattern"}));
+    EXPECT_TRUE(failedWithOneLine(
+        run("render " + scene + " --frames 1 --aov nosuch --output " + dir() + "/x.exr" + kSize, "bad"), err,
+        {"--aov: no target 'nosuch' (available: ", "pigmentCtrl"}));
+    EXPECT_TRUE(failedWithOneLine(
         run("render " + scene + " --frames 1 --aov pigmentCtrl --output " + dir() + "/x.png" + kSize, "bad"),
-        0);
-    EXPECT_NE(
+        err, {"--aov: the output must be an .exr file"}));
+    EXPECT_TRUE(failedWithOneLine(
         run("render " + scene + " --frames 1 --progress loud --output " + dir() + "/x.png" + kSize, "bad"),
-        0);
+        err, {"--progress: expected bar, lines, json or none, got 'loud'"}));
 }
 
 // The bundled demo opens with the shipped default look (issue 11): the same picture as the demo with the

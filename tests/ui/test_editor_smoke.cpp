@@ -1,5 +1,6 @@
 // Editor smoke tests: the real window under a (virtual) display runs frames of every panel, and the
 // screenshot shows the scene. Run by ctest under xvfb-run (third_party/bootstrap.sh test).
+#include "editor_script.h"
 #include "io/image.h"
 #include "io/scene_io.h"
 
@@ -9,6 +10,8 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+
+using easel::testing::failedWithOneLine;
 
 namespace {
 
@@ -24,10 +27,10 @@ std::string logPath() {
         .string();
 }
 
+// Runs easel with `args`, its output in logPath(). Returns the exit status (a crash: 128 + the signal).
 int run(const std::string& args) {
     std::string cmd = easel() + " " + args + " > " + logPath() + " 2>&1";
-    int rc = std::system(cmd.c_str());
-    return WIFEXITED(rc) ? WEXITSTATUS(rc) : 128;
+    return easel::testing::shellStatus(std::system(cmd.c_str()));
 }
 
 } // namespace
@@ -53,18 +56,25 @@ TEST(EditorSmoke, ScreenshotShowsTheDemoScene) {
     EXPECT_GT(saturated, samples / 50) << "saturated " << saturated << " of " << samples;
 }
 
+// The editor refuses a missing scene: status 1 (not a crash) and one line naming the file and the problem.
 TEST(EditorSmoke, BadSceneFailsWithOneLineReason) {
-    EXPECT_NE(run("/nonexistent/scene.gltf --frames 1"), 0);
+    EXPECT_TRUE(failedWithOneLine(run("/nonexistent/scene.gltf --frames 1"), logPath(),
+                                  {"easel: /nonexistent/scene.gltf: file not found"}));
 }
 
+// Each bad option: status 1 (not a crash) and one line naming the option and what is wrong with it.
 TEST(CommandLine, HelpAndBadOptions) {
     EXPECT_EQ(run("--help"), 0);
-    EXPECT_NE(run("--no-such-option"), 0);
-    EXPECT_NE(run("render"), 0); // --output missing
-    EXPECT_NE(run("render --output /tmp/x.png --size 0x10"), 0);
-    EXPECT_NE(run("render --output /tmp/x.png --style nosuchstyle"), 0);
-    EXPECT_NE(run("render --output /tmp/x.png --param nosuchparam=1"), 0);
-    EXPECT_NE(run("render --output /tmp/x.png --param saturation=abc"), 0);
+    EXPECT_TRUE(failedWithOneLine(run("--no-such-option"), logPath(), {"unknown option '--no-such-option'"}));
+    EXPECT_TRUE(failedWithOneLine(run("render"), logPath(), {"render: --output PATH is required"}));
+    EXPECT_TRUE(failedWithOneLine(run("render --output /tmp/x.png --size 0x10"), logPath(),
+                                  {"--size: expected a whole number from 1 to 16384, got '0'"}));
+    EXPECT_TRUE(failedWithOneLine(run("render --output /tmp/x.png --style nosuchstyle"), logPath(),
+                                  {"--style: unknown style 'nosuchstyle'", "(known: "}));
+    EXPECT_TRUE(failedWithOneLine(run("render --output /tmp/x.png --param nosuchparam=1"), logPath(),
+                                  {"--param: style '", "has no parameter 'nosuchparam'"}));
+    EXPECT_TRUE(failedWithOneLine(run("render --output /tmp/x.png --param saturation=abc"), logPath(),
+                                  {"--param: parameter 'saturation' expects a number, got 'abc'"}));
 }
 
 TEST(CommandLine, MaterialPresetChangesTheRender) {
@@ -78,7 +88,8 @@ TEST(CommandLine, MaterialPresetChangesTheRender) {
     double diff = 0.0;
     for (size_t i = 0; i < ia.pixels.size(); ++i) diff += std::abs(ia.pixels[i] - ib.pixels[i]);
     EXPECT_GT(diff / static_cast<double>(ia.pixels.size()), 1e-3);
-    EXPECT_NE(run("render --output " + b + " --material-preset /nonexistent.json"), 0);
+    EXPECT_TRUE(failedWithOneLine(run("render --output " + b + " --material-preset /nonexistent.json"),
+                                  logPath(), {"--material-preset: /nonexistent.json: file not found"}));
 }
 
 TEST(CommandLine, RenderWritesPngAndSignedExr) {

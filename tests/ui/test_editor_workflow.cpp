@@ -320,10 +320,12 @@ TEST(EditorWorkflow, BackgroundOpenLoadsOrCancels) {
               0)
         << "see " << (dir / "log.txt");
     EXPECT_FALSE(sphereIsPainted(kept)) << "a cancelled load must leave the open (demo) scene";
-    // A failing background load reports its reason through "wait".
-    EXPECT_NE(runScript(dir, "{\"op\":\"open\",\"path\":\"/nonexistent.glb\",\"background\":true}\n"
-                             "{\"op\":\"wait\"}\n"),
-              0);
+    // A failing background load reports its reason through "wait" (the script's line 2): status 1, not a
+    // crash, and one line naming the file and the problem.
+    EXPECT_TRUE(easel::testing::failedWithOneLine(
+        runScript(dir, "{\"op\":\"open\",\"path\":\"/nonexistent.glb\",\"background\":true}\n"
+                       "{\"op\":\"wait\"}\n"),
+        dir / "log.txt", {"script.jsonl:2: wait: /nonexistent.glb: file not found"}));
 }
 
 // File > Render: a 3-frame sequence rendered from the GUI (the script op runs the dialog's job, one renderer
@@ -403,10 +405,14 @@ TEST(EditorWorkflow, RenderFromTheGuiMatchesEaselRender) {
     EXPECT_FALSE(fs::exists(dir / "cancel.0002.png"));
     EXPECT_FALSE(fs::exists(dir / "cancel.0003.png"));
 
-    // A bad request is refused with the field named, and nothing is written.
-    EXPECT_NE(runScript(dir, "{\"op\":\"render\",\"path\":\"" + (dir / "one.png").string() +
-                                 "\",\"frames\":\"1-3\"}\n"),
-              0);
+    // A bad request is refused with the field named (status 1, not a crash, and one line: the command, the
+    // field, the problem), and nothing is written.
+    EXPECT_TRUE(easel::testing::failedWithOneLine(
+        runScript(dir,
+                  "{\"op\":\"render\",\"path\":\"" + (dir / "one.png").string() + "\",\"frames\":\"1-3\"}\n"),
+        dir / "log.txt",
+        {"script.jsonl:1: render: output: a sequence needs a frame-number pattern in '" +
+         (dir / "one.png").string() + "'"}));
     EXPECT_FALSE(fs::exists(dir / "one.png"));
 }
 
