@@ -258,6 +258,7 @@ TimerQuery TimerQuery::create() {
 void TimerQuery::begin() {
     // The query about to be reused was issued two uses ago; its result is normally ready by now.
     collect(next_);
+    begun_[next_] = std::chrono::steady_clock::now();
     glBeginQuery(GL_TIME_ELAPSED, queries_[next_].id());
 }
 
@@ -271,8 +272,13 @@ void TimerQuery::collect(int index) {
     if (!issued_[index]) return;
     GLuint64 ns = 0;
     glGetQueryObjectui64v(queries_[index].id(), GL_QUERY_RESULT, &ns);
-    lastMs_ = static_cast<double>(ns) / 1e6;
     issued_[index] = false;
+    // The GPU cannot have spent more time than has passed since the query began. llvmpipe's first query of
+    // a context reports the time since boot (about 18 hours here): such a result is dropped.
+    const double ms = static_cast<double>(ns) / 1e6;
+    const double wall =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - begun_[index]).count();
+    if (ms <= wall) lastMs_ = ms;
 }
 
 } // namespace easel::gpu

@@ -5,6 +5,7 @@
 
 #include <glm/glm.hpp>
 
+#include <chrono>
 #include <cstddef>
 #include <string>
 #include <utility>
@@ -145,6 +146,7 @@ class TimerQuery {
   private:
     void collect(int index);
     Handle<deleteQuery> queries_[2];
+    std::chrono::steady_clock::time_point begun_[2]{};
     int next_ = 0;
     double lastMs_ = -1.0;
     bool issued_[2] = {false, false};

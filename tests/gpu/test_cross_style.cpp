@@ -29,7 +29,8 @@ enum class Expect {
     SofterEdges,    // mean luma gradient across the silhouette falls below 0.9 x
     SharperEdges,   // ... rises above 1.05 x
     SpreadsOutside, // > 30 paper pixels around the object darken by > 0.05
-    Changed,        // some pixel changes by > 3/255
+    Changed,        // at least kChangedPixels pixels change by > 3/255
+    Slight,         // some pixel changes by > 3/255 (only where the change removes a sub-pixel default)
     Unchanged,      // no pixel changes by more than 2/255
 };
 
@@ -51,6 +52,8 @@ const char* expectName(Expect e) {
         return "spreads outside";
     case Expect::Changed:
         return "changed";
+    case Expect::Slight:
+        return "slight";
     case Expect::Unchanged:
         return "unchanged";
     }
@@ -71,7 +74,9 @@ const Row kTable[] = {
     {"watercolor", "edge.intensity", Expect::Darker, Expect::Lighter}, // edge darkening (the wash's edges)
     {"watercolor", "abstraction.blending", Expect::SpreadsOutside, Expect::Unchanged}, // bleeding
     {"watercolor", "pigment.variation", Expect::Changed, Expect::Changed},             // hue shift
-    {"watercolor", "substrate.distortion", Expect::Changed, Expect::Changed},          // -1: none
+    // -1: none. The default distortion (1 px x 5 x 0.2: at most one pixel) is so slight that removing it
+    // changes a pixel or two of the twin (1 measured on Mesa llvmpipe); +1 against -1 below tells them apart.
+    {"watercolor", "substrate.distortion", Expect::Changed, Expect::Slight},
     {"watercolor", "edge.width", Expect::Changed, Expect::Changed},
     {"watercolor", "edge.transition", Expect::Changed, Expect::MorePaper}, // overlaps / gaps
     {"watercolor", "abstraction.shape", Expect::Changed, Expect::Changed}, // hand tremor; -1: none
@@ -151,6 +156,7 @@ bool nearSilhouette(const Frame& f, int x, int y, int r) {
 struct Measures {
     double lumaObj = 0, paperShare = 0, lumaRim = 0, gradient = 0, maxDiff = 0;
     int spread = 0;
+    int changed = 0;        // pixels that change by > 3/255
     int maxX = 0, maxY = 0; // where the largest change is
 };
 
@@ -179,6 +185,7 @@ Measures measure(const Frame& f, const Frame& base, int third, glm::vec3 paper) 
             glm::vec4 c = pixel(f.styl, x, y);
             float l = lumaOf(c);
             double diff = glm::length(glm::vec3(c - pixel(base.styl, x, y)));
+            m.changed += diff > 3.0 / 255.0;
             if (diff > m.maxDiff) {
                 m.maxDiff = diff;
                 m.maxX = x;
@@ -209,14 +216,18 @@ Measures measure(const Frame& f, const Frame& base, int third, glm::vec3 paper) 
     return m;
 }
 
+// What Expect::Changed asks for: an effect over a region of the twin, not one stray pixel. The fewest any
+// Changed row gives on Mesa llvmpipe is 219 (oil abstraction.shape -1); +1 against -1, 285.
+constexpr int kChangedPixels = 20;
+
 // Whether `got` (against `base`) shows the expected effect; `why` says what was measured.
 bool holds(Expect e, const Measures& got, const Measures& base, std::string& why) {
     char buf[200];
     std::snprintf(buf, sizeof buf,
                   "object luma %.3f -> %.3f, paper %.1f%% -> %.1f%%, rim luma %.3f -> %.3f, gradient %.4f -> "
-                  "%.4f, %d paper pixels darkened, largest change %.4f",
+                  "%.4f, %d paper pixels darkened, largest change %.4f, %d pixels changed",
                   base.lumaObj, got.lumaObj, 100 * base.paperShare, 100 * got.paperShare, base.lumaRim,
-                  got.lumaRim, base.gradient, got.gradient, got.spread, got.maxDiff);
+                  got.lumaRim, base.gradient, got.gradient, got.spread, got.maxDiff, got.changed);
     why = buf;
     switch (e) {
     case Expect::Darker:
@@ -234,7 +245,9 @@ bool holds(Expect e, const Measures& got, const Measures& base, std::string& why
     case Expect::SpreadsOutside:
         return got.spread > 30;
     case Expect::Changed:
-        return got.maxDiff > 3.0 / 255.0;
+        return got.changed >= kChangedPixels;
+    case Expect::Slight:
+        return got.changed >= 1;
     case Expect::Unchanged:
         return got.maxDiff <= 2.0 / 255.0;
     }
@@ -307,6 +320,22 @@ TEST_F(CrossStyle, EveryDeclaredChannelHasItsStyleMeaningOnTwinsPaintedPlusAndMi
                         effectLabel(style, ch).c_str(), expectName(minus), why.c_str());
             EXPECT_TRUE(okMinus) << style.name << " " << name << " -1: expected " << expectName(minus) << "; "
                                  << why;
+            // Where either sign only has to change the image, +1 and -1 must not change it the same way: the
+            // twins painted the other way round give another image of each twin.
+            if (plus == Expect::Changed || minus == Expect::Changed || minus == Expect::Slight) {
+                Scene flipped = scene;
+                paint(flipped, n[0], ch, -1.0f);
+                paint(flipped, n[2], ch, 1.0f);
+                Frame g = render(flipped);
+                const Measures left = measure(g, f, 0, paper), right = measure(g, f, 2, paper);
+                std::printf("%-10s %-20s +1 against -1: %d and %d pixels differ, largest %.4f and %.4f\n",
+                            style.name.c_str(), name.c_str(), left.changed, right.changed, left.maxDiff,
+                            right.maxDiff);
+                EXPECT_GE(left.changed, kChangedPixels)
+                    << style.name << " " << name << ": +1 and -1 look alike";
+                EXPECT_GE(right.changed, kChangedPixels)
+                    << style.name << " " << name << ": +1 and -1 look alike";
+            }
             // The unpainted twin in the middle stays as it was, except where a painted neighbour's effect
             // spreads over the paper between them (bleeding, smudging, mixing).
             if (plus != Expect::SpreadsOutside) {

@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <string>
 
@@ -55,6 +56,14 @@ size_t countDiffering(const Image& a, const Image& b, float tol) {
     return n;
 }
 
+// How many LIVE_ defines the variants carry in all (one per control channel whose effect a program holds).
+size_t liveDefines(const std::vector<std::string>& variants) {
+    size_t n = 0;
+    for (const auto& v : variants)
+        for (size_t at = v.find("LIVE_"); at != std::string::npos; at = v.find("LIVE_", at + 1)) ++n;
+    return n;
+}
+
 bool finite(const Image& img) {
     return std::all_of(img.pixels.begin(), img.pixels.end(), [](float v) { return std::isfinite(v); });
 }
@@ -67,11 +76,26 @@ class LiveControlsRender : public GpuTest {
         GpuTest::SetUp();
         shaders = std::make_unique<gpu::ShaderLibrary>(shaderRoot());
     }
-    // The scene's image with the variants its live channels select equals the full shaders' image.
-    void expectSameAsAllLive(const Scene& scene, const std::string& what) {
-        Frame lean = renderTwice(*shaders, scene, false);
-        Frame full = renderTwice(*shaders, scene, true);
-        ASSERT_TRUE(shaders->diagnostics().empty()) << shaders->diagnostics().front().log;
+    // The scene's image with the variants its live channels select equals the full shaders' image. Each
+    // render has a library of its own, so that its variants are the ones it compiled. `leaner`: the style's
+    // passes hold the effect of a channel the scene leaves unpainted, so the lean frame must compile fewer
+    // LIVE_ defines than the full one (and skip at least as many passes).
+    void expectSameAsAllLive(const Scene& scene, const std::string& what, bool leaner) {
+        gpu::ShaderLibrary leanShaders(shaderRoot()), fullShaders(shaderRoot());
+        Frame lean = renderTwice(leanShaders, scene, false);
+        Frame full = renderTwice(fullShaders, scene, true);
+        ASSERT_TRUE(leanShaders.diagnostics().empty()) << leanShaders.diagnostics().front().log;
+        ASSERT_TRUE(fullShaders.diagnostics().empty()) << fullShaders.diagnostics().front().log;
+        std::printf("%s: live %zu / %zu channels, LIVE_ defines %zu / %zu, skipped %zu / %zu\n", what.c_str(),
+                    lean.live.count(), full.live.count(), liveDefines(lean.variants),
+                    liveDefines(full.variants), lean.skipped, full.skipped);
+        // The lean frame's channels are the scene's; the full frame's are all of them.
+        EXPECT_EQ(lean.live, easel::liveControls(scene)) << what;
+        EXPECT_TRUE(full.live.all()) << what;
+        if (leaner) {
+            EXPECT_LT(liveDefines(lean.variants), liveDefines(full.variants)) << what;
+            EXPECT_GE(lean.skipped, full.skipped) << what;
+        }
         EXPECT_TRUE(finite(lean.output)) << what;
         // Where a channel is the constant 0 the compiler folds what the full shader computes at run time
         // (pow(x, 1.0 + 0) becomes x): a few ulps, which flip the rounding of an 8-bit value now and then.
@@ -92,12 +116,14 @@ TEST_F(LiveControlsRender, EveryStyleRendersTheSameImageWithOnlyTheLiveChannelsC
         const int right = addObject(scene, "Right", makeBox(glm::vec3(1.4f)), glm::vec3(0.8f, 0.4f, 0.2f),
                                     glm::vec3(1.2f, 0.0f, 0.0f));
         scene.stylization.style = style;
-        expectSameAsAllLive(scene, style + ", nothing painted");
+        // Watercolor's and oil's passes hold the effects of channels this scene never paints.
+        const bool leaner = style != "charcoal";
+        expectSameAsAllLive(scene, style + ", nothing painted", leaner);
         // Some channels painted, some not: bleeding and density on one object, gaps on the other.
         paint(scene, left, ControlMap::Abstraction, glm::vec3(0.0f, 0.0f, 1.0f));
         paint(scene, left, ControlMap::Pigment, glm::vec3(0.0f, 0.0f, 0.6f));
         paint(scene, right, ControlMap::Edge, glm::vec3(0.0f, 0.0f, -1.0f));
-        expectSameAsAllLive(scene, style + ", three channels painted");
+        expectSameAsAllLive(scene, style + ", three channels painted", leaner);
     }
 }
 

@@ -259,9 +259,14 @@ TEST_F(PassGraphTest, EveryPassIsTimed) {
     for (int i = 0; i < 4; ++i) g.execute();
     ASSERT_EQ(g.timings().size(), 2u);
     for (const auto& t : g.timings()) {
-        EXPECT_GE(t.gpuMs, 0.0);
-        EXPECT_GE(t.cpuMs, 0.0);
+        // Binding the outputs and clearing them takes some time on any clock: a stuck timer reads 0.
+        EXPECT_GT(t.cpuMs, 0.0) << t.name;
+        EXPECT_GE(t.gpuMs, 0.0) << t.name;
         EXPECT_FALSE(t.gpuHistory.empty()) << t.name; // GPU timer results arrive a frame or two later
+        EXPECT_TRUE(std::any_of(t.gpuHistory.begin(), t.gpuHistory.end(), [](float ms) { return ms > 0.0f; }))
+            << t.name << ": every GPU measurement is 0";
+        // A 64x64 clear takes well under a second: no sample is the time since boot (llvmpipe's first query).
+        for (float ms : t.gpuHistory) EXPECT_LT(ms, 1000.0f) << t.name;
     }
 }
 

@@ -622,8 +622,11 @@ TEST_F(Watercolor, GapsShowPaperAndOverlapsDarkenAlongEdges) {
     EXPECT_GT(paperGaps, 10);
     EXPECT_GT(lumaGaps, 1.0);
     EXPECT_EQ(paperOverlaps, 0);
-    // Overlaps mix the two colours in RYB along the edges (darker than their mean), never paper.
+    // Overlaps mix the two colours in RYB along the edges (darker than their mean), never paper: the object's
+    // luma falls in sum (-33.65 over 1436 changed pixels measured on Mesa llvmpipe); a third of that is the
+    // least allowed, so an overlap that lightens (> 0) or does nothing (0) fails.
     EXPECT_GT(changedOverlaps, 10);
+    EXPECT_LT(lumaOverlaps, -10.0);
     EXPECT_EQ(changedNone, 0);
     EXPECT_EQ(paperNone, 0);
     EXPECT_EQ(lumaNone, 0.0);

@@ -114,8 +114,31 @@ TEST(Deform, MorphWeightMovesAVertexByThatShareOfItsDelta) {
     s.nodes[0].weights = {1.0f};
     updatePoses(s);
     expectNear(p.posedPositions[2], {0, 1, 2});
-    // Morph deltas come before the skin: a skinned morph moves the morphed vertex with the joint.
+    // The weights are padded with zeros to the number of targets.
     EXPECT_EQ(morphWeights(s, 0, 3), (std::vector<float>{1.0f, 0.0f, 0.0f}));
+}
+
+TEST(Deform, MorphDeltasComeBeforeTheSkin) {
+    // Vertex 1 (rest (1, 0, 0), joint 1 only) with a morph delta of (0, 0, 2) at weight 0.5: morphed to
+    // (1, 0, 1), which the joint then moves. Skinning first and adding the delta after would give the same
+    // translation but not the same rotation.
+    Scene s = twoJointScene();
+    MorphTarget t;
+    t.positions = {{0, 0, 0}, {0, 0, 2}, {0, 0, 0}};
+    t.normals = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+    s.meshes[0].primitives[0].targets.push_back(t);
+    s.meshes[0].weights = {0.5f};
+    EXPECT_TRUE(updatePoses(s));
+    expectNear(worldOf(s, 0, 1), {1, 0, 1}); // bind pose: rest + 0.5 x delta
+    s.nodes[2].transform.translation = {2, 0, 0};
+    EXPECT_TRUE(updatePoses(s));
+    expectNear(worldOf(s, 0, 1), {3, 0, 1}); // moved by the joint's translation
+    expectNear(worldOf(s, 0, 0), {0, 0, 0}); // joint 0, no delta: stays
+    // 90 degrees about x turns the morphed (1, 0, 1) to (1, -1, 0); skin-then-morph would give (1, 0, 1).
+    s.nodes[2].transform.translation = {0, 0, 0};
+    s.nodes[2].transform.rotation = glm::angleAxis(glm::radians(90.0f), glm::vec3(1, 0, 0));
+    EXPECT_TRUE(updatePoses(s));
+    expectNear(worldOf(s, 0, 1), {1, -1, 0});
 }
 
 TEST(Deform, AStaticFrameChangesNothing) {

@@ -7,6 +7,7 @@
 #include <glm/gtc/quaternion.hpp>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 using namespace easel;
@@ -73,17 +74,22 @@ TEST(Gizmo, HandlesArePickedOnScreenAndHaveAFixedPixelLength) {
         auto geo = g.geometry(s, 0, cam);
         ASSERT_TRUE(geo);
         glm::vec2 o = uvOf(cam, geo->origin);
+        float longest = 0.0f;
         for (int i = 0; i < 3; ++i) {
             glm::vec2 tip = uvOf(cam, geo->origin + geo->length * geo->axes[i]);
             glm::vec2 px = (tip - o) * glm::vec2(800, 600);
             EXPECT_LE(glm::length(px), TransformGizmo::kHandlePixels + 1.0f) << distance;
+            longest = std::max(longest, glm::length(px));
+            // The default orbit view (yaw 0.6, pitch -0.35) sees no axis end-on: every handle is long enough
+            // on screen that 0.8 along it lies outside the centre square, so each one must be picked there.
+            EXPECT_GT(glm::length(px), 30.0f) << "axis " << i << " at distance " << distance;
             glm::vec2 along = o + 0.8f * (tip - o);
-            if (glm::length(px) > 30.0f) {
-                EXPECT_EQ(g.hit(s, 0, cam, along),
-                          static_cast<GizmoHandle>(static_cast<int>(GizmoHandle::X) + i))
-                    << "axis " << i << " at distance " << distance;
-            }
+            EXPECT_EQ(g.hit(s, 0, cam, along), static_cast<GizmoHandle>(static_cast<int>(GizmoHandle::X) + i))
+                << "axis " << i << " at distance " << distance;
         }
+        // kHandlePixels is the length of a handle seen side-on; the one nearest side-on (Y, 20 degrees
+        // from the view plane) keeps nearly all of it (88.4 px of 90 at every distance; X 81.8, Z 63.0).
+        EXPECT_GE(longest, 0.9f * TransformGizmo::kHandlePixels) << distance;
         EXPECT_EQ(g.hit(s, 0, cam, o), GizmoHandle::Centre);
         EXPECT_EQ(g.hit(s, 0, cam, o + glm::vec2(0.3f, 0.3f)), GizmoHandle::None);
     }

@@ -5,6 +5,10 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <variant>
 
 using namespace easel;
 namespace fs = std::filesystem;
@@ -16,10 +20,20 @@ fs::path freshDir(const std::string& name) {
     fs::create_directories(d);
     return d;
 }
-StylePreset look(const std::string& name) {
+StylePreset look(const std::string& name, double saturation = 0.5) {
     StylePreset p = stylePresetFromStylization(Stylization{}, name);
-    p.params["saturation"] = 0.5;
+    p.params["saturation"] = saturation;
     return p;
+}
+std::string bytesOf(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+}
+double saturationOf(const PresetLoad<StylePreset>& r) {
+    if (!r.ok()) return -1.0;
+    auto it = r.preset->params.find("saturation");
+    const double* v = it == r.preset->params.end() ? nullptr : std::get_if<double>(&it->second);
+    return v ? *v : -1.0;
 }
 } // namespace
 
@@ -27,7 +41,8 @@ TEST(PresetLibraryUser, ShippedAreReadOnlyAndUserSavesGoToTheUserFolder) {
     const fs::path shipped = freshDir("easel_shipped"), user = freshDir("easel_user") / "styles";
     saveStylePreset(look("Wet on wet"), (shipped / "wet-on-wet.json").string());
     saveStylePreset(look("Dry brush"), (shipped / "dry-brush.json").string());
-    const auto shippedBytes = fs::file_size(shipped / "wet-on-wet.json");
+    const std::string shippedBytes = bytesOf(shipped / "wet-on-wet.json");
+    ASSERT_FALSE(shippedBytes.empty());
 
     PresetLibrary lib(user.string(), PresetType::Style, shipped.string());
     ASSERT_EQ(lib.entries().size(), 2u);
@@ -40,22 +55,29 @@ TEST(PresetLibraryUser, ShippedAreReadOnlyAndUserSavesGoToTheUserFolder) {
     EXPECT_TRUE(fs::exists(shipped / "dry-brush.json"));
 
     // A save goes to the user's folder (created on demand); the same name as a shipped one asks first,
-    // then the user's copy takes its place in the list while the shipped file stays byte for byte.
+    // then the user's copy (other values: a write to the shipped file would change its bytes) takes its
+    // place in the list while the shipped file stays byte for byte.
     EXPECT_TRUE(lib.save(look("My look")).ok());
     EXPECT_TRUE(fs::exists(user / "my-look.json"));
-    EXPECT_EQ(lib.save(look("Wet on wet")).status, PresetStatus::Exists);
-    ASSERT_TRUE(lib.save(look("Wet on wet"), true).ok());
-    EXPECT_EQ(fs::file_size(shipped / "wet-on-wet.json"), shippedBytes);
+    EXPECT_EQ(lib.save(look("Wet on wet", 0.9)).status, PresetStatus::Exists);
+    EXPECT_EQ(bytesOf(shipped / "wet-on-wet.json"), shippedBytes); // the refused save wrote nothing
+    ASSERT_TRUE(lib.save(look("Wet on wet", 0.9), true).ok());
+    EXPECT_EQ(bytesOf(shipped / "wet-on-wet.json"), shippedBytes);
+    ASSERT_TRUE(fs::exists(user / "wet-on-wet.json"));
+    EXPECT_NE(bytesOf(user / "wet-on-wet.json"), shippedBytes); // the user's copy holds the new values
     ASSERT_EQ(lib.entries().size(), 3u);
     const PresetEntry* mine = lib.find("wet-on-wet");
     ASSERT_NE(mine, nullptr);
     EXPECT_FALSE(mine->readOnly);
     EXPECT_EQ(fs::path(mine->path).parent_path(), user);
+    EXPECT_DOUBLE_EQ(saturationOf(lib.loadStyle("wet-on-wet")), 0.9);
     // The user's presets can be renamed and deleted; deleting the override shows the shipped one again.
     EXPECT_TRUE(lib.rename("my-look", "Mine").ok());
     EXPECT_TRUE(lib.remove("wet-on-wet").ok());
     ASSERT_NE(lib.find("wet-on-wet"), nullptr);
     EXPECT_TRUE(lib.find("wet-on-wet")->readOnly);
+    EXPECT_DOUBLE_EQ(saturationOf(lib.loadStyle("wet-on-wet")), 0.5);
+    EXPECT_EQ(bytesOf(shipped / "wet-on-wet.json"), shippedBytes);
 }
 
 TEST(PresetLibraryUser, UserFolderFollowsXdgDataHome) {

@@ -51,7 +51,8 @@ void runScene(const fs::path& file, const std::string& ext, const std::string& d
 void runExtension(const std::string& text) {
     nlohmann::json doc = nlohmann::json::parse(text, nullptr, false);
     if (doc.is_discarded() || !doc.is_object()) return;
-    cleanOutcome("", [&] {
+    // The extension readers name the input by the JSON pointer they are given: every refusal starts with it.
+    cleanOutcome("/extensions/EASEL_stylization", [&] {
         if (doc.contains("scene")) {
             Scene s;
             readSceneExtension(doc["scene"], "/extensions/EASEL_stylization", s);
@@ -59,18 +60,20 @@ void runExtension(const std::string& text) {
     });
     for (const char* key : {"materials", "nodes", "primitives"}) {
         if (!doc.contains(key) || !doc[key].is_array()) continue;
-        for (const auto& j : doc[key])
-            cleanOutcome("", [&] {
+        for (const auto& j : doc[key]) {
+            const std::string ptr = std::string("/") + key;
+            cleanOutcome(ptr, [&] {
                 if (std::string(key) == "materials") {
                     Material m;
-                    readMaterialExtension(j, "/m", 2, m);
+                    readMaterialExtension(j, ptr, 2, m);
                 } else if (std::string(key) == "nodes") {
                     Node n;
-                    readNodeExtension(j, "/n", n);
+                    readNodeExtension(j, ptr, n);
                 } else {
-                    readPrimitiveExtension(j, "/p");
+                    readPrimitiveExtension(j, ptr);
                 }
             });
+        }
     }
 }
 
@@ -98,7 +101,7 @@ TEST(RegressionCorpus, EveryInputLoadsOrIsRefusedCleanly) {
             else if (parser == "easel_extension")
                 runExtension(text);
             else if (parser == "style_preset")
-                cleanOutcome("", [&] {
+                cleanOutcome("p.json", [&] {
                     auto r = parseStylePreset(text, "p.json", dir);
                     if (r.ok()) {
                         Stylization s;
@@ -108,7 +111,7 @@ TEST(RegressionCorpus, EveryInputLoadsOrIsRefusedCleanly) {
                     }
                 });
             else if (parser == "material_preset")
-                cleanOutcome("", [&] {
+                cleanOutcome("m.json", [&] {
                     auto r = parseMaterialPreset(text, "m.json", dir);
                     if (r.ok()) {
                         Material m;
@@ -119,11 +122,16 @@ TEST(RegressionCorpus, EveryInputLoadsOrIsRefusedCleanly) {
                     }
                 });
             else if (parser == "script")
-                cleanOutcome("", [&] {
+                // A script names the failing line: runText reports every problem in its result
+                // ("line N: <op>: <problem>") and throws nothing.
+                cleanOutcome("line ", [&] {
                     Scene scene = makeDemoScene();
                     Editor editor(scene);
                     ScriptRunner runner(editor);
-                    runner.runText(text);
+                    const ScriptResult r = runner.runText(text);
+                    if (!r.ok) {
+                        EXPECT_EQ(r.error.rfind("line ", 0), 0u) << r.error;
+                    }
                 });
             else
                 ADD_FAILURE() << "unknown parser folder " << parser;
