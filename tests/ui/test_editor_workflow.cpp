@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <stdexcept>
 #include <string>
 
 #include <sys/wait.h>
@@ -34,6 +35,19 @@ std::set<uint32_t> paintedVertices(const easel::Primitive& p, easel::ControlMap 
     for (uint32_t v = 0; v < values.size(); ++v)
         if (values[v][component] != 0.0f) out.insert(v);
     return out;
+}
+
+// The scene's node of that name; a missing one fails the test (the exception names it).
+const easel::Node& nodeNamed(const easel::Scene& scene, const std::string& name) {
+    for (const auto& n : scene.nodes)
+        if (n.name == name) return n;
+    throw std::runtime_error("no node named '" + name + "'");
+}
+
+// The first primitive of the named node's mesh.
+easel::Primitive primitiveOf(const std::string& file, const std::string& name) {
+    const easel::Scene scene = easel::loadScene(file);
+    return scene.meshes.at(static_cast<size_t>(nodeNamed(scene, name).mesh)).primitives.at(0);
 }
 
 } // namespace
@@ -88,14 +102,7 @@ TEST(EditorWorkflow, AToolChangeMidStrokeEndsTheStroke) {
     s += "{\"op\":\"save\",\"path\":\"" + after + "\"}\n";
     s += "{\"op\":\"undo\"}\n{\"op\":\"save\",\"path\":\"" + undone + "\"}\n{\"op\":\"quit\"}\n";
     ASSERT_EQ(runScript(dir, s), 0) << "see " << (dir / "log.txt");
-    auto sphere = [](const std::string& file) {
-        easel::Scene scene = easel::loadScene(file);
-        for (const auto& n : scene.nodes)
-            if (n.name == "Sphere") return scene.meshes.at(static_cast<size_t>(n.mesh)).primitives.at(0);
-        ADD_FAILURE() << "no Sphere in " << file;
-        return easel::Primitive{};
-    };
-    const easel::Primitive a = sphere(after), b = sphere(undone);
+    const easel::Primitive a = primitiveOf(after, "Sphere"), b = primitiveOf(undone, "Sphere");
     EXPECT_GT(paintedVertices(a, easel::ControlMap::Pigment, 2).size(), 0u) << "the stroke's paint is kept";
     EXPECT_EQ(paintedVertices(a, easel::ControlMap::Edge, 0).size(), 0u) << "painted with the button up";
     EXPECT_EQ(paintedVertices(b, easel::ControlMap::Pigment, 2).size(), 0u) << "the stroke is one undo step";
@@ -118,11 +125,7 @@ TEST(EditorWorkflow, MoveRotateScaleHandlesEditTheSelectionOneUndoStepEach) {
     s += "{\"op\":\"undo\",\"count\":3}\n{\"op\":\"save\",\"path\":\"" + undone + "\"}\n{\"op\":\"quit\"}\n";
     ASSERT_EQ(runScript(dir, s), 0) << "see " << (dir / "log.txt");
     auto sphere = [](const std::string& file) {
-        easel::Scene scene = easel::loadScene(file);
-        for (const auto& n : scene.nodes)
-            if (n.name == "Sphere") return n.transform;
-        ADD_FAILURE() << "no Sphere in " << file;
-        return easel::Transform{};
+        return nodeNamed(easel::loadScene(file), "Sphere").transform;
     };
     const easel::Transform a = sphere(moved), b = sphere(turned), c = sphere(undone);
     // The demo's sphere stands at (-1.6, 1, 0.3): the X handle moved it along X only.
