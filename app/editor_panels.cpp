@@ -242,6 +242,7 @@ void EditorApp::editStyleParam(const ui::ParamEdit& e) {
         return;
     }
     live = styleEdit_.finish(live);
+    editor_.changes().markStylization(); // a refused value leaves the value from before on screen
     std::string warning;
     if (auto err = editor_.setParam(e.name, e.value, &warning))
         setMessage(*err);
@@ -260,6 +261,7 @@ void EditorApp::editMaterialParam(int material, const ui::ParamEdit& e) {
         return;
     }
     live = materialEdit_.finish(live);
+    editor_.changes().markMaterial(material); // a refused value leaves the value from before on screen
     if (auto err = editor_.setMaterialParam(material, e.name, e.value)) setMessage(*err);
     lastParam_ = e.name;
     lastParamTarget_ = "material:" + std::to_string(material);
