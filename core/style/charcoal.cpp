@@ -22,6 +22,9 @@ StyleDecl makeCharcoalStyle() {
         {"edgeBlur", F::RGBA16F, TargetSize::Scaled, "15-tap Gaussian of the stylized image"},
         {"edgeBlurControl", F::RG16F, TargetSize::Scaled, "R: edge softening mask, G: contour"},
     };
+    // Mixing and smudging are read as 0..10 and widen the spread past 1: never stored in 8 bits by the Low
+    // precision setting, which every charcoal quality level uses.
+    decl::markUnbounded(s.targets, {"offset"});
     s.passes = {
         pass("offset", "Offset controls", "charcoal/offset.frag", {"abstractionCtrl", "edgeCtrl"},
              {"offset"}),

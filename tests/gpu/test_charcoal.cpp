@@ -1,9 +1,11 @@
 // Charcoal style passes: pass order and finite targets, CPU references (offset spread, blend blur, mixing,
 // dry media) from the same frame's read-back inputs, semantic tests (smudging only where abstraction.R is
-// painted, contour rises with edge.G, dry media shows more paper as the threshold drops), and extremes
-// (controls of +-10, parameters at and beyond their limits) with no NaN/Inf.
+// painted, contour rises with edge.G, dry media shows more paper as the threshold drops, offsets above 1 kept
+// at 8-bit precision), and extremes (controls of +-10, parameters at and beyond their limits) with no NaN/Inf.
+#include "io/image_metrics.h"
 #include "render_helpers.h"
 #include "scene/primitives.h"
+#include "style/quality.h"
 #include "style/style.h"
 #include "style_fixture.h"
 
@@ -303,6 +305,42 @@ TEST_F(Charcoal, SmudgingMovesDarkIntoLightOnlyWhereAbstractionRIsPainted) {
     EXPECT_GT(darkenedLight, 60);
     EXPECT_EQ(lightenedLight, 0);
     EXPECT_LT(otherChange, 1e-3);
+}
+
+// Every charcoal quality level renders at precision "8bit", where 0..1 targets are stored in 8 bits. The
+// offset controls are read as 0..10 and widen the spread beyond 1, so the offset target must keep its
+// declared half floats there: smudging 3 gives the same offsets and the same picture as declared targets.
+TEST_F(Charcoal, OffsetControlsAboveOneSurviveEightBitTargets) {
+    front = true;
+    Scene scene;
+    auto n = threeSpheres(scene, glm::vec3(0.15f));
+    scene.stylization.params["substrateRoughness"] = 0.0;
+    paint(scene, n[0], ControlMap::Abstraction, glm::vec3(3.0f, 0.0f, 0.0f));
+    renderer->setTargetSharing(false);
+    const int W = 240, H = 80;
+    auto frameAt = [&](TargetPrecision p) {
+        RenderQuality q;
+        q.precision = p;
+        renderer->setQuality(q);
+        renderFrame(scene, W, H);
+        return std::make_pair(renderer->readTarget("offset"), renderer->readTarget("output"));
+    };
+    const auto [declaredOffset, declaredOut] = frameAt(TargetPrecision::Declared);
+    const auto [lowOffset, lowOut] = frameAt(TargetPrecision::Low);
+    float largest = 0.0f, maxDiff = 0.0f;
+    for (int y = 0; y < H; ++y)
+        for (int x = 0; x < W; ++x) {
+            largest = std::max(largest, declaredOffset.at(x, y, 1));
+            maxDiff = std::max(maxDiff, std::abs(lowOffset.at(x, y, 1) - declaredOffset.at(x, y, 1)));
+        }
+    dump(declaredOut, "smudge3-declared");
+    dump(lowOut, "smudge3-8bit");
+    const double db = psnr(lowOut, declaredOut);
+    std::printf("smudging 3 at 8bit: largest offset.g %.3f, largest difference %.4f, output %.2f dB\n",
+                largest, maxDiff, db);
+    EXPECT_GT(largest, 2.9f);
+    EXPECT_LT(maxDiff, 0.01f);
+    EXPECT_GE(db, 40.0);
 }
 
 TEST_F(Charcoal, ContourStrengthensWithEdgeG) {
