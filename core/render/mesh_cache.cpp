@@ -11,9 +11,14 @@ constexpr GLuint kTangentLocation = 8;
 
 GpuPrimitive& MeshCache::get(const Primitive& p) {
     auto it = cache_.find(&p);
-    if (it != cache_.end()) {
+    if (it != cache_.end() && it->second.serial == p.serial.value()) {
         if (it->second.poseVersion != p.poseVersion) uploadPose(it->second, p);
         return it->second;
+    }
+    if (it != cache_.end()) {
+        // Another primitive lived at this address (freed, or assigned over): its copy is not this one's.
+        ++stats_.staleReplaced;
+        it->second = GpuPrimitive{};
     }
     GpuPrimitive& g = cache_[&p];
     upload(g, p);
@@ -24,6 +29,7 @@ void MeshCache::upload(GpuPrimitive& g, const Primitive& p) {
     const TriMesh& m = p.mesh;
     const size_t n = m.n_vertices();
     g.vertexCount = n;
+    g.serial = p.serial.value();
     g.vao = gpu::VertexArray::create();
     static_assert(sizeof(TriMesh::Point) == 3 * sizeof(float) && sizeof(glm::vec3) == sizeof(TriMesh::Point));
     // A posed primitive draws its pose, in buffers that later poses update in place.
@@ -102,7 +108,7 @@ void MeshCache::uploadPose(GpuPrimitive& g, const Primitive& p) {
 
 void MeshCache::updateControls(const Primitive& p, ControlMap map, size_t first, size_t count) {
     auto it = cache_.find(&p);
-    if (it == cache_.end()) return; // uploaded in full when first drawn
+    if (it == cache_.end() || it->second.serial != p.serial.value()) return; // uploaded in full when drawn
     GpuPrimitive& g = it->second;
     auto c = static_cast<size_t>(map);
     const auto& v = p.painted.values(map);

@@ -18,6 +18,7 @@ struct GpuPrimitive {
     std::array<gpu::Buffer, kControlMapCount> controls; // empty = constant 0
     GLsizei indexCount = 0;
     size_t vertexCount = 0;
+    uint64_t serial = 0;          // the Primitive::serial it was uploaded from
     uint64_t poseVersion = 0;     // the Primitive::poseVersion the positions and normals hold
     bool dynamicGeometry = false; // positions and normals can be updated (the primitive deforms)
 };
@@ -27,6 +28,7 @@ struct UploadStats {
     size_t controlRangeUploads = 0;
     size_t poseUploads = 0; // positions + normals of a deformed primitive whose pose changed
     size_t bytesUploaded = 0;
+    size_t staleReplaced = 0; // entries found at a primitive's address but made for another primitive
 };
 
 class MeshCache {

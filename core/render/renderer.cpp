@@ -125,6 +125,10 @@ void Renderer::ensureGraph(const StyleDecl& style, Extent scaled, Extent output)
 void Renderer::render(const Scene& scene, const ViewCamera& camera, Extent viewport, float renderScale) {
     const StyleDecl* style = findStyle(scene.stylization.style);
     if (!style) throw std::runtime_error("unknown style '" + scene.stylization.style + "'");
+    if (scene.serial.value() != sceneSerial_) { // another scene (maybe at a freed scene's address)
+        invalidateScene();
+        sceneSerial_ = scene.serial.value();
+    }
     const ParamValues& params = scene.stylization.params;
     const ParamSet& fw = frameworkDecl().params;
     float scale = renderScale > 0.0f ? renderScale : paramOr(params, fw.find("renderScale"), 1.0f);

@@ -118,7 +118,8 @@ class Renderer {
     BakePolicy bakePolicy() const { return bakePolicy_; }
     static constexpr size_t kMaxBakedVariants = 8;
 
-    // Drops GPU copies of meshes and textures (call when the scene is replaced or its topology changes).
+    // Drops GPU copies of meshes and textures. render() does it when given another Scene object than the
+    // last frame's (Scene::serial); call it when a scene's topology changes in place.
     void invalidateScene();
 
     // Depth range (view distances mapped to 0 and 1) derived from the scene bounds and the camera.
@@ -163,6 +164,7 @@ class Renderer {
     glm::mat4 previousViewProj_{1.0f};
     std::string styleName_;
     size_t frames_ = 0, graphBuilds_ = 0;
+    uint64_t sceneSerial_ = 0; // Scene::serial of the last frame's scene
     size_t bytesUploadedBefore_ = 0, frameBytesUploaded_ = 0;
     RenderQuality quality_;
     ControlSet live_;

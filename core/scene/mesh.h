@@ -1,6 +1,7 @@
 #pragma once
 // Triangle meshes of the scene: OpenMesh topology plus Easel's art-direction data.
 #include "scene/control.h"
+#include "scene/instance_serial.h"
 #include "scene/painted.h"
 
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
@@ -73,6 +74,8 @@ struct Primitive {
 
     PaintedChannels painted; // sized to mesh.n_vertices() on first paint only
     PaintKeys keys;          // sparse keyframes of painted values
+
+    InstanceSerial serial; // which primitive object this is (for caches keyed by address)
 
     size_t vertexCount() const { return mesh.n_vertices(); }
     size_t triangleCount() const { return triangles.size(); }

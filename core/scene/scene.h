@@ -4,6 +4,7 @@
 #include "scene/animation.h"
 #include "scene/camera_view.h"
 #include "scene/control.h"
+#include "scene/instance_serial.h"
 #include "scene/material.h"
 #include "scene/mesh.h"
 #include "scene/param_value.h"
@@ -123,6 +124,7 @@ struct Stylization {
 };
 
 struct Scene {
+    InstanceSerial serial; // which scene object this is: the renderer drops its GPU copies for another
     std::string name;
     std::vector<Node> nodes;
     std::vector<int> roots;
