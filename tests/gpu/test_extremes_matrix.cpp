@@ -8,8 +8,10 @@
 #include "io/primitive_builder.h"
 #include "render_helpers.h"
 #include "scene/primitives.h"
+#include "style/quality.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <functional>
 #include <sstream>
@@ -166,6 +168,62 @@ TEST_F(ExtremesMatrix, PrecisionsAndAntiAliasing) {
                 expectFinite(renderer, shaders, scene, 32, 18, 1.0f,
                              std::string("precision ") + precisionName(p) + ", AA " + antiAliasingName(aa));
             }
+    }
+}
+
+// The Low precision setting ("8bit", every quality level of every style) stores each half-float target not
+// marked unbounded in 8 bits (0..1). So a style's passes must keep those targets within 0..1 wherever the
+// controls are: with the declared formats, scene-wide controls at +3 and -3, and every channel painted +3
+// on every object, leave no value of such a target outside 0..1. A value outside means the target is
+// clipped at "8bit": mark it unbounded.
+TEST_F(ExtremesMatrix, TargetsNotMarkedUnboundedStayWithinZeroToOne) {
+    auto declOf = [](const StyleDecl& style, const std::string& name) -> const TargetDecl* {
+        for (const auto* targets : {&style.targets, &frameworkDecl().targets})
+            for (const TargetDecl& t : *targets)
+                if (t.name == name) return &t;
+        return nullptr;
+    };
+    for (const StyleDecl& style : styleDecls()) {
+        gpu::ShaderLibrary shaders(shaderRoot());
+        render::Renderer renderer(shaders);
+        renderer.setTargetSharing(false); // every target is read after the frame
+        struct Case {
+            const char* what;
+            float offset, painted;
+        };
+        for (const Case& c : {Case{"scene-wide +3", 3.0f, 0.0f}, Case{"scene-wide -3", -3.0f, 0.0f},
+                              Case{"painted +3", 0.0f, 3.0f}}) {
+            Scene scene = demoIn(style.name);
+            scene.stylization.controls.offset.fill(c.offset);
+            if (c.painted != 0.0f)
+                for (Mesh& m : scene.meshes)
+                    for (Primitive& p : m.primitives)
+                        for (int map = 0; map < kControlMapCount; ++map) {
+                            auto& v = p.painted.ensure(static_cast<ControlMap>(map), p.vertexCount());
+                            std::fill(v.begin(), v.end(), glm::vec3(c.painted));
+                        }
+            const int w = 64, h = 36;
+            ViewCamera cam = framedView(scene, w, h);
+            renderer.render(scene, cam, {w, h}, 1.0f);
+            renderer.render(scene, cam, {w, h}, 1.0f);
+            ASSERT_TRUE(shaders.diagnostics().empty()) << style.name;
+            size_t checked = 0;
+            for (const auto& t : renderer.graph().targets()) {
+                const TargetDecl* d = declOf(style, t.name);
+                ASSERT_NE(d, nullptr) << style.name << ": " << t.name;
+                if (d->format == TargetFormat::RGBA8 ||
+                    targetFormatFor(*d, TargetPrecision::Low) != TargetFormat::RGBA8)
+                    continue; // not stored in 8 bits by Low
+                ++checked;
+                Image img = renderer.readTarget(t.name);
+                float lo = 0.0f, hi = 0.0f;
+                for (float v : img.pixels)
+                    if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
+                EXPECT_GE(lo, -2e-3f) << style.name << ": " << t.name << " with " << c.what;
+                EXPECT_LE(hi, 1.0f + 2e-3f) << style.name << ": " << t.name << " with " << c.what;
+            }
+            EXPECT_GT(checked, 0u) << style.name;
+        }
     }
 }
 
