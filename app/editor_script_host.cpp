@@ -235,7 +235,8 @@ class AppScriptHost : public ScriptHost {
 
     // Raw pointer events with the brush tool on, queued as the GLFW callbacks queue them and consumed by the
     // next frame:
-    // {"op":"pointer","events":[["press",u,v],["move",u,v],["release",u,v]]}, u v in the viewport (0..1).
+    // {"op":"pointer","events":[["press",u,v],["move",u,v],["release",u,v]]}, u v in the viewport (0..1;
+    // -1..2 reaches past its edges).
     EditError pointer(const nlohmann::json& command) {
         if (!command.contains("events") || !command["events"].is_array() || command["events"].empty())
             return std::string("field 'events' must be a non-empty array of [kind, u, v]");
@@ -253,6 +254,7 @@ class AppScriptHost : public ScriptHost {
                 return "unknown pointer event '" + kind + "' (press, move or release)";
             const double u = e[1].get<double>(), v = e[2].get<double>();
             if (!std::isfinite(u) || !std::isfinite(v)) return std::string("an event position is not finite");
+            if (auto err = checkViewPoint(u, v, events.size() + 1)) return err;
             events.push_back({k, app_.viewportOrigin_.x + u * app_.viewportSize_.x,
                               app_.viewportOrigin_.y + v * app_.viewportSize_.y});
         }

@@ -170,6 +170,13 @@ EditError keyTarget(const json& cmd, const Scene& scene, std::string& target) {
 
 ScriptRunner::ScriptRunner(Editor& editor, ScriptHost* host) : editor_(editor), host_(host) {}
 
+EditError checkViewPoint(double u, double v, size_t n) {
+    if (u >= -1.0 && u <= 2.0 && v >= -1.0 && v <= 2.0) return std::nullopt; // NaN fails too
+    std::ostringstream e;
+    e << "point " << n << " (" << u << ", " << v << ") is outside -1..2 (0..1 is the view, origin top left)";
+    return e.str();
+}
+
 ViewCamera ScriptRunner::strokeCamera() {
     if (host_)
         if (auto c = host_->viewCamera()) return *c;
@@ -270,6 +277,7 @@ EditError ScriptRunner::execute(const json& cmd, const std::string& op, bool& qu
                 return std::string("each point must be [x, y] in 0..1 (origin top left)");
             glm::vec2 q(p[0].get<float>(), p[1].get<float>());
             if (!std::isfinite(q.x) || !std::isfinite(q.y)) return std::string("a point is not finite");
+            if (auto e = checkViewPoint(q.x, q.y, pts.size() + 1)) return e;
             pts.push_back(q);
         }
         ViewCamera cam = strokeCamera();

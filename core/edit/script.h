@@ -60,4 +60,9 @@ class ScriptRunner {
     ScriptHost* host_;
 };
 
+// Stroke points and pointer events are fractions of the view (0..1, origin top left) and may lie up to a
+// view's width or height beyond its edges (-1..2); dabs are spaced in pixels along the path, so a point far
+// beyond would make a segment of 100,000 dabs. The error for point `n` (from 1) outside, else none.
+EditError checkViewPoint(double u, double v, size_t n);
+
 } // namespace easel

@@ -96,6 +96,18 @@ TEST(Script, AppOpsGoToTheHostAndQuitStops) {
     EXPECT_EQ(r2.errorLine, 1);
 }
 
+// A stroke may start or end beyond the edges of the view (-1..2): it paints where it crosses the surface.
+TEST(Script, AStrokeMayCrossTheEdgesOfTheView) {
+    ScriptFixture f;
+    auto r = f.runner.runText(R"({"op":"select","name":"plane"}
+{"op":"camera","eye":[0,0,3],"target":[0,0,0],"fov":45,"width":400,"height":400}
+{"op":"brush","channel":"pigment.density","mode":"add","radius_px":30,"strength":0.5,"falloff":"linear"}
+{"op":"stroke","points":[[-1,0.5],[2,0.5]]}
+)");
+    ASSERT_TRUE(r.ok) << r.error;
+    EXPECT_GT(f.plane().painted.value(ControlMap::Pigment, 20 * 41 + 20).z, 0.0f);
+}
+
 TEST(Script, EachFailureNamesItsLine) {
     const std::pair<const char*, const char*> bad[] = {
         {"{\"op\":\"select\",\"name\":\"plane\"}\n\nnot json\n", "not valid JSON"},
@@ -103,6 +115,10 @@ TEST(Script, EachFailureNamesItsLine) {
         {"{\"op\":\"select\",\"name\":\"plane\"}\n\n{\"op\":\"brush\",\"channel\":\"pigment.x\"}\n",
          "unknown channel"},
         {"{\"op\":\"select\",\"name\":\"plane\"}\n\n{\"op\":\"stroke\",\"points\":[[0.5]]}\n", "each point"},
+        // Found by the script harness: a point a million views away made 100,000 dabs of ray casts.
+        {"{\"op\":\"select\",\"name\":\"plane\"}\n\n"
+         "{\"op\":\"stroke\",\"points\":[[0.4,0.5],[610828.5,-0.48]]}\n",
+         "point 2 (610828, -0.48) is outside -1..2"},
         {"{\"op\":\"select\",\"name\":\"plane\"}\n\n{\"op\":\"flood\",\"value\":\"a\"}\n",
          "must be a number"},
         {"{\"op\":\"select\",\"name\":\"plane\"}\n\n{\"op\":\"undo\"}\n", "nothing to undo"},
