@@ -3,7 +3,7 @@
 # includes their headers.
 file(GLOB_RECURSE EASEL_MODEL_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/scene/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/paint/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/style/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/style/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/metrics/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/edit/*.cpp)
 add_library(easel_model STATIC ${EASEL_MODEL_SOURCES})
 target_include_directories(easel_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -12,7 +12,7 @@ target_link_libraries(easel_model PUBLIC glm::glm nlohmann_json::nlohmann_json e
 target_compile_definitions(easel_model PUBLIC GLM_ENABLE_EXPERIMENTAL EASEL_SOURCE_DIR="${EASEL_SOURCE_DIR}")
 easel_target_warnings(easel_model)
 
-set(EASEL_GL_FREE_DIRS scene paint style io edit)
+set(EASEL_GL_FREE_DIRS scene paint style io metrics edit)
 include(${CMAKE_CURRENT_SOURCE_DIR}/CheckGlFree.cmake)
 easel_check_gl_free("${CMAKE_CURRENT_SOURCE_DIR}" "${EASEL_GL_FREE_DIRS}")
 

@@ -2,7 +2,7 @@
 # EASEL_CORE_ORDER, never those after it. This list is the one place the order is written; README's layout
 # section says it in words. Run at configure time (core/CMakeLists.txt) and as the `core_dependency_order`
 # test, like core/CheckGlFree.cmake.
-set(EASEL_CORE_ORDER scene paint style io edit gpu render)
+set(EASEL_CORE_ORDER scene paint style io metrics edit gpu render)
 
 # Fails naming each file and include that runs up the order (or reaches ui/ or app/ from core).
 function(easel_check_core_order root_in)

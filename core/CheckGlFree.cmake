@@ -16,5 +16,5 @@ function(easel_check_gl_free root dirs)
 endfunction()
 
 if(CMAKE_SCRIPT_MODE_FILE)
-  easel_check_gl_free("${ROOT}" "scene;paint;style;io;edit")
+  easel_check_gl_free("${ROOT}" "scene;paint;style;io;metrics;edit")
 endif()

@@ -17,6 +17,8 @@ function(easel_add_test_dir dir label libs)
 endfunction()
 
 easel_add_test_dir(unit unit easel_model)
+# Reads EXR files raw (readImage replaces non-finite values) to see what the writer stored.
+target_link_libraries(test_image_write PRIVATE PkgConfig::OIIO)
 
 add_test(NAME model_is_gl_free
          COMMAND ${CMAKE_COMMAND} -DROOT=${EASEL_SOURCE_DIR}/core -P ${EASEL_SOURCE_DIR}/core/CheckGlFree.cmake)
@@ -62,6 +64,11 @@ endif()
 add_executable(easel_make_bench_scene ${CMAKE_CURRENT_SOURCE_DIR}/bench/make_bench_scene.cpp)
 target_link_libraries(easel_make_bench_scene PRIVATE easel_model)
 easel_target_warnings(easel_make_bench_scene)
+
+# The Python module (app/python): pytest, when the module is built (not under EASEL_SANITIZE).
+if(TARGET easel_python)
+  add_subdirectory(python)
+endif()
 
 # The render farm on a throwaway loopback Slurm cluster (tests/farm/): skipped (exit 77) without Slurm or
 # munge, or when not run as root.

@@ -3,7 +3,7 @@
 // effect names) and material presets (browse with thumbnails, apply to the selection, save as a preset).
 // Every edit goes through Editor::setMaterial: one undo step each.
 #include "edit/editor.h"
-#include "io/preset_file.h"
+#include "io/preset/preset_file.h"
 #include "style/style.h"
 
 #include <imgui.h>

@@ -2,7 +2,7 @@
 // The style preset browser: thumbnails in a grid, filter by name and style, apply (one undo step), save the
 // current look as a new preset (overwrite asks first), rename, delete, re-render a thumbnail.
 #include "edit/editor.h"
-#include "io/preset_file.h"
+#include "io/preset/preset_file.h"
 
 #include <imgui.h>
 

@@ -1,5 +1,7 @@
 #include "edit/script.h"
 
+#include "scene/message.h"
+
 #include "io/files.h"
 #include "scene/keyframes.h"
 
@@ -192,7 +194,7 @@ EditError ScriptRunner::runCommand(const std::string& line, bool& quit, std::vec
     try {
         cmd = json::parse(line);
     } catch (const json::exception& e) {
-        return std::string("not valid JSON: ") + e.what();
+        return std::string("not valid JSON: ") + plainJsonMessage(e.what());
     }
     if (!cmd.is_object()) return std::string("a command must be a JSON object");
     if (!cmd.contains("op") || !cmd.at("op").is_string()) return std::string("missing string field 'op'");
@@ -200,10 +202,12 @@ EditError ScriptRunner::runCommand(const std::string& line, bool& quit, std::vec
     EditError e;
     try {
         e = execute(cmd, op, quit, warnings);
+    } catch (const json::exception& ex) { // a field of the wrong type: "type must be number, but is string"
+        e = "a field has the wrong type (" + plainJsonMessage(ex.what()) + ")";
     } catch (const std::exception& ex) {
         e = std::string(ex.what());
     }
-    if (e) return op + ": " + *e;
+    if (e) return quoteExcerpt(op) + ": " + boundedLine(*e);
     if (host_) host_->afterCommand();
     return std::nullopt;
 }

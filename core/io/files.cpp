@@ -1,9 +1,14 @@
 #include "io/files.h"
 
 #include "io/atomic_file.h"
+#include "scene/message.h"
 
+#include <algorithm>
+
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <mutex>
 #include <stdexcept>
 
 namespace easel {
@@ -79,6 +84,88 @@ std::string relativePath(const std::string& p, const std::string& baseDir) {
     fs::path abs = fs::absolute(fs::path(p)).lexically_normal();
     fs::path rel = abs.lexically_relative(fs::absolute(fs::path(baseDir)).lexically_normal());
     return rel.empty() ? abs.string() : rel.generic_string();
+}
+
+namespace {
+
+std::mutex trustedMutex;
+
+fs::path resolvedFolder(const std::string& folder) {
+    std::error_code ec;
+    fs::path p = fs::weakly_canonical(fs::absolute(fs::path(folder)), ec);
+    return ec ? fs::path() : p;
+}
+
+std::vector<std::string>& trustedList() {
+    static std::vector<std::string> list = [] {
+        std::vector<std::string> out;
+        for (const char* shipped : {"presets", "shaders"})
+            if (auto p = resolvedFolder(std::string(EASEL_SOURCE_DIR) + "/" + shipped); !p.empty())
+                out.push_back(p.string());
+        if (const char* env = std::getenv("EASEL_ASSET_PATH")) {
+            std::string all = env;
+            for (size_t from = 0; from <= all.size();) {
+                size_t to = all.find(':', from);
+                if (to == std::string::npos) to = all.size();
+                if (to > from)
+                    if (auto p = resolvedFolder(all.substr(from, to - from)); !p.empty())
+                        out.push_back(p.string());
+                from = to + 1;
+            }
+        }
+        return out;
+    }();
+    return list;
+}
+
+} // namespace
+
+bool insideFolder(const std::string& resolvedPath, const std::string& folder) {
+    const fs::path root = resolvedFolder(folder);
+    if (root.empty()) return false;
+    std::error_code ec;
+    const fs::path p = fs::weakly_canonical(fs::absolute(fs::path(resolvedPath)), ec);
+    if (ec) return false;
+    // Component by component: /a/bc is not inside /a/b.
+    const fs::path rel = p.lexically_relative(root);
+    return !rel.empty() && rel != "." && *rel.begin() != ".." && !rel.is_absolute();
+}
+
+void trustFolder(const std::string& folder) {
+    const fs::path p = resolvedFolder(folder);
+    if (p.empty()) throw std::runtime_error(folder + ": cannot resolve the folder");
+    std::lock_guard<std::mutex> lock(trustedMutex);
+    auto& list = trustedList();
+    if (std::find(list.begin(), list.end(), p.string()) == list.end()) list.push_back(p.string());
+}
+
+std::vector<std::string> trustedFolders() {
+    std::lock_guard<std::mutex> lock(trustedMutex);
+    return trustedList();
+}
+
+ConfinedPath confinePath(const std::string& p, const std::string& baseDir, const std::string& owner) {
+    ConfinedPath out;
+    if (p.empty()) {
+        out.reason = "no path";
+        return out;
+    }
+    const std::string resolved = resolvePath(p, baseDir);
+    std::error_code ec;
+    const fs::path real = fs::weakly_canonical(fs::path(resolved), ec);
+    const std::string shown = real.empty() || ec ? resolved : real.string();
+    if (insideFolder(resolved, baseDir)) {
+        out.path = shown;
+        return out;
+    }
+    for (const std::string& folder : trustedFolders())
+        if (insideFolder(resolved, folder)) {
+            out.path = shown;
+            return out;
+        }
+    out.reason = "'" + quoteExcerpt(p) + "' resolves to " + shown + ", outside " + owner +
+                 " (trust another folder with --asset-path DIR or EASEL_ASSET_PATH)";
+    return out;
 }
 
 } // namespace easel

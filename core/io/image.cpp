@@ -108,10 +108,9 @@ void writeImage(const std::string& path, const Image& image) {
             throw std::runtime_error(path + ": cannot open for writing (" + out->geterror() + ")");
         bool ok = false;
         if (exr) {
-            std::vector<float> data = image.pixels;
-            for (float& p : data)
-                if (!std::isfinite(p)) p = 0.0f;
-            ok = out->write_image(OIIO::TypeDesc::FLOAT, data.data());
+            // Written as computed: a NaN or Inf that reached a target stays visible in the file (half
+            // floats hold both), so a compositor or a test can see it.
+            ok = out->write_image(OIIO::TypeDesc::FLOAT, image.pixels.data());
         } else {
             // Bytes converted here (clamped, rounded to nearest) rather than by OpenImageIO: faster.
             std::vector<unsigned char> data(image.pixels.size());
@@ -130,6 +129,17 @@ void writeImage(const std::string& path, const Image& image) {
         if (std::rename(tempNamed.c_str(), temp.c_str()) != 0)
             throw std::runtime_error(path + ": cannot stage the file");
     });
+}
+
+void decodeTexture(Texture& texture, const std::string& name) {
+    const Image img = decodeImage(texture.encoded, name);
+    texture.pixels.resize(img.pixels.size());
+    for (size_t k = 0; k < img.pixels.size(); ++k)
+        texture.pixels[k] =
+            static_cast<unsigned char>(std::lround(std::clamp(img.pixels[k], 0.0f, 1.0f) * 255.0f));
+    texture.width = img.width;
+    texture.height = img.height;
+    texture.channels = img.channels;
 }
 
 Image loadPaper(const std::string& path) {

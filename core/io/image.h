@@ -1,6 +1,7 @@
 #pragma once
 // Image files through OpenImageIO: any format it reads; PNG for display images, EXR for float targets.
 #include "scene/image.h"
+#include "scene/scene.h"
 
 #include <string>
 #include <vector>
@@ -11,6 +12,10 @@ namespace easel {
 Image readImage(const std::string& path);
 // Decodes an in-memory encoded image (PNG/JPEG bytes); `name` is used in error messages.
 Image decodeImage(const std::vector<unsigned char>& bytes, const std::string& name);
+
+// Decodes `texture.encoded` into its 8-bit pixels, width, height and channels (values clamped to 0..1 and
+// rounded to nearest). Throws as decodeImage does, naming `name`; the texture is unchanged then.
+void decodeTexture(Texture& texture, const std::string& name);
 
 // Writes PNG (8-bit, values clamped to 0..1) or EXR (half float, values kept, negatives included) according
 // to the extension. Atomic: written beside the target and renamed. Throws std::runtime_error on failure.

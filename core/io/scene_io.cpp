@@ -1,9 +1,9 @@
 #include "io/scene_io.h"
 
 #include "io/files.h"
-#include "io/gltf_export.h"
-#include "io/gltf_import.h"
-#include "io/mesh_import.h"
+#include "io/gltf/gltf_export.h"
+#include "io/gltf/gltf_import.h"
+#include "io/mesh/mesh_import.h"
 
 #include <algorithm>
 #include <filesystem>

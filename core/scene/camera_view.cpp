@@ -124,6 +124,27 @@ ViewCamera viewFromCamera(const Camera& camera, const glm::mat4& world, int widt
     return v;
 }
 
+std::optional<std::string> degenerateCamera(const ViewCamera& camera) {
+    auto finite = [](const glm::mat4& m) {
+        for (int c = 0; c < 4; ++c)
+            for (int r = 0; r < 4; ++r)
+                if (!std::isfinite(m[c][r])) return false;
+        return true;
+    };
+    if (!finite(camera.view))
+        return std::string("its view matrix is not finite (a camera node scaled to 0 or a singular matrix?)");
+    if (!finite(camera.projection)) return std::string("its projection is not finite");
+    const double det = glm::determinant(glm::dmat3(camera.view));
+    if (!std::isfinite(det) || std::abs(det) < 1e-18)
+        return std::string("its view squeezes space flat (determinant ") + std::to_string(det) + ")";
+    const glm::vec3 p = camera.position();
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z) ||
+        glm::length(glm::dvec3(p)) > 1e30)
+        return std::string("it is placed beyond 1e30 units from the origin");
+    if (!finite(camera.projection * camera.view)) return std::string("its view-projection overflows");
+    return std::nullopt;
+}
+
 std::optional<ViewCamera> firstSceneCamera(const Scene& scene, int width, int height) {
     auto world = scene.worldMatrices();
     for (size_t i = 0; i < scene.nodes.size(); ++i) {

@@ -4,6 +4,7 @@
 #include <glm/glm.hpp>
 
 #include <optional>
+#include <string>
 
 namespace easel {
 
@@ -56,6 +57,12 @@ struct OrbitCamera {
 // viewport's aspect (never the file's, which would squeeze the image); a viewport narrower than the file's
 // aspect widens the vertical field so the file's horizontal framing stays in view.
 ViewCamera viewFromCamera(const Camera& camera, const glm::mat4& world, int width, int height);
+
+// Why a camera cannot show anything, or nullopt when it can: a view or projection matrix that is not finite
+// (a node scaled to 0 has no inverse; a position of 3.4e38 overflows), a view that squeezes space flat, or
+// a position so far out that float precision leaves no depth (beyond 1e30). A render through such a camera
+// is blank: the command line warns with this text.
+std::optional<std::string> degenerateCamera(const ViewCamera& camera);
 
 // The scene's first camera (by node order) as a ViewCamera, if it has one.
 std::optional<ViewCamera> firstSceneCamera(const Scene& scene, int width, int height);

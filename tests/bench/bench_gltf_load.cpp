@@ -1,8 +1,8 @@
 // Load time and peak memory of a 288,800-triangle scene (a 380 x 380 quad grid, painted), through
 // loadScene (tinygltf + checks + OpenMesh + painted values) beside tinygltf's parse alone of the same file.
 // Prints both, their ratio, and the peak resident memory each adds.
+#include "io/gltf/tinygltf_config.h"
 #include "io/scene_io.h"
-#include "io/tinygltf_config.h"
 
 #include <benchmark/benchmark.h>
 

@@ -1,8 +1,9 @@
 // Charcoal style passes: pass order and finite targets, CPU references (offset spread, blend blur, mixing,
 // dry media) from the same frame's read-back inputs, semantic tests (smudging only where abstraction.R is
 // painted, contour rises with edge.G, dry media shows more paper as the threshold drops, offsets above 1 kept
-// at 8-bit precision), and extremes (controls of +-10, parameters at and beyond their limits) with no NaN/Inf.
-#include "io/image_metrics.h"
+// at 8-bit precision), and extremes (controls of +-10, parameters at and beyond their limits) with no
+// NaN/Inf.
+#include "metrics/image_metrics.h"
 #include "render_helpers.h"
 #include "scene/primitives.h"
 #include "style/quality.h"

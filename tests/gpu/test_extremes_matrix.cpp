@@ -4,8 +4,8 @@
 // and degenerate geometry (zero-area triangles, coordinates 1e7 from the origin, depth ranges of 1e-4 and
 // 1e6). No NaN or Inf may reach any target, and no shader may fail.
 #include "gpu_fixture.h"
-#include "io/image_metrics.h"
-#include "io/primitive_builder.h"
+#include "io/mesh/primitive_builder.h"
+#include "metrics/image_metrics.h"
 #include "render_helpers.h"
 #include "scene/primitives.h"
 #include "style/quality.h"

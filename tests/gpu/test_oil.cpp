@@ -2,7 +2,7 @@
 // smoothing) from the same frame's read-back inputs; strokes that follow the image structure and grow with
 // their parameters and controls; impasto only over paint; temporal coherence of the brush noise under
 // motion; density twins in watercolor and oil; shipped oil presets; extremes with no NaN/Inf.
-#include "io/preset_file.h"
+#include "io/preset/preset_file.h"
 #include "render_helpers.h"
 #include "scene/primitives.h"
 #include "style/style.h"

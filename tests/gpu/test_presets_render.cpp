@@ -2,7 +2,7 @@
 // look different from each other.
 #include "gpu_fixture.h"
 #include "io/image.h"
-#include "io/preset_file.h"
+#include "io/preset/preset_file.h"
 #include "render_helpers.h"
 #include "scene/primitives.h"
 #include "style/style.h"

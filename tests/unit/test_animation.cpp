@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 
 using namespace easel;
@@ -216,4 +217,57 @@ TEST(Animation, TheEditorTimelinePlaysTheScenesAnimations) {
     editor.setFrame(0.0);
     EXPECT_NEAR(s.nodes[1].transform.translation.y, 0.0f, 1e-6f);
     EXPECT_FALSE(editor.history().canUndo()) << "playing the timeline is not an edit";
+}
+
+// Sampler accessors go through the importer's one checked reader (io/gltf/gltf_accessor.h), as mesh, skin
+// and morph-target accessors do: each hostile file of the regression corpus (made by
+// tests/data/regression/make_animation_cases.py) is refused at once, before anything is allocated or read,
+// naming the sampler's field and the problem, in .gltf and .glb form alike.
+TEST(GltfAnimation, HostileSamplerAccessorsAreRefusedBeforeAnyRead) {
+    const std::string corpus = std::string(EASEL_TEST_DATA) + "/regression/";
+    const std::pair<const char*, const char*> cases[] = {
+        // count x 12 bytes wraps to 2 floats: the old reader allocated 2 and wrote 6e18 (SIGSEGV).
+        {"animation-output-count-times-size-wraps",
+         "/animations/0/samplers/0/output: accessor 2: 6148914691236517206 elements are too many"},
+        {"animation-output-count-times-stride-wraps",
+         "/animations/0/samplers/0/output: accessor 2: 4611686018427387905 elements are too many"},
+        {"animation-input-view-offset-near-2-63", "/animations/0/samplers/0/input: accessor 1 reads past the "
+                                                  "end of buffer 0: buffer view 1 covers bytes "
+                                                  "9223372036854775804 + 8, the buffer has 68"},
+        // byteOffset + byteLength wraps to 8: the old reader read 12 bytes in front of the buffer.
+        {"animation-input-view-offset-wraps-before-buffer",
+         "/animations/0/samplers/0/input: accessor 1 reads past the end of buffer 0: buffer view 1 covers "
+         "bytes "
+         "18446744073709551604 + 20, the buffer has 68"},
+        {"animation-input-accessor-offset-wraps", "/animations/0/samplers/0/input: accessor 1 reads past the "
+                                                  "end of buffer view 1: 2 elements do not fit"},
+        // 2^30 keys were allocated (4 GiB) before the check against the view.
+        {"animation-input-count-2-30",
+         "/animations/0/samplers/0/input: accessor 1 reads past the end of buffer "
+         "view 1: 1073741824 elements do not fit in buffer view 1"},
+        {"animation-output-past-accessor-end", "/animations/0/samplers/0/output: accessor 2 reads past the "
+                                               "end of buffer view 2: 2 elements do not fit"},
+        {"animation-output-without-view-huge", "/animations/0/samplers/0/output: accessor 2: 134217728 "
+                                               "elements of 12 bytes without a buffer view are "
+                                               "more than the file's buffers hold (68 bytes)"},
+    };
+    for (const auto& [name, reason] : cases)
+        for (const char* form : {"gltf_json/", "glb/"}) {
+            const std::string path = corpus + form + name + (std::string(form) == "glb/" ? ".glb" : ".gltf");
+            SCOPED_TRACE(path);
+            const auto start = std::chrono::steady_clock::now();
+            try {
+                loadScene(path);
+                ADD_FAILURE() << "loaded";
+            } catch (const std::runtime_error& e) {
+                const std::string what = e.what();
+                EXPECT_EQ(what.rfind(path + ": " + reason, 0), 0u) << what;
+                EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+            }
+            EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(2));
+        }
+    // The unmutated scene they come from loads, with its animation.
+    Scene ok = loadScene(corpus + "gltf_json/animation-valid.gltf");
+    ASSERT_EQ(ok.animations.size(), 1u);
+    EXPECT_EQ(ok.animations[0].samplers.at(0).input.size(), 2u);
 }

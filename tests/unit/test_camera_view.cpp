@@ -1,8 +1,9 @@
-// Scene cameras from a file: the projection follows the viewport's aspect (issue 11, item 12), so a 16:9
+// Scene cameras from a file: the projection follows the viewport's aspect, so a 16:9
 // camera rendered 800x600 is not squeezed, and the file's framing stays in view.
 #include "scene/camera_view.h"
 #include "scene/scene.h"
 
+#include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -75,4 +76,33 @@ TEST(CameraView, OrthographicFollowsTheViewportAspect) {
         // The file's horizontal half extent stays inside the view.
         EXPECT_LE(projected(v, {4.0f, 0.0f, -5.0f}).x, 1.0f + 1e-4f);
     }
+}
+
+// A camera that cannot show anything is named as such (the command line warns: its render is blank): a node
+// scaled to 0, a singular matrix, a position of 3.4e38. An ordinary camera, and one far but reasonable, pass.
+TEST(CameraView, DegenerateCamerasAreRecognised) {
+    Camera cam;
+    const glm::mat4 placed = glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, 1.0f, 5.0f));
+    EXPECT_FALSE(degenerateCamera(viewFromCamera(cam, placed, 640, 360)));
+    EXPECT_FALSE(
+        degenerateCamera(viewFromCamera(cam, glm::translate(glm::mat4(1.0f), glm::vec3(1e7f)), 64, 64)));
+
+    const auto zeroScale =
+        degenerateCamera(viewFromCamera(cam, glm::scale(placed, glm::vec3(0.0f)), 640, 360));
+    ASSERT_TRUE(zeroScale);
+    EXPECT_NE(zeroScale->find("not finite"), std::string::npos) << *zeroScale;
+
+    glm::mat4 singular = placed;
+    singular[2] = singular[0]; // two equal axes: no inverse
+    EXPECT_TRUE(degenerateCamera(viewFromCamera(cam, singular, 640, 360)));
+
+    const auto far = degenerateCamera(
+        viewFromCamera(cam, glm::translate(glm::mat4(1.0f), glm::vec3(3.4e38f, 0.0f, 0.0f)), 640, 360));
+    ASSERT_TRUE(far);
+
+    ViewCamera flat;
+    flat.view = glm::scale(glm::mat4(1.0f), glm::vec3(1e-7f));
+    const auto squeezed = degenerateCamera(flat);
+    ASSERT_TRUE(squeezed);
+    EXPECT_NE(squeezed->find("flat"), std::string::npos) << *squeezed;
 }

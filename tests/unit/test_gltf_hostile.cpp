@@ -3,8 +3,8 @@
 // warning), never crash, hang, read outside the scene's folder or show raw library text. A valid file
 // still loads bit-identically.
 #include "gltf_test_support.h"
-#include "io/gltf_import.h"
-#include "io/gltf_schema.h"
+#include "io/gltf/gltf_import.h"
+#include "io/gltf/gltf_schema.h"
 #include "io/image.h"
 #include "io/scene_io.h"
 
@@ -226,9 +226,8 @@ TEST_F(GltfHostile, AccessorAndBufferViewBoundsAreCheckedIn64Bits) {
              b.doc["bufferViews"][0]["byteStride"] = 14;
          }},
         {"zero-accessor-huge",
-         "/meshes/0/primitives/0/attributes/POSITION: accessor 0: 1000000000 elements without a buffer view "
-         "are "
-         "more than this build accepts",
+         "/meshes/0/primitives/0/attributes/POSITION: accessor 0: 1000000000 elements of 12 bytes without a "
+         "buffer view are more than the file's buffers hold",
          [](GltfBuilder& b) {
              triangle(b);
              b.doc["accessors"][0].erase("bufferView");

@@ -1,7 +1,7 @@
 // glTF import: the real models of Debian's assimp-testmodels (valid ones load with the validator's
 // triangle count, broken ones fail with their reason), and hand-made files for each feature and error.
 #include "gltf_test_support.h"
-#include "io/gltf_import.h"
+#include "io/gltf/gltf_import.h"
 #include "io/scene_io.h"
 
 #include <filesystem>

@@ -3,7 +3,7 @@
 // a failed save leaves the file on disk untouched.
 #include "gltf_test_support.h"
 #include "io/atomic_file.h"
-#include "io/gltf_import.h"
+#include "io/gltf/gltf_import.h"
 #include "io/image.h"
 #include "io/scene_io.h"
 

@@ -1,7 +1,7 @@
 #include "edit/commands.h"
 #include "edit/editor.h"
 #include "grid_mesh.h"
-#include "io/preset_file.h"
+#include "io/preset/preset_file.h"
 #include "style/style.h"
 
 #include <gtest/gtest.h>

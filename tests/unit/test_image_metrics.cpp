@@ -1,6 +1,6 @@
 // PSNR, SSIM and the Pareto front of the speed/accuracy ladder against hand-computed values.
-#include "io/image_metrics.h"
-#include "io/plot.h"
+#include "metrics/image_metrics.h"
+#include "metrics/plot.h"
 
 #include <gtest/gtest.h>
 

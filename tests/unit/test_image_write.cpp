@@ -1,6 +1,9 @@
-// PNG writing (io/image.h): every 8-bit value survives a round trip exactly, values are clamped and
-// rounded to nearest, non-finite values become 0, and the file is compressed.
+// Image writing (io/image.h). PNG: every 8-bit value survives a round trip exactly, values are clamped and
+// rounded to nearest, non-finite values become 0 (a byte has no NaN), and the file is compressed. EXR:
+// values are written as computed, NaN and Inf included, so that a file shows what reached a target.
 #include "io/image.h"
+
+#include <OpenImageIO/imageio.h>
 
 #include <gtest/gtest.h>
 
@@ -45,4 +48,31 @@ TEST(ImageWrite, PngRoundTripsEveryByteAndClampsTheRest) {
     flat.pixels.assign(256 * 256 * 3, 0.5f);
     writeImage(path, flat);
     EXPECT_LT(std::filesystem::file_size(path), flat.pixels.size() / 50);
+}
+
+TEST(ImageWrite, ExrKeepsNonFiniteValuesAsComputed) {
+    Image img;
+    img.width = 4;
+    img.height = 1;
+    img.channels = 4;
+    const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
+    img.pixels = {nan, inf, -inf, 0.5f, -2.0f, 3.0f, 0.25f, 1.0f, 0.0f, 0.0f, 0.0f, 1.0f, nan, nan, nan, nan};
+    const std::string path = (std::filesystem::temp_directory_path() / "easel_image_write_nan.exr").string();
+    writeImage(path, img);
+    // Read raw (readImage replaces non-finite values, so that none enters the renderer from a file).
+    auto in = OIIO::ImageInput::open(path);
+    ASSERT_TRUE(in) << OIIO::geterror();
+    std::vector<float> back(16);
+    ASSERT_TRUE(in->read_image(0, 0, 0, 4, OIIO::TypeDesc::FLOAT, back.data()));
+    in->close();
+    EXPECT_TRUE(std::isnan(back[0]));
+    EXPECT_EQ(back[1], inf);
+    EXPECT_EQ(back[2], -inf);
+    EXPECT_EQ(back[3], 0.5f);
+    EXPECT_EQ(back[4], -2.0f); // signed values survive (control maps are signed)
+    EXPECT_EQ(back[5], 3.0f);
+    for (int c = 12; c < 16; ++c) EXPECT_TRUE(std::isnan(back[static_cast<size_t>(c)])) << c;
+    int nonFinite = 0;
+    for (float v : readImage(path).pixels) nonFinite += !std::isfinite(v);
+    EXPECT_EQ(nonFinite, 0) << "readImage must not let a NaN into the renderer";
 }

@@ -4,7 +4,7 @@
 // refusal.
 #include "gltf_test_support.h"
 #include "io/image.h"
-#include "io/mesh_import.h"
+#include "io/mesh/mesh_import.h"
 #include "io/scene_io.h"
 
 #include <chrono>

@@ -5,9 +5,9 @@
 // style_preset, material_preset, script.
 #include "edit/script.h"
 #include "gltf_test_support.h"
-#include "io/easel_extension.h"
-#include "io/mesh_import.h"
-#include "io/preset_file.h"
+#include "io/gltf/easel_extension.h"
+#include "io/mesh/mesh_import.h"
+#include "io/preset/preset_file.h"
 #include "io/scene_io.h"
 #include "scene/primitives.h"
 
