@@ -1,10 +1,11 @@
 #include "scene_source.h"
 
-#include "io/preset_file.h"
+#include "io/preset/preset_file.h"
 #include "io/scene_io.h"
 #include "scene/primitives.h"
 #include "style/style.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <stdexcept>
 
@@ -31,10 +32,14 @@ void applyOverrides(Scene& scene, const Options& options) {
     if (!options.materialPreset.empty()) {
         if (scene.materials.empty())
             throw std::runtime_error("--material-preset: the scene has no materials");
-        for (Material& m : scene.materials) {
-            PresetApplyResult r = applyMaterialPresetFile(options.materialPreset, m, scene.textures);
-            if (!r.ok) throw std::runtime_error("--material-preset: " + r.error);
-        }
+        // Read once, applied to every material; each warning is printed once.
+        PresetLoad<MaterialPreset> r = loadMaterialPreset(options.materialPreset);
+        if (!r.ok()) throw std::runtime_error("--material-preset: " + r.error);
+        std::vector<std::string> warnings = r.warnings;
+        for (Material& m : scene.materials)
+            for (const auto& w : applyMaterialPreset(*r.preset, m, scene.textures))
+                if (std::find(warnings.begin(), warnings.end(), w) == warnings.end()) warnings.push_back(w);
+        for (const auto& w : warnings) std::fprintf(stderr, "easel: warning: %s\n", w.c_str());
     }
     if (!options.style.empty()) {
         if (!findStyle(options.style)) {

@@ -1,5 +1,9 @@
 #include "style/param_json.h"
 
+#include "scene/message.h"
+
+#include <algorithm>
+#include <limits>
 #include <sstream>
 
 namespace easel {
@@ -15,7 +19,7 @@ std::string formatValue(const ParamValue& v) {
     if (const glm::vec3* c = std::get_if<glm::vec3>(&v))
         return "[" + formatNumber(c->x) + ", " + formatNumber(c->y) + ", " + formatNumber(c->z) + "]";
     if (const bool* b = std::get_if<bool>(&v)) return *b ? "true" : "false";
-    return "'" + std::get<std::string>(v) + "'";
+    return "'" + quoteExcerpt(std::get<std::string>(v)) + "'";
 }
 
 const char* expected(ParamType t) {
@@ -82,6 +86,7 @@ ParamReadResult paramFromJson(const ParamDecl& decl, const nlohmann::json& j) {
         r.error = std::string("expected ") + expected(decl.type) + ", found " + jsonTypeName(j);
         return r;
     };
+    std::string colorShown; // a colour as written
     switch (decl.type) {
     case ParamType::Float:
     case ParamType::Int:
@@ -94,11 +99,17 @@ ParamReadResult paramFromJson(const ParamDecl& decl, const nlohmann::json& j) {
         break;
     case ParamType::Color: {
         if (!j.is_array() || j.size() != 3) return wrongType();
+        // Read as doubles: a component beyond a float's range (1e300) is clamped like any other instead of
+        // becoming infinite, and the warning shows it as written.
         glm::vec3 c;
         for (int i = 0; i < 3; ++i) {
             if (!j[static_cast<size_t>(i)].is_number()) return wrongType();
-            c[i] = j[static_cast<size_t>(i)].get<float>();
+            const double x = j[static_cast<size_t>(i)].get<double>();
+            constexpr double kMax = std::numeric_limits<float>::max();
+            c[i] = static_cast<float>(std::clamp(x, -kMax, kMax));
+            colorShown += (i ? ", " : "[") + formatNumber(x);
         }
+        colorShown += "]";
         r.value = c;
         break;
     }
@@ -114,8 +125,8 @@ ParamReadResult paramFromJson(const ParamDecl& decl, const nlohmann::json& j) {
         if (decl.type == ParamType::Enum) {
             std::string options;
             for (const auto& o : decl.options) options += (options.empty() ? "" : ", ") + o;
-            r.warning = "'" + std::get<std::string>(original) + "' is not an option (" + options +
-                        "); using the default '" + std::get<std::string>(decl.defaultValue) + "'";
+            r.warning = "'" + quoteExcerpt(std::get<std::string>(original)) + "' is not an option (" +
+                        options + "); using the default '" + std::get<std::string>(decl.defaultValue) + "'";
             r.value = decl.defaultValue;
             return r;
         }
@@ -124,7 +135,7 @@ ParamReadResult paramFromJson(const ParamDecl& decl, const nlohmann::json& j) {
     }
     if (clamped) {
         if (decl.type == ParamType::Color)
-            r.warning = formatValue(original) + " is outside " + formatNumber(decl.hardMin) + ".." +
+            r.warning = colorShown + " is outside " + formatNumber(decl.hardMin) + ".." +
                         formatNumber(decl.hardMax) + "; clamped to " + formatValue(r.value);
         else if (std::get<double>(original) >= decl.hardMin && std::get<double>(original) <= decl.hardMax)
             r.warning = formatValue(original) + " is not a whole number; rounded to " + formatValue(r.value);

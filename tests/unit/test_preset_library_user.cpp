@@ -1,5 +1,5 @@
 // Shipped presets stay read-only; the user's folder receives every save, and the browser lists both.
-#include "io/preset_file.h"
+#include "io/preset/preset_file.h"
 
 #include <gtest/gtest.h>
 

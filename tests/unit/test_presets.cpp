@@ -1,6 +1,6 @@
 #include "io/atomic_file.h"
 #include "io/image.h"
-#include "io/preset_file.h"
+#include "io/preset/preset_file.h"
 #include "io/scene_io.h"
 #include "scene/primitives.h"
 #include "style/material_decl.h"
@@ -187,9 +187,9 @@ TEST_F(PresetFiles, StyleUnknownKeysWarnByName) {
     writeFile(p, styleWith("\"bleedingRadius\": 12, \"fooBar\": 1", ", \"author\": \"me\""));
     auto r = loadStylePreset(p.string());
     ASSERT_TRUE(r.ok()) << r.error;
-    EXPECT_EQ(r.warnings.size(), 2u) << joined(r.warnings);
-    EXPECT_TRUE(anyContains(r.warnings, p.string(), "params.fooBar")) << joined(r.warnings);
-    EXPECT_TRUE(anyContains(r.warnings, p.string(), "author")) << joined(r.warnings);
+    // All unknown keys of the file make one warning, in file order.
+    ASSERT_EQ(r.warnings.size(), 1u) << joined(r.warnings);
+    EXPECT_EQ(r.warnings[0], p.string() + ": unknown keys ignored: author, params.fooBar");
     EXPECT_EQ(std::get<double>(r.preset->params.at("bleedingRadius")), 12.0);
     // Missing keys take their defaults; the preset is complete.
     EXPECT_EQ(r.preset->params.size(), allStyleDecls(watercolor()).size());
@@ -317,16 +317,17 @@ TEST_F(PresetFiles, StyleApplyKeepsOnlyNonDefaults) {
 }
 
 TEST_F(PresetFiles, SubstrateFileRelativeToPresetAndFallback) {
-    const fs::path paper = dir / "papers" / "cold.png";
+    // A paper inside the preset's folder is named relative to it (one outside is copied beside the preset:
+    // test_preset_limits.cpp).
+    const fs::path paper = dir / "styles" / "papers" / "cold.png";
     fs::create_directories(paper.parent_path());
     writeTestPng(paper, 0.5f);
     StylePreset p = stylePresetFromStylization(Stylization{}, "Cold press");
     p.params["substrateTexture"] = paper.string();
     const fs::path file = dir / "styles" / "cold.json";
-    fs::create_directories(file.parent_path());
     saveStylePreset(p, file.string());
     auto raw = nlohmann::json::parse(readFile(file));
-    EXPECT_EQ(raw["substrate"]["substrateTexture"], "../papers/cold.png");
+    EXPECT_EQ(raw["substrate"]["substrateTexture"], "papers/cold.png");
     auto r = loadStylePreset(file.string());
     ASSERT_TRUE(r.ok()) << r.error;
     EXPECT_EQ(std::get<std::string>(r.preset->params.at("substrateTexture")),
@@ -371,16 +372,14 @@ TEST_F(PresetFiles, MaterialWarningsAndClamping) {
     auto r = loadMaterialPreset(p.string());
     ASSERT_TRUE(r.ok()) << r.error;
     const auto& w = r.warnings;
-    EXPECT_TRUE(anyContains(w, p.string(), "shininess")) << joined(w);
+    ASSERT_EQ(w.size(), 5u) << joined(w);
+    EXPECT_EQ(w[0], p.string() +
+                        ": unknown keys ignored: shininess, params.glitter, noise.pigment.density.wobble, "
+                        "noise.pigment.sparkle, textures.cookie");
     EXPECT_TRUE(anyContains(w, "params.bumpDepth", "clamped to 5")) << joined(w);
     EXPECT_TRUE(anyContains(w, "params.specularModel", "phong")) << joined(w);
-    EXPECT_TRUE(anyContains(w, "params.glitter")) << joined(w);
     EXPECT_TRUE(anyContains(w, "noise.pigment.density.scale", "clamped")) << joined(w);
-    EXPECT_TRUE(anyContains(w, "noise.pigment.density.wobble")) << joined(w);
-    EXPECT_TRUE(anyContains(w, "noise.pigment.sparkle")) << joined(w);
-    EXPECT_TRUE(anyContains(w, "textures.cookie")) << joined(w);
-    EXPECT_TRUE(anyContains(w, "textures.albedo", "not found")) << joined(w);
-    EXPECT_EQ(w.size(), 9u) << joined(w);
+    EXPECT_TRUE(anyContains(w, p.string() + ": textures.albedo", "not found")) << joined(w);
     const MaterialPreset& m = *r.preset;
     EXPECT_EQ(std::get<double>(m.params.at("bumpDepth")), 5.0);
     EXPECT_EQ(std::get<std::string>(m.params.at("specularModel")), "none");
@@ -444,10 +443,9 @@ TEST_F(PresetFiles, MaterialRoundTripWithNoiseAndTexture) {
     MaterialPreset p = materialPresetFromMaterial(src, textures, "Clay", dir.string());
     ASSERT_EQ(p.textures.count("albedo"), 1u);
     EXPECT_EQ(p.textures.at("albedo").path, tex.lexically_normal().string());
-    const fs::path file = dir / "presets" / "clay.json";
-    fs::create_directories(file.parent_path());
+    const fs::path file = dir / "clay.json"; // the texture is inside the preset's folder
     saveMaterialPreset(p, file.string());
-    EXPECT_EQ(nlohmann::json::parse(readFile(file))["textures"]["albedo"], "../tex/albedo.png");
+    EXPECT_EQ(nlohmann::json::parse(readFile(file))["textures"]["albedo"], "tex/albedo.png");
     auto r = loadMaterialPreset(file.string());
     ASSERT_TRUE(r.ok()) << r.error;
     EXPECT_TRUE(r.warnings.empty()) << joined(r.warnings);
@@ -671,10 +669,10 @@ TEST_F(PresetFiles, StyleControlsProblemsNameTheField) {
                  "\"edge.intensity\": 40}, \"colour\": {}}}");
     r = loadStylePreset(p.string());
     ASSERT_TRUE(r.ok()) << r.error;
-    EXPECT_TRUE(anyContains(r.warnings, "controls.offsets.pigment.sparkle", "unknown control channel"))
+    EXPECT_TRUE(
+        anyContains(r.warnings, "unknown keys ignored: controls.offsets.pigment.sparkle, controls.colour"))
         << joined(r.warnings);
     EXPECT_TRUE(anyContains(r.warnings, "controls.offsets.edge.intensity", "clamped")) << joined(r.warnings);
-    EXPECT_TRUE(anyContains(r.warnings, "controls.colour", "unknown key")) << joined(r.warnings);
     EXPECT_FLOAT_EQ(
         r.preset->controls.offset[static_cast<size_t>(ControlChannel{ControlMap::Edge, 0}.index())], 10.0f);
 }

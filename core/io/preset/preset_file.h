@@ -4,11 +4,21 @@
 // rules: docs/presets.md.
 //
 // Loading rules (both kinds):
-//   - unknown keys, out-of-range values (clamped), fractional integers (rounded) and unknown option names
-//     (default used) load, each with a warning "<file>: <field>: <problem>";
+//   - a file is read in time linear in its size, under the limits of preset_limits.h (at most
+//     kMaxPresetFileBytes: a larger one is refused with "<file>: the file is 5.2 MB; a preset is at most
+//     1 MB");
+//   - out-of-range values (clamped), fractional integers (rounded) and unknown option names (default used)
+//     load, each with a warning "<file>: <field>: <problem>"; all unknown keys of a file make one warning
+//     ("<file>: unknown keys ignored: author, params.fooBar"); at most kMaxPresetWarnings are kept, then
+//     "<file>: ... and K more warnings";
+//   - a file the preset names (a paper, a texture) is resolved against the preset's folder and used only
+//     inside it or a trusted folder (io/files.h confinePath); another one warns, naming the file, the field
+//     and the path, and is not used (procedural paper; the texture slot left unchanged);
 //   - invalid JSON, a wrong type, a missing required field or an unknown style/kind are refused with one
 //     error "<file>: <field>: <problem>"; nothing is returned, so nothing changes.
-// Saving is atomic (io/files.h): a failed save leaves the old file byte-identical.
+// Every message is one line of bounded length (scene/message.h). Saving is atomic (io/files.h): a failed
+// save leaves the old file byte-identical; a file outside the preset's folder is copied beside it.
+#include "io/preset/preset_limits.h"
 #include "style/preset.h"
 
 #include <array>
@@ -33,7 +43,8 @@ PresetLoad<StylePreset> loadStylePreset(const std::string& path);
 // The same from text; `source` names the text in messages, relative paths resolve against `baseDir`.
 PresetLoad<StylePreset> parseStylePreset(const std::string& text, const std::string& source,
                                          const std::string& baseDir);
-// Writes every declared value. Throws std::runtime_error naming the file on failure.
+// Writes every declared value; a paper file outside the preset's folder is first copied beside it as
+// "<preset stem>-substrate.<ext>". Throws std::runtime_error naming the file on failure.
 void saveStylePreset(const StylePreset& preset, const std::string& path);
 std::string stylePresetToJson(const StylePreset& preset, const std::string& baseDir);
 
@@ -53,7 +64,8 @@ PresetLoad<MaterialPreset> loadMaterialPreset(const std::string& path);
 PresetLoad<MaterialPreset> parseMaterialPreset(const std::string& text, const std::string& source,
                                                const std::string& baseDir);
 // Writes the preset; textures that only have encoded bytes are first written beside it as
-// "<preset stem>-<slot>.png|jpg" (atomically). Throws std::runtime_error naming the file on failure.
+// "<preset stem>-<slot>.png|jpg" (atomically), texture files outside the preset's folder copied beside it as
+// "<preset stem>-<slot>.<ext>". Throws std::runtime_error naming the file on failure.
 void saveMaterialPreset(const MaterialPreset& preset, const std::string& path);
 
 // A material as a preset. Texture files are found as `textureBaseDir / Texture::uri` (the folder of the
@@ -144,7 +156,8 @@ class PresetLibrary {
     // Sets the display name in the file and moves it (and its thumbnail) to the new id; Exists when
     // another preset has that id, unless `overwrite`. Unknown keys in the file are kept.
     PresetResult rename(const std::string& id, const std::string& newName, bool overwrite = false);
-    // Deletes the JSON, its thumbnail and textures it wrote itself ("<id>-<slot>.*" in this folder).
+    // Deletes the JSON, its thumbnail and the files its saves wrote beside it ("<id>-<slot>.*": a material's
+    // textures, a style's "<id>-substrate.*").
     PresetResult remove(const std::string& id);
 
   private:

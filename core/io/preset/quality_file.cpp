@@ -1,8 +1,9 @@
-#include "io/quality_file.h"
+#include "io/preset/quality_file.h"
 
-#include "io/files.h"
+#include "io/preset/preset_json.h"
 
 #include <filesystem>
+#include <stdexcept>
 
 namespace easel {
 
@@ -16,7 +17,13 @@ std::optional<QualityLevels> loadQualityLevels(const std::string& dir, const std
         std::string path = dir + "/" + name + ".json";
         std::error_code ec;
         if (!std::filesystem::is_regular_file(path, ec)) continue;
-        QualityLevels levels = parseQualityLevels(readFileText(path, 1 << 20), path);
+        // The preset files' limits: at most kMaxPresetFileBytes, valid JSON nested at most kMaxPresetNesting
+        // deep (checked in linear time), before parseQualityLevels reads the fields.
+        std::string text;
+        if (auto problem = presetio::readPresetText(path, text, "a quality file"))
+            throw std::runtime_error(*problem);
+        if (auto problem = presetio::checkJson(text)) throw std::runtime_error(path + ": " + *problem);
+        QualityLevels levels = parseQualityLevels(text, path);
         if (usedFile) *usedFile = path;
         return levels;
     }
