@@ -88,8 +88,9 @@ void writeAovExr(const std::string& path, const std::vector<AovLayer>& layers) {
                               static_cast<size_t>(n));
         for (size_t i = 0; i < px.size() / static_cast<size_t>(n); ++i)
             for (int c = 0; c < n; ++c) {
-                float v = img.pixels[i * 4 + static_cast<size_t>(c)];
-                px[i * static_cast<size_t>(n) + static_cast<size_t>(c)] = std::isfinite(v) ? v : 0.0f;
+                // As computed: a non-finite value stays visible in the file.
+                px[i * static_cast<size_t>(n) + static_cast<size_t>(c)] =
+                    img.pixels[i * 4 + static_cast<size_t>(c)];
             }
         specs.push_back(spec);
         data.push_back(std::move(px));

@@ -16,8 +16,8 @@
 #include "headless.h"
 #include "io/files.h"
 #include "io/image.h"
-#include "io/image_metrics.h"
-#include "io/plot.h"
+#include "metrics/image_metrics.h"
+#include "metrics/plot.h"
 #include "style/quality.h"
 
 #include <nlohmann/json.hpp>

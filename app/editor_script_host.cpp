@@ -1,7 +1,9 @@
 #include "editor_window.h"
 
 #include "edit/script.h"
+#include "io/files.h"
 #include "io/image.h"
+#include "scene/message.h"
 #include "sequence.h"
 
 #include <nlohmann/json.hpp>
@@ -21,11 +23,14 @@ class AppScriptHost : public ScriptHost {
   public:
     explicit AppScriptHost(EditorApp& app) : app_(app) {}
     EditError appCommand(const std::string& op, const nlohmann::json& command) override {
-        auto path = [&]() -> std::string {
+        // Paths are the script's own: relative ones start at its folder, and each is confined (io/files.h).
+        auto pathField = [&]() -> std::string {
             if (!command.contains("path") || !command["path"].is_string())
                 throw std::runtime_error("missing string field 'path'");
             return command["path"].get<std::string>();
         };
+        auto path = [&]() { return readablePath(pathField()); };
+        auto outputPath = [&]() { return writablePath(pathField()); };
         try {
             if (op == "open") {
                 std::string p = path();
@@ -38,7 +43,7 @@ class AppScriptHost : public ScriptHost {
                 if (app_.path_ != p) return app_.message_;
                 return std::nullopt;
             }
-            if (op == "render") return render(command, path());
+            if (op == "render") return render(command, outputPath());
             if (op == "thumbnails") {
                 // {"op":"thumbnails","what":"materials"}: re-renders every material preset's thumbnail under
                 // the open scene's style through the panel's queue (one per UI frame), and waits for them.
@@ -70,7 +75,7 @@ class AppScriptHost : public ScriptHost {
                 return std::nullopt;
             }
             if (op == "save") {
-                std::string p = path();
+                std::string p = outputPath();
                 uint64_t before = app_.savedRevision_;
                 app_.savedRevision_ = ~0ull;
                 app_.saveTo(p);
@@ -80,7 +85,8 @@ class AppScriptHost : public ScriptHost {
                 }
                 return std::nullopt;
             }
-            if (op == "screenshot") return screenshot(path(), command.value("region", std::string("image")));
+            if (op == "screenshot")
+                return screenshot(outputPath(), command.value("region", std::string("image")));
             if (op == "look") return look(command);
             if (op == "quality") return quality(command);
             if (op == "close") {
@@ -98,7 +104,7 @@ class AppScriptHost : public ScriptHost {
             }
             if (op == "stats") {
                 // {"op":"stats","path":F}: the counters of the statistics panel as JSON.
-                std::string p = path();
+                std::string p = outputPath();
                 const render::RenderCounts c = app_.renderer_.counts();
                 nlohmann::json j = {{"redraws", app_.redraws_},
                                     {"framesRendered", c.framesRendered},
@@ -123,7 +129,7 @@ class AppScriptHost : public ScriptHost {
         } catch (const std::exception& e) {
             return std::string(e.what());
         }
-        return "unknown command '" + op + "'";
+        return "unknown command '" + quoteExcerpt(op) + "'";
     }
     std::optional<ViewCamera> viewCamera() override {
         return app_.viewCamera(std::max(app_.viewportW_, 1), std::max(app_.viewportH_, 1));
@@ -141,6 +147,27 @@ class AppScriptHost : public ScriptHost {
   private:
     // {"op":"screenshot","path":P,"region":"image"|"viewport"|"window"}: the presented image (with the
     // editor's overlays), the viewport's pixels as the window shows them, or the whole window.
+    std::string scriptDir() const { return absoluteDir(app_.options_.script); }
+
+    // A file the script reads: inside its folder, the shipped data or a folder given with --asset-path.
+    std::string readablePath(const std::string& p) const {
+        ConfinedPath c = confinePath(p, scriptDir(), "the script's folder");
+        if (!c.ok()) throw std::runtime_error(c.reason);
+        return c.path;
+    }
+
+    // A file the script writes: inside its folder or the --script-output folder, nowhere else.
+    std::string writablePath(const std::string& p) const {
+        const std::string resolved = resolvePath(p, scriptDir());
+        const std::string& extra = app_.options_.scriptOutput;
+        if (insideFolder(resolved, scriptDir()) || (!extra.empty() && insideFolder(resolved, extra)))
+            return resolved;
+        throw std::runtime_error(
+            "'" + quoteExcerpt(p) + "' resolves to " + resolved + ", outside the script's folder " +
+            scriptDir() + (extra.empty() ? "" : " and --script-output " + extra) +
+            "; a script writes only there (give another folder with --script-output DIR)");
+    }
+
     EditError screenshot(const std::string& p, const std::string& region) {
         if (region != "image" && region != "viewport" && region != "window")
             return "field 'region': '" + region + "' is not image, viewport or window";
@@ -405,9 +432,9 @@ int EditorApp::runScript() {
     AppScriptHost host(*this);
     ScriptRunner runner(editor_, &host);
     ScriptResult r = runner.runFile(options_.script);
-    for (const auto& w : r.warnings) std::fprintf(stderr, "easel: warning: %s\n", w.c_str());
+    for (const auto& w : r.warnings) std::fprintf(stderr, "easel: warning: %s\n", boundedLine(w).c_str());
     if (!r.ok) {
-        std::fprintf(stderr, "easel: %s\n", r.error.c_str());
+        std::fprintf(stderr, "easel: %s\n", boundedLine(r.error).c_str());
         return 1;
     }
     return 0;

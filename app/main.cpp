@@ -1,9 +1,11 @@
 // easel: the editor, headless rendering, benchmarks, scene info and conversion in one executable.
 #include "bench_ladder.h"
+#include "docs_command.h"
 #include "editor_app.h"
 #include "farm.h"
 #include "headless.h"
 #include "options.h"
+#include "scene/message.h"
 
 #include <cstdio>
 #include <exception>
@@ -26,11 +28,13 @@ int main(int argc, char** argv) {
             return runConvert(o);
         case Command::Farm:
             return runFarm(o);
+        case Command::Docs:
+            return runDocs(o);
         case Command::Edit:
             return runEditor(o);
         }
     } catch (const std::exception& e) {
-        std::fprintf(stderr, "easel: %s\n", e.what());
+        std::fprintf(stderr, "easel: %s\n", easel::boundedLine(e.what()).c_str());
         return 1;
     }
     return 0;

@@ -1,5 +1,7 @@
 #include "options.h"
 
+#include "io/files.h"
+
 #include <cstdlib>
 #include <stdexcept>
 
@@ -29,6 +31,11 @@ void parseSize(const std::string& v, int& w, int& h) {
     if (x == std::string::npos) throw std::runtime_error("--size: expected WxH, got '" + v + "'");
     w = parseInt("--size", v.substr(0, x), 1, 16384);
     h = parseInt("--size", v.substr(x + 1), 1, 16384);
+    const uint64_t pixels = static_cast<uint64_t>(w) * static_cast<uint64_t>(h);
+    if (pixels > kMaxRenderPixels)
+        throw std::runtime_error("--size: " + v + " is " + std::to_string(pixels) +
+                                 " pixels; a render is at most " + std::to_string(kMaxRenderPixels) +
+                                 " (8192x8192, or 8K UHD at 7680x4320)");
 }
 
 } // namespace
@@ -61,12 +68,20 @@ std::string usage() {
            "levels\n"
            "  easel info SCENE       print the scene's contents as JSON\n"
            "  easel convert IN OUT   convert any supported format to glTF/GLB\n"
+           "  easel docs params --style NAME|framework [--update PAGE.md]\n"
+           "      the parameter reference generated from the declarations (Markdown); --update rewrites the\n"
+           "      page's generated block\n"
            "  easel farm submit [SCENE] --frames A-B --chunk N --output PATTERN [--job-dir DIR]\n"
            "             [--partition P] [--sbatch-arg ARG]... [render options]\n"
            "      submit a Slurm job array (sbatch --array), one task per chunk of frames\n"
            "  easel farm status [DIR]              the job's tasks and the frames on disk\n"
            "  easel farm collect [DIR] [--resubmit] check every frame; list (and resubmit) missing ones\n"
-           "  easel --help\n";
+           "  easel --help\n"
+           "\n"
+           "files a scene, preset or script names are read only inside its own folder, Easel's shipped\n"
+           "presets and shaders, and the folders given with --asset-path DIR (repeatable) or\n"
+           "EASEL_ASSET_PATH (DIR:DIR...); a script writes only inside its own folder or --script-output "
+           "DIR\n";
 }
 
 Options parseOptions(int argc, char** argv) {
@@ -83,7 +98,12 @@ Options parseOptions(int argc, char** argv) {
             o.command = Command::Info, i = 1;
         else if (c == "convert")
             o.command = Command::Convert, i = 1;
-        else if (c == "farm") {
+        else if (c == "docs") {
+            o.command = Command::Docs, i = 2;
+            if (args.size() < 2 || args[1] != "params")
+                throw std::runtime_error(
+                    "docs: expected 'params' (easel docs params --style NAME [--update FILE])");
+        } else if (c == "farm") {
             o.command = Command::Farm, i = 2;
             if (args.size() < 2 || (args[1] != "submit" && args[1] != "status" && args[1] != "collect")) {
                 if (args.size() >= 2 && (args[1] == "--help" || args[1] == "-h")) {
@@ -116,6 +136,14 @@ Options parseOptions(int argc, char** argv) {
         } else if (a == "--size") {
             parseSize(value(a), o.width, o.height);
             passOn(start);
+        } else if (a == "--asset-path") {
+            // A folder whose files a scene, preset or script may name (io/files.h, confinePath).
+            trustFolder(value(a));
+            passOn(start);
+        } else if (a == "--update") {
+            o.update = value(a);
+        } else if (a == "--script-output") {
+            o.scriptOutput = value(a);
         } else if (a == "--scale") {
             o.scale = parseFloat(a, value(a), 0.25f, 2.0f);
             passOn(start);
@@ -222,6 +250,10 @@ Options parseOptions(int argc, char** argv) {
     case Command::Info:
         if (positional.size() != 1) throw std::runtime_error("info: expected one SCENE");
         o.scene = positional[0];
+        break;
+    case Command::Docs:
+        if (!positional.empty()) throw std::runtime_error("unexpected argument '" + positional[0] + "'");
+        if (o.style.empty()) throw std::runtime_error("docs params: --style NAME is required (or framework)");
         break;
     case Command::Farm:
         if (o.farmAction == "submit") {

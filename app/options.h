@@ -1,5 +1,6 @@
 #pragma once
 // Command-line options of the `easel` executable.
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <utility>
@@ -7,7 +8,11 @@
 
 namespace easel::app {
 
-enum class Command { Edit, Render, Bench, Info, Convert, Farm, Help };
+// The largest --size a render accepts (docs/reliability.md, "Limits"): 64 Mpixel holds 8K UHD; every target
+// of a style at 16384x16384 would need tens of GiB.
+inline constexpr uint64_t kMaxRenderPixels = uint64_t(8192) * 8192;
+
+enum class Command { Edit, Render, Bench, Info, Convert, Farm, Docs, Help };
 
 enum class Progress { Auto, Bar, Lines, Json, None };
 
@@ -25,6 +30,8 @@ struct Options {
     int frames = 0;           // edit: run N frames then exit (0 = interactive); bench: frames to time
     std::string screenshot;   // edit: save the window image after the frames
     std::string script;       // edit: run a JSON-lines script
+    std::string scriptOutput; // edit: a folder the script may write into besides its own
+    std::string update;       // docs: the Markdown page whose generated block is rewritten
     bool hidden = false;      // edit: do not show the window (tests)
     std::string quality;      // render, bench: a measured quality level (Draft, Preview, Final)
     bool ladder = false;      // bench: the speed/accuracy ladder (app/bench_ladder.h)

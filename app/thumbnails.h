@@ -1,7 +1,7 @@
 #pragma once
 // Preset thumbnails (100 x 100 PNG beside the preset), rendered by the app with its own renderer.
 #include "gpu/shader_library.h"
-#include "io/preset_file.h"
+#include "io/preset/preset_file.h"
 #include "scene/scene.h"
 
 #include <string>

@@ -325,10 +325,39 @@ TEST(EditorWorkflow, BackgroundOpenLoadsOrCancels) {
     EXPECT_FALSE(sphereIsPainted(kept)) << "a cancelled load must leave the open (demo) scene";
     // A failing background load reports its reason through "wait" (the script's line 2): status 1, not a
     // crash, and one line naming the file and the problem.
+    const std::string missing = (dir / "nonexistent.glb").string();
+    EXPECT_TRUE(easel::testing::failedWithOneLine(runScript(dir, "{\"op\":\"open\",\"path\":\"" + missing +
+                                                                     "\",\"background\":true}\n"
+                                                                     "{\"op\":\"wait\"}\n"),
+                                                  dir / "log.txt",
+                                                  {"script.jsonl:2: wait: " + missing + ": file not found"}));
+}
+
+// A script names files in its own folder: it may not read a scene outside it (nor outside the shipped data
+// or an --asset-path folder), and it writes only in its folder or under --script-output. Relative paths
+// start at the script's folder, not the working directory.
+TEST(EditorWorkflow, ScriptPathsAreConfinedToTheScriptsFolder) {
+    ASSERT_NE(std::getenv("DISPLAY"), nullptr) << "the editor tests need a display (xvfb-run)";
+    const fs::path dir = freshDir("easel_script_confined"), outside = freshDir("easel_script_outside");
+    const std::string escape = (outside / "escaped.glb").string();
     EXPECT_TRUE(easel::testing::failedWithOneLine(
-        runScript(dir, "{\"op\":\"open\",\"path\":\"/nonexistent.glb\",\"background\":true}\n"
-                       "{\"op\":\"wait\"}\n"),
-        dir / "log.txt", {"script.jsonl:2: wait: /nonexistent.glb: file not found"}));
+        runScript(dir, "{\"op\":\"save\",\"path\":\"" + escape + "\"}\n"), dir / "log.txt",
+        {"script.jsonl:1", escape, "outside the script's folder", "--script-output"}));
+    EXPECT_FALSE(fs::exists(escape));
+    EXPECT_TRUE(easel::testing::failedWithOneLine(
+        runScript(dir, "{\"op\":\"save\",\"path\":\"../easel_script_outside/up.glb\"}\n"), dir / "log.txt",
+        {"script.jsonl:1", "outside the script's folder"}));
+    EXPECT_FALSE(fs::exists(outside / "up.glb"));
+    // Reading: a scene beside the script opens by a relative name; one outside is refused.
+    ASSERT_EQ(runScript(dir, "{\"op\":\"save\",\"path\":\"here.glb\"}\n{\"op\":\"quit\"}\n"), 0)
+        << easel::testing::fileText(dir / "log.txt");
+    ASSERT_TRUE(fs::exists(dir / "here.glb"));
+    ASSERT_EQ(runScript(dir, "{\"op\":\"open\",\"path\":\"here.glb\"}\n{\"op\":\"quit\"}\n"), 0)
+        << easel::testing::fileText(dir / "log.txt");
+    fs::copy_file(dir / "here.glb", outside / "there.glb");
+    EXPECT_TRUE(easel::testing::failedWithOneLine(
+        runScript(dir, "{\"op\":\"open\",\"path\":\"" + (outside / "there.glb").string() + "\"}\n"),
+        dir / "log.txt", {"script.jsonl:1", "there.glb", "outside the script's folder", "--asset-path"}));
 }
 
 // File > Render: a 3-frame sequence rendered from the GUI (the script op runs the dialog's job, one renderer

@@ -103,7 +103,9 @@ TEST(ViewportRender, SceneSettingsEqualTheHeadlessRender) {
 TEST(ViewportRender, QualityLevelAndKeyedTimeEqualTheHeadlessRender) {
     ASSERT_NE(std::getenv("DISPLAY"), nullptr) << "the viewport test needs a display (xvfb-run)";
     const fs::path dir = freshDir("easel_viewport_keyed_scene");
-    const std::string keyed = (dir / "keyed.gltf").string();
+    // Saved by the script beside itself (a script writes only in its own folder): expectViewportEqualsRender
+    // runs it in a fresh "easel_viewport_keyed".
+    const std::string keyed = (fs::temp_directory_path() / "easel_viewport_keyed" / "keyed.gltf").string();
     const std::string setup = "{\"op\":\"frame\",\"frame\":0}\n"
                               "{\"op\":\"param\",\"name\":\"saturation\",\"value\":0.2}\n"
                               "{\"op\":\"key\",\"what\":\"param\",\"name\":\"saturation\"}\n"
