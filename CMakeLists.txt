@@ -15,6 +15,10 @@ option(EASEL_BENCHMARKS "Build the benchmarks" ON)
 # libFuzzer harnesses (tests/fuzz), with clang only: the model is built with
 # -fsanitize=fuzzer-no-link,address,undefined and the build holds only the model and the harnesses.
 option(EASEL_FUZZ "Build the fuzz harnesses (needs -DCMAKE_CXX_COMPILER=clang++-14)" OFF)
+# The Python module `easel` (app/python, pybind11; docs/python.md). Not built under EASEL_SANITIZE: an
+# ASan-instrumented extension cannot be loaded into an uninstrumented python3 (the ASan runtime must be the
+# first library of the process), so the sanitizer build tests the C++ code only.
+option(EASEL_PYTHON "Build the Python module easel (needs pybind11-dev and python3-dev)" ON)
 
 if(EASEL_SANITIZE)
   # -O1 -g1 after the build type's flags: a sanitized build at -O2 -g compiles 2-3x slower (see
@@ -62,6 +66,15 @@ add_subdirectory(core)
 if(EASEL_FUZZ)
   add_subdirectory(tests/fuzz)
   return()
+endif()
+set(EASEL_BUILD_PYTHON ${EASEL_PYTHON})
+if(EASEL_PYTHON AND EASEL_SANITIZE)
+  message(STATUS "EASEL_PYTHON: the Python module is not built under EASEL_SANITIZE (docs/python.md)")
+  set(EASEL_BUILD_PYTHON OFF)
+endif()
+if(EASEL_BUILD_PYTHON)
+  # The module is a shared object: the static libraries it links must be position-independent code.
+  set_target_properties(easel_model easel_render PROPERTIES POSITION_INDEPENDENT_CODE ON)
 endif()
 add_subdirectory(ui)
 add_subdirectory(app)

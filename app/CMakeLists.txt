@@ -1,6 +1,24 @@
+# easel_headless: everything of the app but the editor window and main(): the command line (options),
+# `easel render` and its sequences, bench, info, convert, farm, docs, thumbnails, File > Render's job. The
+# `easel` executable and the Python module (app/python) link the same code.
 file(GLOB EASEL_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+file(GLOB EASEL_EDITOR_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/editor_*.cpp)
+set(EASEL_HEADLESS_SOURCES ${EASEL_APP_SOURCES})
+list(REMOVE_ITEM EASEL_HEADLESS_SOURCES ${EASEL_EDITOR_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 if(EASEL_APP_SOURCES)
-  add_executable(easel ${EASEL_APP_SOURCES})
-  target_link_libraries(easel PRIVATE easel_render easel_ui easel_imgui_backends)
+  add_library(easel_headless STATIC ${EASEL_HEADLESS_SOURCES})
+  target_include_directories(easel_headless PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(easel_headless PUBLIC easel_render)
+  easel_target_warnings(easel_headless)
+  if(EASEL_BUILD_PYTHON)
+    set_target_properties(easel_headless PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  endif()
+
+  add_executable(easel ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp ${EASEL_EDITOR_SOURCES})
+  target_link_libraries(easel PRIVATE easel_headless easel_render easel_ui easel_imgui_backends)
   easel_target_warnings(easel)
+endif()
+
+if(EASEL_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()

@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <stdexcept>
 
 namespace easel::app {
@@ -320,6 +321,15 @@ void EditorApp::saveWindowImage(const std::string& path) {
 }
 
 int runEditor(const Options& options) {
+    // The editor is a window: without a display GLFW cannot start. A script says how to run it instead.
+    const char* x11 = std::getenv("DISPLAY");
+    const char* wayland = std::getenv("WAYLAND_DISPLAY");
+    if (!options.script.empty() && (!x11 || !*x11) && (!wayland || !*wayland))
+        throw std::runtime_error(
+            "--script needs a display for the editor window that runs it (DISPLAY is not "
+            "set); run it under xvfb-run (xvfb-run -a easel --script FILE), or run its "
+            "model ops headless with the Python module: easel.run_script(scene, FILE) "
+            "(docs/python.md)");
     EditorApp app(options);
     return app.run();
 }

@@ -2,9 +2,10 @@
 
 #include "gpu/context.h"
 #include "io/image.h"
-#include "io/quality_file.h"
+#include "io/preset/quality_file.h"
 #include "io/scene_io.h"
 #include "render/renderer.h"
+#include "scene/message.h"
 #include "scene_source.h"
 #include "sequence.h"
 #include "style/quality_lights.h"
@@ -17,6 +18,8 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <mutex>
+#include <set>
 #include <vector>
 
 namespace easel::app {
@@ -37,10 +40,23 @@ double median(std::vector<double> v) {
 Headless::Headless(const Options& o)
     : scene(openScene(o.scene)), context(gpu::createHeadlessContext()), shaders(shaderRoot()),
       renderer(shaders) {
+    qualityLevel = prepareRender(o, scene, renderer);
+}
+
+std::string prepareRender(const Options& o, Scene& scene, render::Renderer& renderer) {
     renderer.setAllControlsLive(o.allControls);
     if (o.noBake) renderer.setBakePolicy(render::Renderer::BakePolicy::Off);
     applyOverrides(scene, o);
-    qualityLevel = applyQualityLevel(o, scene, renderer);
+    if (!findStyle(scene.stylization.style)) {
+        // The scene names a style this build does not have (it loaded with a warning): say where.
+        std::string names;
+        for (const auto& s : styleDecls()) names += (names.empty() ? "" : ", ") + s.name;
+        throw std::runtime_error((o.scene.empty() ? std::string("the demo scene") : o.scene) +
+                                 ": /extensions/EASEL_stylization/style: unknown style '" +
+                                 quoteExcerpt(scene.stylization.style) + "' (known: " + names +
+                                 "); choose one with --style");
+    }
+    return applyQualityLevel(o, scene, renderer);
 }
 
 int sceneLightCount(const Scene& scene) {
@@ -71,7 +87,20 @@ std::string applyQualityLevel(const Options& o, Scene& scene, render::Renderer& 
 }
 
 ViewCamera cameraFor(const Scene& scene, int w, int h) {
-    if (auto c = firstSceneCamera(scene, w, h)) return *c;
+    if (auto c = firstSceneCamera(scene, w, h)) {
+        // Said once per problem: a sequence asks for the camera at every frame.
+        static std::mutex mutex;
+        static std::set<std::string> said;
+        if (auto why = degenerateCamera(*c)) {
+            std::lock_guard<std::mutex> lock(mutex);
+            if (said.insert(*why).second)
+                std::fprintf(
+                    stderr,
+                    "easel: warning: the scene's camera cannot show anything: %s; the render is blank\n",
+                    why->c_str());
+        }
+        return *c;
+    }
     OrbitCamera orbit = framedCamera(scene);
     float radius = 1.0f;
     if (auto b = scene.bounds()) radius = glm::length(b->max - b->min) * 0.5f;
@@ -103,34 +132,42 @@ void checkTarget(const render::Renderer& renderer, const std::string& name) {
     throw std::runtime_error("--target: no target '" + name + "' (available: " + names + ")");
 }
 
-int runRender(const Options& o) {
-    if (!o.frameSpec.empty() || hasFramePattern(o.output) || !o.aovs.empty()) return runSequence(o);
-    Headless h(o);
-    Scene& scene = h.scene;
-    gpu::ShaderLibrary& shaders = h.shaders;
-    render::Renderer& renderer = h.renderer;
+std::vector<Image> renderStill(const Options& o, const Scene& scene, gpu::ShaderLibrary& shaders,
+                               render::Renderer& renderer, const std::vector<std::string>& targets) {
     const ViewCamera cam = cameraFor(scene, o.width, o.height);
-    renderer.keepTargets({o.target});
+    renderer.keepTargets({targets.begin(), targets.end()});
     // One frame's parameters: compiled in from the first frame, not after it (Renderer::setBakePolicy).
     if (!o.noBake) renderer.setBakePolicy(render::Renderer::BakePolicy::Always);
     // Two frames: the second has a valid previous-frame depth and velocity.
     renderer.render(scene, cam, {o.width, o.height}, o.scale);
     renderer.render(scene, cam, {o.width, o.height}, o.scale);
     checkShaders(shaders);
-    checkTarget(renderer, o.target);
+    for (const auto& t : targets) checkTarget(renderer, t);
+    std::vector<Image> images;
+    for (const auto& t : targets) images.push_back(renderer.readTarget(t));
+    return images;
+}
+
+int runRender(const Options& o) {
+    if (!o.frameSpec.empty() || hasFramePattern(o.output) || !o.aovs.empty()) return runSequence(o);
+    Headless h(o);
+    std::vector<Image> images = renderStill(o, h.scene, h.shaders, h.renderer, {o.target});
+    writeStill(o, h.renderer.graph(), images.front());
+    return 0;
+}
+
+void writeStill(const Options& o, const render::PassGraph& graph, const Image& image) {
     std::string ext = o.output.size() >= 4 ? o.output.substr(o.output.size() - 4) : "";
     std::transform(ext.begin(), ext.end(), ext.begin(),
                    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
     bool exr = ext == ".exr";
     if (!exr && ext != ".png") throw std::runtime_error("--output: use a .png or .exr file name");
-    if (!exr && !isDisplayTarget(renderer.graph(), o.target))
+    if (!exr && !isDisplayTarget(graph, o.target))
         std::fprintf(
             stderr,
             "easel: warning: '%s' is a float target; PNG clamps it to 0..1 (use .exr to keep values)\n",
             o.target.c_str());
-    Image img = renderer.readTarget(o.target);
-    writeImage(o.output, img);
-    return 0;
+    writeImage(o.output, image);
 }
 
 namespace {

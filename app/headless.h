@@ -5,6 +5,8 @@
 #include "scene/scene.h"
 
 #include <memory>
+#include <string>
+#include <vector>
 
 namespace easel::app {
 
@@ -33,6 +35,19 @@ void checkShaders(const gpu::ShaderLibrary& shaders);
 // Throws listing the available targets when the graph has no target `name`.
 void checkTarget(const render::Renderer& renderer, const std::string& name);
 bool isDisplayTarget(const render::PassGraph& graph, const std::string& name);
+
+// What `easel render` does to the scene and the renderer before it renders (Headless runs it): the
+// --all-controls and --no-bake switches, --preset, --material-preset, --style and --param, the check that
+// the style exists, the quality level. Returns the level applied (empty: none).
+std::string prepareRender(const Options& o, Scene& scene, render::Renderer& renderer);
+// One still as `easel render` renders it (the camera cameraFor gives, parameters baked, two frames: the
+// second has a valid previous-frame depth and velocity; shaders and targets checked). Returns `targets`
+// read back, in order.
+std::vector<Image> renderStill(const Options& o, const Scene& scene, gpu::ShaderLibrary& shaders,
+                               render::Renderer& renderer, const std::vector<std::string>& targets);
+// Writes a still to o.output as `easel render` does: PNG or EXR by the extension, with a warning when PNG
+// clamps a float target.
+void writeStill(const Options& o, const render::PassGraph& graph, const Image& image);
 
 // `easel render`: one frame, headless, written to PNG or EXR. Returns the exit code.
 int runRender(const Options& options);

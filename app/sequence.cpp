@@ -20,6 +20,7 @@
 #include <functional>
 #include <future>
 #include <iostream>
+#include <set>
 #include <stdexcept>
 #include <unistd.h>
 
@@ -88,7 +89,7 @@ class Reporter {
         start_ = std::chrono::steady_clock::now();
     }
 
-    void frame(int frame, size_t index, const std::string& path, bool skipped) {
+    FrameProgress frame(int frame, size_t index, const std::string& path, bool skipped) {
         if (skipped)
             ++skipped_;
         else
@@ -98,6 +99,7 @@ class Reporter {
         const double fps = rendered_ > 0 && elapsed > 0 ? static_cast<double>(rendered_) / elapsed : 0.0;
         const size_t done = index + 1;
         const double eta = fps > 0 ? static_cast<double>(count_ - done) / fps : NAN;
+        const FrameProgress progress{frame, done, count_, path, skipped, fps, elapsed, eta};
         switch (mode_) {
         case Progress::Json: {
             nlohmann::json j = {{"event", skipped ? "skipped" : "frame"},
@@ -131,6 +133,7 @@ class Reporter {
         default:
             break;
         }
+        return progress;
     }
 
     void finish(bool interrupted, int lastFrame) {
@@ -277,22 +280,38 @@ void evaluateFrame(Editor& editor, render::Renderer& renderer, int frame) {
     ch.clear();
 }
 
-int runSequence(const Options& o) {
+namespace {
+
+// The output's checks, before anything is loaded or rendered.
+void checkSequenceOutput(const Options& o) {
     const std::string ext = lowerExtension(o.output);
     const bool exr = ext == ".exr";
     if (!exr && ext != ".png") throw std::runtime_error("--output: use a .png or .exr file name");
     if (!o.aovs.empty() && !exr)
         throw std::runtime_error("--aov: the output must be an .exr file (multi-part)");
+}
 
+} // namespace
+
+int runSequence(const Options& o) {
+    checkSequenceOutput(o);
     Headless h(o);
-    Scene& scene = h.scene;
-    render::Renderer& renderer = h.renderer;
-    renderer.keepTargets({o.target});
+    return renderSequence(o, h.scene, h.shaders, h.renderer);
+}
+
+int renderSequence(const Options& o, Scene& scene, gpu::ShaderLibrary& shaders, render::Renderer& renderer,
+                   const SequenceHooks& hooks) {
+    const bool writes = !o.output.empty();
+    if (writes) checkSequenceOutput(o);
+    const bool exr = lowerExtension(o.output) == ".exr";
+    std::set<std::string> keep(hooks.keep.begin(), hooks.keep.end());
+    keep.insert(o.target);
+    renderer.keepTargets(keep);
     if (!o.aovs.empty()) renderer.setTargetSharing(false); // every AOV is read after its frame
     if (o.fps > 0.0) scene.timeline.fps = o.fps;
     const FrameRange range = sequenceRange(o, scene.timeline.firstFrame, scene.timeline.lastFrame);
     const std::vector<int> frames = range.frames();
-    if (frames.size() > 1 && !hasFramePattern(o.output))
+    if (writes && frames.size() > 1 && !hasFramePattern(o.output))
         throw std::runtime_error("--output: " + std::to_string(frames.size()) +
                                  " frames need a frame-number pattern in the name, e.g. shot.####.png");
 
@@ -316,7 +335,7 @@ int runSequence(const Options& o) {
 
     // The output folder is made when missing (a farm's shot folder, for example).
     const std::filesystem::path parent = std::filesystem::path(o.output).parent_path();
-    if (!parent.empty()) {
+    if (writes && !parent.empty()) {
         std::error_code ec;
         std::filesystem::create_directories(parent, ec);
         if (ec)
@@ -324,8 +343,16 @@ int runSequence(const Options& o) {
                                      ec.message() + ")");
     }
 
-    StopSignals signals;
+    std::optional<StopSignals> signals;
+    if (hooks.signals)
+        signals.emplace();
+    else
+        g_stop = 0; // the caller stops the sequence (hooks.stop), not a signal handled before
     Reporter report(o.progress, frames.size());
+    auto reported = [&](int frame, size_t index, const std::string& path, bool skipped) {
+        const FrameProgress p = report.frame(frame, index, path, skipped);
+        if (hooks.progress) hooks.progress(p);
+    };
     std::vector<std::string> targets;
     bool checked = false, interrupted = false;
     int last = frames.empty() ? 0 : frames.front();
@@ -343,25 +370,26 @@ int runSequence(const Options& o) {
     auto settle = [&] {
         if (!writing.valid()) return;
         writing.get();
-        report.frame(inFlight->frame, inFlight->index, inFlight->path, false);
+        const InFlight done = *inFlight;
         inFlight.reset();
+        reported(done.frame, done.index, done.path, false);
     };
 
     for (size_t i = 0; i < frames.size(); ++i) {
         const int f = frames[i];
-        const std::string path = framePath(o.output, f);
-        if (o.resume && valid(path)) {
+        const std::string path = writes ? framePath(o.output, f) : std::string();
+        if (writes && o.resume && valid(path)) {
             settle();
-            report.frame(f, i, path, true);
+            reported(f, i, path, true);
         } else {
             // One warm-up frame: the renderer's history is always that of the frame before, so a frame
             // comes out the same alone, in a sequence, in a chunk or after a skip.
             if (previous != f - 1) renderAt(f - 1);
             renderAt(f);
             if (!checked) {
-                checkShaders(h.shaders);
+                checkShaders(shaders);
                 checkTarget(renderer, o.target);
-                if (!exr && !isDisplayTarget(renderer.graph(), o.target))
+                if (writes && !exr && !isDisplayTarget(renderer.graph(), o.target))
                     std::fprintf(stderr,
                                  "easel: warning: '%s' is a float target; PNG clamps it to 0..1 (use .exr to "
                                  "keep values)\n",
@@ -369,17 +397,22 @@ int runSequence(const Options& o) {
                 if (!o.aovs.empty()) targets = aovTargets(renderer.graph(), o.target, o.aovs);
                 checked = true;
             }
+            if (hooks.rendered) hooks.rendered(f, renderer);
             std::function<void()> write;
-            if (targets.empty())
+            if (writes && targets.empty())
                 write = [path, img = renderer.readTarget(o.target)] { writeImage(path, img); };
-            else
+            else if (writes)
                 write = [path, layers = readAovLayers(renderer, targets)] { writeAovExr(path, layers); };
             settle();
-            writing = std::async(std::launch::async, std::move(write));
-            inFlight = InFlight{f, i, path};
+            if (writes) {
+                writing = std::async(std::launch::async, std::move(write));
+                inFlight = InFlight{f, i, path};
+            } else {
+                reported(f, i, path, false);
+            }
         }
         last = f;
-        if (g_stop && i + 1 < frames.size()) {
+        if ((g_stop || (hooks.stop && hooks.stop())) && i + 1 < frames.size()) {
             interrupted = true;
             break;
         }

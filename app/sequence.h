@@ -3,6 +3,7 @@
 // rendering with progress, and the per-frame evaluation of keys and animations.
 #include "options.h"
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -10,6 +11,9 @@
 namespace easel {
 class Editor;
 struct Scene;
+namespace gpu {
+class ShaderLibrary;
+}
 namespace render {
 class Renderer;
 }
@@ -46,6 +50,30 @@ FrameRange sequenceRange(const Options& o, int sceneFirst, int sceneLast);
 // keys through the editor's own evaluation, then the scene's node animations; uploads the changed painted
 // values to the renderer's mesh cache. The same code for every frame, in any order.
 void evaluateFrame(Editor& editor, render::Renderer& renderer, int frame);
+
+// What a caller of renderSequence learns after each frame is written (or found valid with --resume).
+struct FrameProgress {
+    int frame = 0;
+    size_t index = 0, count = 0;                // frames done (from 1) and in the sequence
+    std::string path;                           // the file written (empty when the sequence writes none)
+    bool skipped = false;                       // already valid on disk (--resume)
+    double fps = 0.0, elapsed = 0.0, eta = 0.0; // frames per second rendered, seconds; eta NaN until known
+};
+
+// How renderSequence reports and stops, besides o.progress (the command line's reporting).
+struct SequenceHooks {
+    bool signals = true;           // SIGINT and SIGTERM stop the sequence after a complete frame
+    std::vector<std::string> keep; // targets `rendered` reads besides o.target (kept whole each frame)
+    std::function<void(int frame, const render::Renderer& renderer)> rendered; // each frame, once rendered
+    std::function<void(const FrameProgress&)> progress; // each frame written or skipped
+    std::function<bool()> stop; // asked after each frame: true stops the sequence (as SIGINT does)
+};
+
+// The sequence `o` asks for, of `scene` (evaluated frame by frame in place), through `renderer` (set up by
+// prepareRender). Writes each frame to framePath(o.output, frame), or nothing when o.output is empty.
+// Returns the exit code (130 when stopped before the last frame).
+int renderSequence(const Options& o, Scene& scene, gpu::ShaderLibrary& shaders, render::Renderer& renderer,
+                   const SequenceHooks& hooks = {});
 
 // Renders the sequence; returns the exit code (130 when interrupted by SIGINT after a complete frame).
 int runSequence(const Options& o);

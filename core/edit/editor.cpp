@@ -1,7 +1,7 @@
 #include "edit/editor.h"
 
 #include "edit/commands.h"
-#include "io/preset_file.h"
+#include "io/preset/preset_file.h"
 #include "scene/animation.h"
 #include "scene/keyframes.h"
 #include "style/material_decl.h"
@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <stdexcept>
 
 namespace easel {
@@ -192,6 +193,63 @@ EditError Editor::flood(ControlChannel channel, float value) {
     return std::nullopt;
 }
 
+EditError Editor::setVertexValues(int node, ControlChannel channel, const std::vector<uint32_t>& vertices,
+                                  const std::vector<float>& values, bool add) {
+    if (node < 0 || static_cast<size_t>(node) >= scene_.nodes.size())
+        return "no node " + std::to_string(node);
+    const Node& n = scene_.nodes[static_cast<size_t>(node)];
+    if (n.mesh < 0 || static_cast<size_t>(n.mesh) >= scene_.meshes.size())
+        return "node '" + n.name + "' has no mesh to paint";
+    if (values.size() != 1 && values.size() != vertices.size())
+        return std::to_string(values.size()) + " values for " + std::to_string(vertices.size()) +
+               " vertices (give one value, or one per vertex)";
+    for (size_t i = 0; i < values.size(); ++i)
+        if (!std::isfinite(values[i])) return "value " + std::to_string(i) + " is not finite";
+    const Mesh& mesh = scene_.meshes[static_cast<size_t>(n.mesh)];
+    std::vector<size_t> offsets; // first vertex of each primitive
+    size_t total = 0;
+    for (const Primitive& p : mesh.primitives) offsets.push_back(total), total += p.vertexCount();
+    // New values per primitive, vertex by vertex, starting from the current ones.
+    std::vector<std::map<uint32_t, glm::vec3>> next(mesh.primitives.size());
+    for (size_t i = 0; i < vertices.size(); ++i) {
+        const uint32_t v = vertices[i];
+        if (v >= total)
+            return "vertex " + std::to_string(v) + " is outside the mesh of '" + n.name + "' (" +
+                   std::to_string(total) + " vertices)";
+        const size_t p =
+            static_cast<size_t>(std::upper_bound(offsets.begin(), offsets.end(), v) - offsets.begin()) - 1;
+        const uint32_t local = v - static_cast<uint32_t>(offsets[p]);
+        auto it = next[p].find(local);
+        if (it == next[p].end())
+            it = next[p].emplace(local, mesh.primitives[p].painted.value(channel.map, local)).first;
+        const float x = values.size() == 1 ? values[0] : values[i];
+        float& c = it->second[channel.component];
+        c = std::clamp(add ? c + x : x, -kPaintValueLimit, kPaintValueLimit);
+    }
+    std::vector<PaintDelta> deltas;
+    for (size_t p = 0; p < next.size(); ++p) {
+        const Primitive& prim = mesh.primitives[p];
+        PaintDelta d;
+        d.mesh = n.mesh;
+        d.primitive = static_cast<int>(p);
+        d.map = channel.map;
+        d.allocated = !prim.painted.painted(channel.map);
+        for (const auto& [v, after] : next[p]) {
+            const glm::vec3 before = prim.painted.value(channel.map, v);
+            if (before == after) continue;
+            d.vertices.push_back(v);
+            d.before.push_back(before);
+            d.after.push_back(after);
+        }
+        if (!d.vertices.empty()) deltas.push_back(std::move(d));
+    }
+    if (deltas.empty()) return std::nullopt;
+    history_.execute(std::make_unique<PaintCommand>("Paint " + std::string(controlChannelName(channel)),
+                                                    std::move(deltas)),
+                     scene_, changes_);
+    return std::nullopt;
+}
+
 EditError Editor::reset(ControlChannel channel) {
     auto prims = selectedPrimitives();
     if (prims.empty()) return std::string("reset needs a selection");
@@ -206,7 +264,9 @@ EditError Editor::reset(ControlChannel channel) {
 
 EditError Editor::setStylization(const Stylization& s, const std::string& label) {
     if (!findStyle(s.style)) return "unknown style '" + s.style + "'";
-    if (s.style == scene_.stylization.style && s.params == scene_.stylization.params) return std::nullopt;
+    if (s.style == scene_.stylization.style && s.params == scene_.stylization.params &&
+        s.controls == scene_.stylization.controls)
+        return std::nullopt;
     history_.execute(std::make_unique<StylizationCommand>(label, scene_.stylization, s), scene_, changes_);
     return std::nullopt;
 }

@@ -74,7 +74,13 @@ class Editor {
 
     // ---- edits: each is one history step; nothing is recorded when nothing changes ----
     EditError flood(ControlChannel channel, float value); // on the selection: adds value * kFloodScale
-    EditError reset(ControlChannel channel);              // on the selection: sets 0
+    // Writes one channel at given vertices of a node's mesh (one step): `vertices` number the vertices of
+    // the mesh's primitives one after another (primitive 0 first); `values` holds one value per vertex, or
+    // one for all. `add` adds to the current values instead of replacing them. Values are clamped to
+    // +-kPaintValueLimit; a vertex given twice takes its last value (or both additions).
+    EditError setVertexValues(int node, ControlChannel channel, const std::vector<uint32_t>& vertices,
+                              const std::vector<float>& values, bool add = false);
+    EditError reset(ControlChannel channel); // on the selection: sets 0
     EditError setStyle(const std::string& style);
     // A style or framework parameter of the active style, validated and clamped through its declaration.
     // `warning` (optional) receives a note when the value was clamped.
