@@ -2,7 +2,7 @@
 // [<material extension>...], "nodes": [...], "primitives": [...]} (the seeds are the seed scene's).
 // Input that is not JSON is the JSON parser's business, not the extension's: skipped.
 #include "fuzz_support.h"
-#include "io/easel_extension.h"
+#include "io/gltf/easel_extension.h"
 
 #include <nlohmann/json.hpp>
 

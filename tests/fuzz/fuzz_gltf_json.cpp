@@ -1,7 +1,7 @@
 // glTF JSON (.gltf) through the importer (importGltf reads a path: the bytes are written to a private
 // folder that also holds seed.bin, the buffer the seed scene's JSON names).
 #include "fuzz_support.h"
-#include "io/gltf_import.h"
+#include "io/gltf/gltf_import.h"
 #include "io/scene_io.h"
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {

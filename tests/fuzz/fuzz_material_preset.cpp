@@ -1,7 +1,7 @@
 // Material preset files from text (parseMaterialPreset), then applied to a material: a preset or an
 // error, never an exception.
 #include "fuzz_support.h"
-#include "io/preset_file.h"
+#include "io/preset/preset_file.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     easel::fuzz::expectCleanRefusal([&] {

@@ -1,7 +1,7 @@
 // OFF from bytes through Easel's own reader and the primitive builder (importMeshBytes): no crash, no hang,
 // a scene or a clean refusal.
 #include "fuzz_support.h"
-#include "io/mesh_import.h"
+#include "io/mesh/mesh_import.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     easel::fuzz::expectCleanRefusal([&] {
