@@ -125,11 +125,18 @@ def test_python_m_easel_is_easel(easel_exe, painted_scene, tmp_path):
     assert easel.main(["--help"]) == 0
 
 
-def test_render_without_display(tmp_path):
-    code = ("import easel, numpy; a = easel.render(easel.open(), size=(64, 36)); "
-            "print(a.shape, a.dtype, float(a[..., :3].mean()) > 0.05)")
+def test_render_without_display(easel_exe, tmp_path):
+    # Neither side has a display: the demo rendered to NumPy equals `easel render`'s PNG within 1/255.
+    png, npy = tmp_path / "cli.png", tmp_path / "py.npy"
+    run(["env", "-u", "DISPLAY", "-u", "WAYLAND_DISPLAY", easel_exe, "render", "--size", "160x90", "--output", png])
+    code = ("import easel, numpy; a = easel.render(easel.open(), size=(160, 90)); "
+            f"numpy.save({str(npy)!r}, a); print(a.shape, a.dtype)")
     r = run(["env", "-u", "DISPLAY", "-u", "WAYLAND_DISPLAY", "/usr/bin/python3", "-c", code], env=python_env())
-    assert r.stdout.strip() == "(36, 64, 4) float32 True"
+    assert r.stdout.strip() == "(90, 160, 4) float32"
+    mine, on_disk = np.load(npy), easel.read_image(png)
+    assert mine.shape[:2] == on_disk.shape[:2]
+    assert float(mine[..., :3].mean()) > 0.05
+    assert np.abs(mine[..., :3] - on_disk[..., :3]).max() <= 1.0 / 255.0 + 1e-6
 
 
 def test_script_without_display_is_refused_clearly(easel_exe, tmp_path):
