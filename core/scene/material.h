@@ -1,5 +1,6 @@
 #pragma once
 // Materials: glTF's PBR core (kept for round trips) plus Easel's painterly or proxy material.
+#include "scene/kept_extensions.h"
 #include "scene/param_value.h"
 
 #include <glm/glm.hpp>
@@ -19,7 +20,8 @@ struct TextureRef {
     glm::vec2 offset{0.0f};
     glm::vec2 scale{1.0f};
     float rotation = 0.0f;
-    float strength = 1.0f; // scale for normal maps, strength for occlusion
+    float strength = 1.0f;     // scale for normal maps, strength for occlusion
+    KeptExtensions extensions; // the texture reference's other extensions, written back as they were
     friend bool operator==(const TextureRef&, const TextureRef&) = default;
 };
 
@@ -59,6 +61,9 @@ struct Material {
     std::array<NoiseFx, 12> noise; // per control channel (ControlChannel::index())
     TextureRef specularTexture;    // painterly specular map
     TextureRef cookieTexture;      // proxy cookie (alpha)
+    // The material's other glTF extensions (KHR_materials_clearcoat, _specular, _transmission ...), written
+    // back as they were; texture indices in them stay valid because textures are never renumbered.
+    KeptExtensions extensions;
     friend bool operator==(const Material&, const Material&) = default;
 };
 

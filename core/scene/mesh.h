@@ -2,6 +2,7 @@
 // Triangle meshes of the scene: OpenMesh topology plus Easel's art-direction data.
 #include "scene/control.h"
 #include "scene/instance_serial.h"
+#include "scene/kept_extensions.h"
 #include "scene/painted.h"
 
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
@@ -75,7 +76,8 @@ struct Primitive {
     PaintedChannels painted; // sized to mesh.n_vertices() on first paint only
     PaintKeys keys;          // sparse keyframes of painted values
 
-    InstanceSerial serial; // which primitive object this is (for caches keyed by address)
+    InstanceSerial serial;     // which primitive object this is (for caches keyed by address)
+    KeptExtensions extensions; // the glTF primitive's other extensions (not Draco: it is decoded), kept
 
     size_t vertexCount() const { return mesh.n_vertices(); }
     size_t triangleCount() const { return triangles.size(); }
@@ -95,6 +97,7 @@ struct Mesh {
         friend bool operator==(const PoseInputs&, const PoseInputs&) = default;
     };
     std::optional<PoseInputs> pose;
+    KeptExtensions extensions; // the glTF mesh's extensions, written back as they were
 };
 
 } // namespace easel

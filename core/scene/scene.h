@@ -5,6 +5,7 @@
 #include "scene/camera_view.h"
 #include "scene/control.h"
 #include "scene/instance_serial.h"
+#include "scene/kept_extensions.h"
 #include "scene/material.h"
 #include "scene/mesh.h"
 #include "scene/param_value.h"
@@ -38,6 +39,7 @@ struct Node {
     bool visible = true;
     int skin = -1;              // index into Scene::skins, -1 = none (the mesh is drawn unskinned)
     std::vector<float> weights; // morph-target weights (glTF node.weights, animated); empty = the mesh's
+    KeptExtensions extensions;  // the glTF node's other extensions, written back as they were
 };
 
 // A glTF skin: joint nodes and their inverse bind matrices. Joint matrices (scene/deform.h) are
@@ -48,6 +50,7 @@ struct Skin {
     std::vector<glm::mat4> inverseBindMatrices; // one per joint
     bool hasInverseBindMatrices = false;        // the file gave them (else identities), for round trips
     int skeleton = -1;                          // the file's skeleton root node (kept, not used), -1 = none
+    KeptExtensions extensions;                  // the glTF skin's extensions, written back as they were
     friend bool operator==(const Skin&, const Skin&) = default;
 };
 
@@ -58,7 +61,8 @@ struct Camera {
     float aspectRatio = 0.0f;       // 0 = use the viewport's
     float xmag = 1.0f, ymag = 1.0f; // orthographic half extents
     float znear = 0.01f;
-    float zfar = 0.0f; // 0 = infinite (perspective)
+    float zfar = 0.0f;         // 0 = infinite (perspective)
+    KeptExtensions extensions; // the glTF camera's extensions, written back as they were
 };
 
 enum class LightType { Directional, Point, Spot };
@@ -85,6 +89,9 @@ struct Texture {
     // Sampler state (glTF/OpenGL enums; -1 = unset, 10497 = REPEAT), written back on export.
     int magFilter = -1, minFilter = -1;
     int wrapS = 10497, wrapT = 10497;
+    // The glTF texture's extensions, written back as they were (not those that name an image: images are
+    // rewritten, one per texture).
+    KeptExtensions extensions;
 };
 
 // Keys on a declared parameter (style, framework or material attribute).
@@ -128,6 +135,9 @@ struct Scene {
     std::string name;
     std::vector<Node> nodes;
     std::vector<int> roots;
+    // `roots` came from a glTF scene, even an empty one (nodes outside it stay unshown, and are saved so).
+    // Otherwise the glTF exporter takes an empty `roots` (a scene built in code) as every parentless node.
+    bool rootsFromFile = false;
     std::vector<Mesh> meshes;
     std::vector<Material> materials;
     std::vector<Texture> textures;
@@ -142,6 +152,12 @@ struct Scene {
     // with it instead of framing the scene.
     std::optional<OrbitCamera> editorView;
     std::vector<Animation> animations; // glTF node animations (scene/animation.h)
+
+    // glTF extensions Easel does not interpret, written back as they were: the file's root `extensions`
+    // (less KHR_lights_punctual and EASEL_stylization), the loaded scene object's, and those of the kept
+    // names the file listed in extensionsRequired (docs/file-format.md, "Other extensions").
+    KeptExtensions extensions, sceneExtensions;
+    std::vector<std::string> extensionsRequired;
 
     std::vector<std::string> warnings; // import warnings, for `easel info` and the editor's log
 

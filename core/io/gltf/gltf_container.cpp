@@ -1,6 +1,7 @@
 #include "io/gltf/gltf_container.h"
 
 #include "io/gltf/gltf_accessor.h"
+#include "io/gltf/gltf_extensions.h"
 #include "io/gltf/gltf_import.h" // kEaselExtension
 #include "scene/message.h"
 
@@ -79,14 +80,39 @@ GlbChunks glbChunks(const std::vector<unsigned char>& bytes) {
     return out;
 }
 
-// A loader must refuse a file whose required extensions it does not implement (Draco, for example).
+std::vector<unsigned char> replaceGlbJson(const std::vector<unsigned char>& bytes, const std::string& text) {
+    const uint64_t length = readU32(&bytes[8]), oldJson = readU32(&bytes[12]);
+    std::string padded = text;
+    while (padded.size() % 4) padded.push_back(' ');
+    const uint64_t rest = length - 20 - oldJson; // the BIN chunk with its header, or nothing
+    const uint64_t total = 20 + padded.size() + rest;
+    if (total > 0xFFFFFFFFull) fail("GLB: the file is too large to read (over 4 GiB)");
+    std::vector<unsigned char> out(static_cast<size_t>(total));
+    auto u32 = [&](size_t at, uint64_t v) {
+        const uint32_t w = static_cast<uint32_t>(v);
+        std::memcpy(&out[at], &w, 4);
+    };
+    std::memcpy(out.data(), bytes.data(), 8); // magic, version
+    u32(8, total);
+    u32(12, padded.size());
+    u32(16, 0x4E4F534Au);
+    std::memcpy(&out[20], padded.data(), padded.size());
+    if (rest)
+        std::memcpy(&out[20 + padded.size()], &bytes[static_cast<size_t>(20 + oldJson)],
+                    static_cast<size_t>(rest));
+    return out;
+}
+
+// A loader must refuse a file whose required extensions it does not implement (meshopt, for example).
+// Draco is decoded (gltf_draco.h); PBR shading extensions are kept unread (gltf_extensions.h).
 void checkExtensionsRequired(const json& doc) {
     static const std::set<std::string> supported = {"KHR_texture_transform", "KHR_lights_punctual",
-                                                    "KHR_materials_emissive_strength", kEaselExtension};
+                                                    "KHR_materials_emissive_strength",
+                                                    "KHR_draco_mesh_compression", kEaselExtension};
     auto it = doc.find("extensionsRequired");
     if (it == doc.end()) return;
     for (const auto& e : *it)
-        if (!supported.count(e.get<std::string>()))
+        if (!supported.count(e.get<std::string>()) && !gltfext::acceptedWhenRequired(e.get<std::string>()))
             fail("/extensionsRequired: requires the unsupported extension " +
                  quoteExcerpt(e.get<std::string>()));
 }

@@ -31,7 +31,11 @@ struct GlbChunks {
 // chunk headers against the file's size (all sums in 64 bits).
 GlbChunks glbChunks(const std::vector<unsigned char>& bytes);
 
-// Refuses a file whose required extensions Easel does not implement (Draco, for example).
+// `bytes` (a GLB container, checked by glbChunks) with its JSON chunk replaced by `json`.
+std::vector<unsigned char> replaceGlbJson(const std::vector<unsigned char>& bytes, const std::string& json);
+
+// Refuses a file whose required extensions Easel does not implement (EXT_meshopt_compression, for
+// example; Draco is decoded, PBR shading extensions are kept: gltf_extensions.h).
 void checkExtensionsRequired(const nlohmann::json& doc);
 
 // Refuses a document whose arrays hold more elements than the limits above, naming the array.

@@ -3,6 +3,7 @@
 #include "io/atomic_file.h"
 #include "io/gltf/easel_extension.h"
 #include "io/gltf/gltf_animation.h"
+#include "io/gltf/gltf_extensions.h"
 #include "io/gltf/gltf_import.h"
 #include "io/mesh/primitive_builder.h"
 
@@ -15,6 +16,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <stdexcept>
 #include <tuple>
 
@@ -62,13 +64,23 @@ class GltfWriter {
         writeSkins();
         writeNodes();
         writeAnimations();
-        json root = {{"nodes", roots()}};
+        json root = json::object();
+        if (json r = roots(); !r.empty()) root["nodes"] = r; // glTF: a scene's nodes are never an empty array
         if (!scene_.name.empty()) root["name"] = scene_.name;
+        restore(root, scene_.sceneExtensions);
         doc_["scenes"] = json::array({root});
         doc_["scene"] = 0;
         doc_["extensions"][kEaselExtension] = writeSceneExtension(scene_);
-        used_.insert(kEaselExtension);
+        restore(doc_, scene_.extensions);
+        // Every extension the file holds, kept ones (and those nested in them) included; Draco never (meshes
+        // are written uncompressed). Required: the kept ones the loaded file required.
+        gltfext::collectNames(doc_, used_);
         doc_["extensionsUsed"] = json(std::vector<std::string>(used_.begin(), used_.end()));
+        std::vector<std::string> required;
+        for (const std::string& r : scene_.extensionsRequired)
+            if (used_.count(r) && std::find(required.begin(), required.end(), r) == required.end())
+                required.push_back(r);
+        if (!required.empty()) doc_["extensionsRequired"] = required;
         if (!views_.empty()) doc_["bufferViews"] = views_;
         if (!accessors_.empty()) doc_["accessors"] = accessors_;
         return doc_;
@@ -127,7 +139,13 @@ class GltfWriter {
                                                         {"rotation", r.rotation}};
             used_.insert("KHR_texture_transform");
         }
+        restore(j, r.extensions);
         return j;
+    }
+    // The object's kept extensions (io/gltf/gltf_extensions.h): textures are written one for one, in the
+    // model's order, so texture indices in them stay as they are.
+    void restore(json& object, const KeptExtensions& kept) const {
+        gltfext::restore(object, kept, scene_.textures.size());
     }
     bool validTexture(const TextureRef& r) const {
         return r.texture >= 0 && static_cast<size_t>(r.texture) < scene_.textures.size();
@@ -175,6 +193,7 @@ class GltfWriter {
                 images.push_back(img);
                 tex["source"] = images.size() - 1;
             }
+            restore(tex, t.extensions);
             textures.push_back(tex);
         }
         if (!samplers.empty()) doc_["samplers"] = samplers;
@@ -217,6 +236,7 @@ class GltfWriter {
             }
             if (m.doubleSided) j["doubleSided"] = true;
             j["extensions"][kEaselExtension] = writeMaterialExtension(m);
+            restore(j, m.extensions);
             materials.push_back(j);
         }
         doc_["materials"] = materials;
@@ -310,6 +330,7 @@ class GltfWriter {
             prim["material"] = p.material;
         writeDeformation(p, nv, attributes, prim);
         if (!p.keys.empty()) prim["extensions"][kEaselExtension] = writeKeys(p, mapped, nv);
+        restore(prim, p.extensions);
         return prim;
     }
 
@@ -384,6 +405,7 @@ class GltfWriter {
             json j = {{"primitives", prims}};
             if (!mesh.name.empty()) j["name"] = mesh.name;
             if (!mesh.weights.empty()) j["weights"] = mesh.weights;
+            restore(j, mesh.extensions);
             meshes.push_back(j);
             meshIndex_.push_back(static_cast<int>(meshes.size() - 1));
         }
@@ -409,6 +431,7 @@ class GltfWriter {
                 if (c.zfar > 0.0f) p["zfar"] = c.zfar;
                 j["perspective"] = p;
             }
+            restore(j, c.extensions);
             cameras.push_back(j);
         }
         doc_["cameras"] = cameras;
@@ -450,6 +473,7 @@ class GltfWriter {
             if (skin.hasInverseBindMatrices)
                 j["inverseBindMatrices"] =
                     addAccessor(skin.inverseBindMatrices.data(), skin.joints.size(), kFloat, "MAT4", 16, 0);
+            restore(j, skin.extensions);
             skins.push_back(j);
             skinIndex_.push_back(static_cast<int>(skins.size() - 1));
         }
@@ -495,6 +519,7 @@ class GltfWriter {
             if (!children.empty()) j["children"] = children;
             json ext = writeNodeExtension(node);
             if (!ext.is_null()) j["extensions"][kEaselExtension] = ext;
+            restore(j, node.extensions);
             nodes.push_back(j);
         }
         doc_["nodes"] = nodes;
@@ -502,7 +527,7 @@ class GltfWriter {
 
     json roots() const {
         json r = json::array();
-        if (!scene_.roots.empty()) {
+        if (!scene_.roots.empty() || scene_.rootsFromFile) {
             for (int i : scene_.roots)
                 if (i >= 0 && static_cast<size_t>(i) < scene_.nodes.size()) r.push_back(i);
             return r;

@@ -6,6 +6,8 @@
 #include "io/gltf/gltf_accessor.h"
 #include "io/gltf/gltf_animation.h"
 #include "io/gltf/gltf_container.h"
+#include "io/gltf/gltf_draco.h"
+#include "io/gltf/gltf_extensions.h"
 #include "io/gltf/gltf_folder.h"
 #include "io/gltf/gltf_schema.h"
 #include "io/gltf/gltf_skin.h"
@@ -62,7 +64,8 @@ constexpr size_t kMaxNodeDepth = 1024;
 
 class GltfImporter {
   public:
-    GltfImporter(const tinygltf::Model& model, const json& doc) : model_(model), doc_(doc), reader_(model) {}
+    GltfImporter(const tinygltf::Model& model, const json& doc)
+        : model_(model), doc_(doc), reader_(model), keeper_(model.textures.size(), scene_.warnings) {}
 
     Scene run() {
         readTextures();
@@ -73,6 +76,7 @@ class GltfImporter {
         readNodes();
         readRoots();
         readSkins(model_, reader_, scene_);
+        keepSkinExtensions();
         readRootExtension();
         warnUnsupported();
         return std::move(scene_);
@@ -85,19 +89,22 @@ class GltfImporter {
         return it == doc_.end() ? empty : *it;
     }
 
+    // Extensions Easel neither reads nor keeps (those on objects a save rewrites) get a warning; the
+    // ones it keeps (io/gltf/gltf_extensions.h) do not, and stay required when the file required them.
     void warnUnsupported() {
-        static const std::set<std::string> known = {"KHR_texture_transform", "KHR_lights_punctual",
-                                                    "KHR_materials_emissive_strength", kEaselExtension};
-        for (const auto& e : arrayOf("extensionsUsed"))
-            if (!known.count(e.get<std::string>()))
-                scene_.warnings.push_back("extension " + e.get<std::string>() +
-                                          " is not supported and was ignored");
+        gltfext::warnDropped(doc_, keeper_.names(),
+                             {"KHR_texture_transform", "KHR_lights_punctual",
+                              "KHR_materials_emissive_strength", kDracoExtension, kEaselExtension},
+                             scene_.warnings);
+        for (const auto& e : arrayOf("extensionsRequired"))
+            if (keeper_.names().count(e.get<std::string>()))
+                scene_.extensionsRequired.push_back(e.get<std::string>());
         if (model_.scenes.size() > 1)
             scene_.warnings.push_back("the file has " + std::to_string(model_.scenes.size()) +
                                       " scenes; scene " + std::to_string(sceneIndex_) + " was loaded");
     }
 
-    TextureRef textureRef(const json& parent, const char* key, const std::string& ptr) const {
+    TextureRef textureRef(const json& parent, const char* key, const std::string& ptr) {
         TextureRef r;
         auto it = parent.find(key);
         if (it == parent.end()) return r;
@@ -116,6 +123,7 @@ class GltfImporter {
             r.rotation = t.value("rotation", 0.0f);
             if (t.contains("texCoord")) r.texCoord = t["texCoord"].get<int>();
         }
+        r.extensions = keeper_.keep(*it, p, {"KHR_texture_transform"});
         return r;
     }
 
@@ -148,6 +156,7 @@ class GltfImporter {
                         tex.encoded[0] == 0x89 && tex.encoded[1] == 'P' ? "image/png" : "image/jpeg";
                 decode(tex, indexed("images", static_cast<size_t>(source)));
             }
+            if (i < textures.size()) tex.extensions = keeper_.keep(textures[i], indexed("textures", i));
             scene_.textures.push_back(std::move(tex));
         }
     }
@@ -211,6 +220,7 @@ class GltfImporter {
                                       scene_.textures.size(), mat, &scene_.warnings);
             else
                 painterlyFromGltf(mat); // a plain glTF PBR material becomes a painterly one (alpha, sides)
+            mat.extensions = keeper_.keep(m, ptr, {"KHR_materials_emissive_strength", kEaselExtension});
             scene_.materials.push_back(std::move(mat));
         }
     }
@@ -323,10 +333,13 @@ class GltfImporter {
                     if (auto ext = jp.find("extensions"); ext != jp.end() && ext->contains(kEaselExtension))
                         readPrimitiveKeys((*ext)[kEaselExtension], ptr + "/extensions/" + kEaselExtension,
                                           prim);
+                    // Draco is decoded (gltf_draco.h) and the mesh saved uncompressed: not kept.
+                    prim.extensions = keeper_.keep(jp, ptr, {kEaselExtension, kDracoExtension});
                 }
             }
             mesh.weights = morphWeightList(gm.weights, indexed("meshes", mi) + "/weights",
                                            static_cast<size_t>(std::max(targetCount, 0)), "the mesh");
+            if (mi < meshes.size()) mesh.extensions = keeper_.keep(meshes[mi], indexed("meshes", mi));
             if (stats.separatedTriangles)
                 scene_.warnings.push_back("mesh '" + gm.name +
                                           "': " + std::to_string(stats.separatedTriangles) +
@@ -411,6 +424,7 @@ class GltfImporter {
             } else {
                 fail(ptr + "/type: unknown camera type '" + type + "'");
             }
+            cam.extensions = keeper_.keep(c, ptr);
             scene_.cameras.push_back(cam);
         }
     }
@@ -510,6 +524,7 @@ class GltfImporter {
                 }
                 if (auto ke = ext->find(kEaselExtension); ke != ext->end())
                     readNodeExtension(*ke, ptr + "/extensions/" + kEaselExtension, node);
+                node.extensions = keeper_.keep(jn, ptr, {"KHR_lights_punctual", kEaselExtension});
             }
             for (const auto& c : jn.value("children", json::array())) {
                 int child = c.get<int>();
@@ -552,6 +567,10 @@ class GltfImporter {
         parent_ = std::move(parent);
     }
 
+    // glTF 2.0, 3.5 "Scenes": `scene` (else the first scene, or none) says what to show. A scene without
+    // nodes, or a file without scenes or nodes, loads as an empty scene; without any scene every parentless
+    // node is shown. Meshes no node draws stay in the model, unshown, and a save writes them back (as
+    // Blender keeps them, as mesh data without objects).
     void readRoots() {
         const json& scenes = arrayOf("scenes");
         if (doc_.contains("scene")) {
@@ -560,10 +579,11 @@ class GltfImporter {
         } else if (!scenes.empty()) {
             sceneIndex_ = 0;
         } else {
-            if (scene_.nodes.empty()) fail("/scenes: the file has no scene and no nodes (no root node)");
             for (size_t i = 0; i < scene_.nodes.size(); ++i)
                 if (parent_[i] < 0) scene_.roots.push_back(static_cast<int>(i));
-            scene_.warnings.push_back("the file has no scene; every parentless node is shown");
+            if (!scene_.nodes.empty())
+                scene_.warnings.push_back("the file has no scene; every parentless node is shown");
+            warnUndrawnMeshes();
             return;
         }
         const json& s = scenes[static_cast<size_t>(sceneIndex_)];
@@ -577,10 +597,38 @@ class GltfImporter {
                      std::to_string(parent_[static_cast<size_t>(root)]));
             scene_.roots.push_back(root);
         }
-        if (scene_.roots.empty()) fail(ptr + "/nodes: the scene has no root node");
+        scene_.rootsFromFile = true;
+        scene_.sceneExtensions = keeper_.keep(s, ptr);
+        if (scene_.roots.empty() && !scene_.nodes.empty())
+            scene_.warnings.push_back(ptr + "/nodes: the scene has no nodes; its " +
+                                      std::to_string(scene_.nodes.size()) +
+                                      " node(s) are kept outside it, and the scene is empty");
+        warnUndrawnMeshes();
+    }
+
+    void warnUndrawnMeshes() {
+        std::vector<char> drawn(scene_.meshes.size(), 0);
+        for (const Node& n : scene_.nodes)
+            if (n.mesh >= 0) drawn[static_cast<size_t>(n.mesh)] = 1;
+        size_t undrawn = 0;
+        std::string first;
+        for (size_t m = 0; m < drawn.size(); ++m)
+            if (!drawn[m] && undrawn++ == 0) first = indexed("meshes", m);
+        if (undrawn)
+            scene_.warnings.push_back(first + ": " + std::to_string(undrawn) + " of the " +
+                                      std::to_string(scene_.meshes.size()) +
+                                      " mesh(es) are drawn by no node; they are kept (a save writes them "
+                                      "back) but not shown");
+    }
+
+    void keepSkinExtensions() {
+        const json& skins = arrayOf("skins");
+        for (size_t i = 0; i < skins.size() && i < scene_.skins.size(); ++i)
+            scene_.skins[i].extensions = keeper_.keep(skins[i], indexed("skins", i));
     }
 
     void readRootExtension() {
+        scene_.extensions = keeper_.keep(doc_, "", {"KHR_lights_punctual", kEaselExtension});
         auto ext = doc_.find("extensions");
         if (ext == doc_.end() || !ext->contains(kEaselExtension)) return;
         readSceneExtension((*ext)[kEaselExtension], std::string("/extensions/") + kEaselExtension, scene_);
@@ -590,6 +638,7 @@ class GltfImporter {
     const json& doc_;
     AccessorReader reader_;
     Scene scene_;
+    gltfext::ExtensionKeeper keeper_; // after scene_: it adds to scene_.warnings
     int sceneIndex_ = 0;
     std::vector<int> parent_;
 };
@@ -635,6 +684,20 @@ Scene importFromBytes(const std::string& path, const std::vector<unsigned char>&
         fail(*e);
     if (auto e = checkGltfUris(doc)) fail(*e);
 
+    // tinygltf reads a Draco primitive's indices accessor only with a buffer view: gltf_draco.h.
+    std::string forTinygltf;
+    std::vector<unsigned char> glbForTinygltf;
+    std::string_view tinygltfText = text;
+    const std::vector<unsigned char>* tinygltfBytes = &bytes;
+    if (auto patched = dracoDocumentForTinygltf(doc)) {
+        forTinygltf = patched->dump();
+        tinygltfText = forTinygltf;
+        if (binary) {
+            glbForTinygltf = replaceGlbJson(bytes, forTinygltf);
+            tinygltfBytes = &glbForTinygltf;
+        }
+    }
+
     SceneFolder folder(path);
     tinygltf::TinyGLTF loader;
     loader.SetImageLoader(&keepEncodedImage, nullptr);
@@ -643,12 +706,13 @@ Scene importFromBytes(const std::string& path, const std::vector<unsigned char>&
     tinygltf::Model model;
     std::string err, warn;
     const std::string base = folder.root();
-    bool ok = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, bytes.data(),
-                                                   static_cast<unsigned>(bytes.size()), base)
-                     : loader.LoadASCIIFromString(&model, &err, &warn, text.data(),
-                                                  static_cast<unsigned>(text.size()), base);
+    bool ok = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, tinygltfBytes->data(),
+                                                   static_cast<unsigned>(tinygltfBytes->size()), base)
+                     : loader.LoadASCIIFromString(&model, &err, &warn, tinygltfText.data(),
+                                                  static_cast<unsigned>(tinygltfText.size()), base);
     if (!folder.refusal().empty()) fail(folder.refusal());
     if (!ok) fail("cannot read the glTF data: " + firstLine(err.empty() ? warn : err));
+    decodeDracoPrimitives(model, doc); // KHR_draco_mesh_compression: io/gltf/gltf_draco.h
     Scene scene = GltfImporter(model, doc).run();
     confineSceneFiles(scene, base);
     importAnimations(model, scene); // node TRS and morph-weight animations: io/gltf_animation.h

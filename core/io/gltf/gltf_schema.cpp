@@ -283,12 +283,14 @@ const std::vector<Field> kMaterial = {string("name"),
                                       number("alphaCutoff").atLeast(0),
                                       boolean("doubleSided"),
                                       object("extensions", &kMaterialExtensions)};
+const std::vector<Field> kDraco = {index("bufferView"), {"attributes", Kind::IndexMap}};
+const std::vector<Field> kPrimitiveExtensions = {object("KHR_draco_mesh_compression", &kDraco)};
 const std::vector<Field> kPrimitive = {{"attributes", Kind::IndexMap},
                                        index("indices"),
                                        index("material"),
                                        uint("mode").values({0, 1, 2, 3, 4, 5, 6}),
                                        {"targets", Kind::Array, Kind::IndexMap},
-                                       object("extensions")};
+                                       object("extensions", &kPrimitiveExtensions)};
 const std::vector<Field> kMesh = {string("name"), objects("primitives", &kPrimitive).items(1),
                                   numbers("weights")};
 const std::vector<Field> kNodeLight = {index("light")};
@@ -520,9 +522,18 @@ std::optional<std::string> checkGltfRanges(const json& doc, std::optional<uint64
                            std::to_string(accessors.size()) + " accessors)";
                 return std::nullopt;
             };
+            // A Draco-compressed primitive's accessors have no buffer view: the decoder fills them.
+            const bool draco =
+                pr.contains("extensions") && pr["extensions"].contains("KHR_draco_mesh_compression");
+            if (draco && pr["extensions"]["KHR_draco_mesh_compression"].contains("bufferView")) {
+                const uint64_t v = u64(pr["extensions"]["KHR_draco_mesh_compression"], "bufferView");
+                if (v >= views.size())
+                    return p + "/extensions/KHR_draco_mesh_compression/bufferView: " +
+                           refers("buffer view", v, views.size());
+            }
             if (pr.contains("indices")) {
                 if (auto e = accessorRef(pr["indices"], p + "/indices")) return e;
-                if (!accessors[pr["indices"].get<size_t>()].contains("bufferView"))
+                if (!draco && !accessors[pr["indices"].get<size_t>()].contains("bufferView"))
                     return p + "/indices: accessor " + pr["indices"].dump() +
                            " has no buffer view (indices need one)";
             }
