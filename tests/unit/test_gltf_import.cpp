@@ -25,6 +25,8 @@ const std::map<std::string, size_t> kTriangles = {
     {"BoxTextured-glTF-pbrSpecularGlossiness/BoxTextured.gltf", 12},
     {"BoxTextured-glTF/BoxTextured.gltf", 12},
     {"ClearCoat-glTF/ClearCoatTest.gltf", 37116},
+    {"TestNoRootNode/SceneWithoutNodes.gltf", 0},
+    {"draco/2CylinderEngine.gltf", 65311},
     {"IncorrectVertexArrays/Cube.gltf", 46},
     {"cameras/Cameras.gltf", 2},
     {"glTF-Sample-Models/AnimatedMorphCube-glTF/AnimatedMorphCube.gltf", 12},
@@ -43,8 +45,6 @@ const std::map<std::string, std::string> kBroken = {
     {"RecursiveNodes/RecursiveNodes.gltf", "recursive nodes"},
     {"SchemaFailures/sceneWrongType.gltf", "/scene: expected a non-negative integer"},
     {"TestNoRootNode/NoScene.gltf", "/scene: scene 0 does not exist"},
-    {"TestNoRootNode/SceneWithoutNodes.gltf", "no root node"},
-    {"draco/2CylinderEngine.gltf", "unsupported extension KHR_draco_mesh_compression"},
     {"wrongTypes/badArray.gltf", "/meshes/0/primitives: expected an array"},
     {"wrongTypes/badExtension.gltf", "KHR_texture_transform: expected an object"},
     {"wrongTypes/badNumber.gltf", "/materials/0/normalTexture/scale: expected a number"},
@@ -319,10 +319,10 @@ TEST_F(GltfHandMade, BadInputGetsOneClearError) {
              triangle(b);
              b.doc["nodes"] = json::array({{{"children", {1}}}, {{"mesh", 0}}, {{"children", {1}}}});
          }},
-        {"draco", "unsupported extension KHR_draco_mesh_compression",
+        {"meshopt", "unsupported extension EXT_meshopt_compression",
          [&](GltfBuilder& b) {
              triangle(b);
-             b.doc["extensionsRequired"] = {"KHR_draco_mesh_compression"};
+             b.doc["extensionsRequired"] = {"EXT_meshopt_compression"};
          }},
         {"badmaterial", "/meshes/0/primitives/0/material: material 3 does not exist",
          [&](GltfBuilder& b) {
