@@ -8,7 +8,7 @@ file(GLOB_RECURSE EASEL_MODEL_SOURCES CONFIGURE_DEPENDS
 add_library(easel_model STATIC ${EASEL_MODEL_SOURCES})
 target_include_directories(easel_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(easel_model PUBLIC glm::glm nlohmann_json::nlohmann_json easel_openmesh
-                                  PRIVATE easel_tinygltf PkgConfig::OIIO)
+                                  PRIVATE easel_tinygltf PkgConfig::OIIO PkgConfig::OCIO PkgConfig::DRACO PkgConfig::OPENEXR)
 target_compile_definitions(easel_model PUBLIC GLM_ENABLE_EXPERIMENTAL EASEL_SOURCE_DIR="${EASEL_SOURCE_DIR}")
 easel_target_warnings(easel_model)
 

@@ -19,6 +19,7 @@ endfunction()
 easel_add_test_dir(unit unit easel_model)
 # Reads EXR files raw (readImage replaces non-finite values) to see what the writer stored.
 target_link_libraries(test_image_write PRIVATE PkgConfig::OIIO)
+target_link_libraries(test_colour_exr PRIVATE PkgConfig::OIIO)
 
 add_test(NAME model_is_gl_free
          COMMAND ${CMAKE_COMMAND} -DROOT=${EASEL_SOURCE_DIR}/core -P ${EASEL_SOURCE_DIR}/core/CheckGlFree.cmake)
@@ -43,7 +44,10 @@ endif()
 
 # Editor smoke tests and command-line tests: they run the easel executable (a display is needed).
 easel_add_test_dir(ui ui easel_model)
-foreach(t test_editor_smoke test_editor_workflow test_cli_sequence test_cli_bench test_viewport_render)
+# Checks colour transforms against OpenColorIO's own processors and reads EXR parts raw.
+target_link_libraries(test_cli_delivery PRIVATE PkgConfig::OCIO PkgConfig::OIIO)
+foreach(t test_editor_smoke test_editor_workflow test_cli_sequence test_cli_bench test_viewport_render
+          test_cli_delivery)
   if(TARGET ${t})
     add_dependencies(${t} easel)
   endif()

@@ -78,49 +78,47 @@ Image decodeImage(const std::vector<unsigned char>& bytes, const std::string& na
     return readFrom(OIIO::ImageInput::open("memory" + ext, &config), name);
 }
 
-void writeImage(const std::string& path, const Image& image) {
-    if (image.width <= 0 || image.height <= 0 || image.channels <= 0)
-        throw std::runtime_error(path + ": nothing to write (empty image)");
-    std::string ext = OIIO::Filesystem::extension(path);
-    std::transform(ext.begin(), ext.end(), ext.begin(),
-                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    bool exr = ext == ".exr";
-    if (!exr && ext != ".png")
-        throw std::runtime_error(path + ": unsupported output format '" + ext + "' (use .png or .exr)");
+namespace {
+
+void writePng(const std::string& path, const Image& image, const FileMetadata& meta) {
     writeFileAtomically(path, [&](const std::string& temp) {
         // OIIO picks the format from the name: give the temporary file the same extension.
-        std::string tempNamed = temp + ext;
+        std::string tempNamed = temp + ".png";
         auto out = OIIO::ImageOutput::create(tempNamed);
         if (!out)
             throw std::runtime_error(path + ": cannot create an image writer (" + OIIO::geterror() + ")");
-        OIIO::ImageSpec spec(image.width, image.height, image.channels,
-                             exr ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::UINT8);
-        if (exr) spec.attribute("compression", "zip");
+        OIIO::ImageSpec spec(image.width, image.height, image.channels, OIIO::TypeDesc::UINT8);
         // PNG: zlib level 2 with the Sub filter encodes a 960x540 frame about 4x faster than libpng's
         // defaults (level 6, adaptive filters) for files about 18 % larger (docs/performance.md, sequences).
-        if (!exr) {
-            spec.attribute("png:compressionLevel", 2);
-            spec.attribute("png:filter", 16); // PNG_FILTER_SUB
-        }
+        spec.attribute("png:compressionLevel", 2);
+        spec.attribute("png:filter", 16); // PNG_FILTER_SUB
         // Our alpha is coverage, not premultiplication: write colour as it is.
         spec.attribute("oiio:UnassociatedAlpha", 1);
+        // The sRGB chunk (with gAMA and cHRM for readers that know only those).
+        if (meta.chromaticities) spec.attribute("oiio:ColorSpace", "sRGB");
+        // Text chunks: strings as they are, numbers printed.
+        for (const auto& [k, v] : meta.text) spec.attribute(k, v);
+        for (const auto& [k, v] : meta.numbers) {
+            char buf[64];
+            std::snprintf(buf, sizeof buf, "%.9g", v);
+            spec.attribute(k, std::string(buf));
+        }
+        if (meta.framesPerSecond) {
+            char buf[64];
+            std::snprintf(buf, sizeof buf, "%.9g", *meta.framesPerSecond);
+            spec.attribute("framesPerSecond", std::string(buf));
+        }
+        if (!meta.captureDate.empty()) spec.attribute("DateTime", meta.captureDate);
         if (!out->open(tempNamed, spec))
             throw std::runtime_error(path + ": cannot open for writing (" + out->geterror() + ")");
-        bool ok = false;
-        if (exr) {
-            // Written as computed: a NaN or Inf that reached a target stays visible in the file (half
-            // floats hold both), so a compositor or a test can see it.
-            ok = out->write_image(OIIO::TypeDesc::FLOAT, image.pixels.data());
-        } else {
-            // Bytes converted here (clamped, rounded to nearest) rather than by OpenImageIO: faster.
-            std::vector<unsigned char> data(image.pixels.size());
-            for (size_t i = 0; i < data.size(); ++i) {
-                const float p = image.pixels[i];
-                data[i] = static_cast<unsigned char>(
-                    std::isfinite(p) ? std::clamp(p, 0.0f, 1.0f) * 255.0f + 0.5f : 0.0f);
-            }
-            ok = out->write_image(OIIO::TypeDesc::UINT8, data.data());
+        // Bytes converted here (clamped, rounded to nearest) rather than by OpenImageIO: faster.
+        std::vector<unsigned char> data(image.pixels.size());
+        for (size_t i = 0; i < data.size(); ++i) {
+            const float p = image.pixels[i];
+            data[i] = static_cast<unsigned char>(std::isfinite(p) ? std::clamp(p, 0.0f, 1.0f) * 255.0f + 0.5f
+                                                                  : 0.0f);
         }
+        bool ok = out->write_image(OIIO::TypeDesc::UINT8, data.data());
         ok = out->close() && ok;
         if (!ok) {
             std::remove(tempNamed.c_str());
@@ -129,6 +127,31 @@ void writeImage(const std::string& path, const Image& image) {
         if (std::rename(tempNamed.c_str(), temp.c_str()) != 0)
             throw std::runtime_error(path + ": cannot stage the file");
     });
+}
+
+} // namespace
+
+void writeImage(const std::string& path, const Image& image, const FileMetadata& meta) {
+    if (image.width <= 0 || image.height <= 0 || image.channels <= 0)
+        throw std::runtime_error(path + ": nothing to write (empty image)");
+    std::string ext = OIIO::Filesystem::extension(path);
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    if (ext == ".png") return writePng(path, image, meta);
+    if (ext != ".exr")
+        throw std::runtime_error(path + ": unsupported output format '" + ext + "' (use .png or .exr)");
+    // Written as computed: a NaN or Inf that reached a target stays visible in the file (half floats hold
+    // both), so a compositor or a test can see it.
+    static const char* names[4] = {"R", "G", "B", "A"};
+    ExrPart part;
+    part.width = image.width;
+    part.height = image.height;
+    for (int c = 0; c < image.channels; ++c) {
+        part.channels.push_back(image.channels == 1 ? "Y" : c < 4 ? names[c] : "C" + std::to_string(c));
+        part.half.push_back(true);
+    }
+    part.pixels = image.pixels;
+    writeExrParts(path, {part}, meta);
 }
 
 void decodeTexture(Texture& texture, const std::string& name) {

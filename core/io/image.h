@@ -1,5 +1,6 @@
 #pragma once
 // Image files through OpenImageIO: any format it reads; PNG for display images, EXR for float targets.
+#include "io/exr_file.h"
 #include "scene/image.h"
 #include "scene/scene.h"
 
@@ -17,9 +18,10 @@ Image decodeImage(const std::vector<unsigned char>& bytes, const std::string& na
 // rounded to nearest). Throws as decodeImage does, naming `name`; the texture is unchanged then.
 void decodeTexture(Texture& texture, const std::string& name);
 
-// Writes PNG (8-bit, values clamped to 0..1) or EXR (half float, values kept, negatives included) according
-// to the extension. Atomic: written beside the target and renamed. Throws std::runtime_error on failure.
-void writeImage(const std::string& path, const Image& image);
+// Writes PNG (8-bit, values clamped to 0..1, an sRGB chunk) or EXR (half float, values kept, negatives
+// included; channels R, G, B, A) according to the extension, with `meta` (io/exr_file.h). Atomic: written
+// beside the target and renamed. Throws std::runtime_error on failure.
+void writeImage(const std::string& path, const Image& image, const FileMetadata& meta = {});
 
 // Loads a grey height map (any format readImage reads) as paper: style/substrate.h's paperFromHeight.
 // Throws naming the file.
