@@ -222,7 +222,8 @@ void PassGraph::allocate(bool reuse) {
         ph.slots = plan_.assignment.at(name);
         if (!keptContents.count(name)) ph.current = 0;
         const int copies = static_cast<int>(ph.slots.size());
-        TargetInfo info{name, ph.decl.format, extentOf(ph.decl), copies, 0, ph.decl.description, {}};
+        TargetInfo info{name, ph.decl.format, extentOf(ph.decl), copies, 0, ph.decl.description,
+                        {},   ph.decl.kind,   ph.decl.size};
         info.bytes = slots_[ph.slots.front()].texture.bytes() * static_cast<size_t>(copies);
         for (const auto& [other, slots] : plan_.assignment)
             if (other != name && std::find_first_of(slots.begin(), slots.end(), ph.slots.begin(),

@@ -69,7 +69,9 @@ struct TargetInfo {
     int copies = 1;   // 2 when ping-ponged
     size_t bytes = 0; // of its own copies, whether or not they are shared
     std::string description;
-    std::vector<std::string> sharesWith; // targets using one of its textures at other times in the frame
+    std::vector<std::string> sharesWith;  // targets using one of its textures at other times in the frame
+    TargetKind kind = TargetKind::Data;   // as declared (TargetDecl::kind)
+    TargetSize size = TargetSize::Scaled; // as declared
 };
 
 class PassGraph {

@@ -93,6 +93,8 @@ class Renderer {
     gpu::ShaderLibrary& shaders() { return shaders_; }
     const std::string& styleName() const { return styleName_; }
     float renderScale() const { return renderScale_; }
+    // The camera of the last frame (its projection made the depth target).
+    const ViewCamera& camera() const { return camera_; }
     RenderCounts counts() const;
 
     // Speed/accuracy settings (style/quality.h). A different precision rebuilds the targets; the render

@@ -25,6 +25,8 @@ StyleDecl makeCharcoalStyle() {
     // Mixing and smudging are read as 0..10 and widen the spread past 1: never stored in 8 bits by the Low
     // precision setting, which every charcoal quality level uses.
     decl::markUnbounded(s.targets, {"offset"});
+    decl::markKind(s.targets, {"blend", "edgeBlur"}, TargetKind::Colour);
+    decl::markKind(s.targets, {"offsetTiles"}, TargetKind::Control);
     s.passes = {
         pass("offset", "Offset controls", "charcoal/offset.frag", {"abstractionCtrl", "edgeCtrl"},
              {"offset"}),

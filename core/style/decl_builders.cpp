@@ -1,6 +1,7 @@
 #include "style/decl_builders.h"
 
 #include <algorithm>
+#include <stdexcept>
 
 namespace easel::decl {
 
@@ -44,6 +45,15 @@ PassDecl withControls(PassDecl p, std::vector<ControlChannel> controls,
 void markUnbounded(std::vector<TargetDecl>& targets, const std::vector<std::string>& names) {
     for (auto& t : targets)
         if (std::find(names.begin(), names.end(), t.name) != names.end()) t.unbounded = true;
+}
+
+void markKind(std::vector<TargetDecl>& targets, const std::vector<std::string>& names, TargetKind kind) {
+    for (const auto& n : names) {
+        auto t =
+            std::find_if(targets.begin(), targets.end(), [&](const TargetDecl& d) { return d.name == n; });
+        if (t == targets.end()) throw std::logic_error("markKind: no target '" + n + "' in the declaration");
+        t->kind = kind;
+    }
 }
 
 ParamDecl costKnob(ParamDecl d, std::vector<double> ladder) {

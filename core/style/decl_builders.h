@@ -27,6 +27,8 @@ PassDecl withControls(PassDecl p, std::vector<ControlChannel> controls,
 
 // Marks the named targets as holding values outside 0..1 (TargetDecl::unbounded).
 void markUnbounded(std::vector<TargetDecl>& targets, const std::vector<std::string>& names);
+// Declares what the named targets hold (TargetDecl::kind).
+void markKind(std::vector<TargetDecl>& targets, const std::vector<std::string>& names, TargetKind kind);
 // Marks a parameter as a cost knob with the values the ladder measures (ParamDecl::ladder).
 ParamDecl costKnob(ParamDecl d, std::vector<double> ladder);
 

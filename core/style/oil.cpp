@@ -30,6 +30,7 @@ StyleDecl makeOilStyle() {
     };
     // Signed: never stored in 8 bits by the Low precision setting (the flow's tangent components are -1..1).
     decl::markUnbounded(s.targets, {"flow"});
+    decl::markKind(s.targets, {"bilateral", "paint"}, TargetKind::Colour);
     const std::string o = "oil/";
     // The control channels each pass computes effects for: the code of a channel nothing in the scene
     // drives is left out (see PassDecl::controls).

@@ -38,6 +38,11 @@ FrameworkDecl makeFramework() {
     };
     decl::markUnbounded(f.targets, {"diffuse", "specular", "pigmentCtrl", "substrateCtrl", "edgeCtrl",
                                     "abstractionCtrl", "velocity", "depth", "linearDepth", "edges"});
+    decl::markKind(f.targets, {"colour", "stylization", "output"}, TargetKind::Colour);
+    decl::markKind(f.targets, {"pigmentCtrl", "substrateCtrl", "edgeCtrl", "abstractionCtrl"},
+                   TargetKind::Control);
+    decl::markKind(f.targets, {"depth", "linearDepth"}, TargetKind::Depth);
+    decl::markKind(f.targets, {"velocity"}, TargetKind::Motion);
     PassDecl scene;
     scene.name = "scene";
     scene.label = "Scene";
@@ -192,6 +197,22 @@ bool effectUsed(const StyleDecl& style, ControlChannel c) {
     for (const auto& e : style.effects)
         if (e.channel == c) return e.used;
     return false;
+}
+
+const char* targetKindName(TargetKind k) {
+    switch (k) {
+    case TargetKind::Colour:
+        return "colour";
+    case TargetKind::Data:
+        return "data";
+    case TargetKind::Control:
+        return "control";
+    case TargetKind::Depth:
+        return "depth";
+    case TargetKind::Motion:
+        return "motion";
+    }
+    return "data";
 }
 
 } // namespace easel

@@ -16,6 +16,15 @@ enum class TargetSize {
     Fixed,  // TargetDecl::width x height, whatever the viewport (lookup tables, shadow atlases ...)
 };
 
+// What a target holds, for delivery (AOVs at the output size, app/aov.h) and colour management:
+//   Colour  display-referred colour: resampled by area, converted by the output colour transform
+//   Data    other continuous values (lighting, slopes, blurs): resampled by area, written as computed
+//   Control control values, masks and flags: nearest sample (a value is never blended with another)
+//   Depth   depths: the nearest surface (the minimum) over each delivered pixel
+//   Motion  screen-space motion in pixels: nearest sample, rescaled to delivered pixels
+enum class TargetKind { Colour, Data, Control, Depth, Motion };
+const char* targetKindName(TargetKind k);
+
 struct TargetDecl {
     std::string name; // shown in the debug view and accepted by --target
     TargetFormat format = TargetFormat::RGBA8;
@@ -25,6 +34,7 @@ struct TargetDecl {
     // Holds values outside 0..1 (signed controls, depth, velocity, edge magnitudes, light sums): never
     // lowered to 8 bits by a precision setting (style/quality.h).
     bool unbounded = false;
+    TargetKind kind = TargetKind::Data;
 };
 
 enum class PassKind {

@@ -22,6 +22,7 @@ StyleDecl makeWatercolorStyle() {
          "R: Sobel, G: edge-darkening width blur, B: gaps/overlaps tent, A: bleed mask"},
     };
     decl::markUnbounded(s.targets, {"edgeBlur"}); // R: the raw Sobel magnitude
+    decl::markKind(s.targets, {"bleeding"}, TargetKind::Colour);
     const std::vector<std::string> sepIn = {"stylization", "edges", "linearDepth", "edgeCtrl",
                                             "abstractionCtrl"};
     // The control channels each pass computes effects for: the code of a channel nothing in the scene
