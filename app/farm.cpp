@@ -1,8 +1,10 @@
 #include "farm.h"
 
+#include "delivery.h"
 #include "io/atomic_file.h"
 #include "scene_source.h"
 #include "sequence.h"
+#include "shot.h"
 
 #include <nlohmann/json.hpp>
 
@@ -133,13 +135,71 @@ std::vector<std::pair<int, int>> sizesOf(const json& m) {
     return m["sizes"].get<std::vector<std::pair<int, int>>>();
 }
 
+// Frames not on disk, incomplete, or of another render than this job's (fingerprint, app/delivery.h).
 std::vector<int> missingFrames(const json& m) {
     std::vector<int> missing;
     const auto sizes = sizesOf(m);
     const std::string pattern = m["output"].get<std::string>();
-    for (int f : framesOf(m))
-        if (!frameFileValid(framePath(pattern, f), sizes)) missing.push_back(f);
+    const std::string fingerprint = m.value("fingerprint", std::string());
+    for (int f : framesOf(m)) {
+        const std::string path = framePath(pattern, f);
+        if (!frameFileValid(path, sizes) || (!fingerprint.empty() && fileFingerprint(path) != fingerprint))
+            missing.push_back(f);
+    }
     return missing;
+}
+
+// An array task that ended without completing, as Slurm's controller remembers it (MinJobAge).
+struct EndedTask {
+    std::string id, state, exitCode, log;
+};
+
+// Fields of `scontrol show job --oneliner` records ("Key=Value" separated by spaces).
+std::string field(const std::string& line, const std::string& key) {
+    size_t at = 0;
+    while ((at = line.find(key + "=", at)) != std::string::npos) {
+        if (at == 0 || line[at - 1] == ' ') {
+            const size_t from = at + key.size() + 1;
+            return line.substr(from, line.find(' ', from) - from);
+        }
+        at += key.size();
+    }
+    return {};
+}
+
+// The manifest's tasks that failed, were cancelled, timed out or ran out of memory.
+std::vector<EndedTask> endedTasks(const json& m) {
+    std::vector<EndedTask> out;
+    for (const auto& j : m["jobs"]) {
+        std::string text;
+        if (capture("scontrol show job --oneliner " + quote(j.get<std::string>()) + " 2>/dev/null", text) !=
+            0)
+            continue; // forgotten (older than MinJobAge): only the frames on disk tell
+        std::istringstream in(text);
+        for (std::string line; std::getline(in, line);) {
+            const std::string state = field(line, "JobState");
+            static const std::set<std::string> bad = {"FAILED",    "CANCELLED", "TIMEOUT",   "OUT_OF_MEMORY",
+                                                      "NODE_FAIL", "PREEMPTED", "BOOT_FAIL", "DEADLINE"};
+            if (!bad.count(state)) continue;
+            const std::string array = field(line, "ArrayJobId"), task = field(line, "ArrayTaskId");
+            EndedTask t;
+            t.id = array.empty() ? field(line, "JobId") : array + "_" + task;
+            t.state = state;
+            t.exitCode = field(line, "ExitCode");
+            t.log = field(line, "StdOut");
+            out.push_back(t);
+        }
+    }
+    return out;
+}
+
+// "1:0" -> "exit 1"; "0:9" -> "killed by signal 9" (Slurm's ExitCode is status:signal).
+std::string describeExit(const std::string& code) {
+    const auto colon = code.find(':');
+    if (colon == std::string::npos) return "exit code " + code;
+    const std::string status = code.substr(0, colon), signal = code.substr(colon + 1);
+    if (signal != "0" && !signal.empty()) return "killed by signal " + signal;
+    return "exit " + status;
 }
 
 // Array tasks of the manifest's jobs that Slurm still knows (pending or running): "ID_TASK STATE" lines.
@@ -173,6 +233,8 @@ int submit(const Options& o) {
     // The scene is read here too: a broken scene or override fails now, not in every task.
     Scene scene = openScene(o.scene);
     applyOverrides(scene, o);
+    selectAnimations(scene, o.animation);
+    (void)resolveCameraNode(scene, o.camera);
     const fs::path output = fs::absolute(o.output);
     const std::string dir =
         o.jobDir.empty() ? output.parent_path().string() : fs::absolute(o.jobDir).string();
@@ -188,7 +250,9 @@ int submit(const Options& o) {
     m["frames"] = frames;
     m["step"] = range.step;
     m["chunk"] = o.chunk;
-    m["sizes"] = frameSizes(scene, o);
+    m["sizes"] = frameSizes(o);
+    // What each task's frames must record (the tasks render with the same options).
+    m["fingerprint"] = renderFingerprint(o, scene.stylization.style);
     m["renderArgs"] = o.renderArgs;
     m["partition"] = o.partition;
     m["sbatchArgs"] = o.sbatchArgs;
@@ -219,6 +283,15 @@ int status(const Options& o) {
         std::printf("no task pending or running\n");
     else
         for (const auto& t : tasks) std::printf("task %s\n", t.c_str());
+    const auto ended = endedTasks(m);
+    for (const auto& t : ended)
+        std::printf("task %s %s (%s), log %s\n", t.id.c_str(), t.state.c_str(),
+                    describeExit(t.exitCode).c_str(), t.log.empty() ? "(none)" : t.log.c_str());
+    if (!ended.empty())
+        std::printf(
+            "%zu task(s) failed or were cancelled: their frames are missing until `easel farm collect "
+            "--resubmit`\n",
+            ended.size());
     std::printf("frames valid on disk: %zu of %zu\n", frames.size() - missing.size(), frames.size());
     if (!missing.empty()) std::printf("missing: %s\n", describeFrames(missing).c_str());
     return ok ? 0 : 1;

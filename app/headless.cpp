@@ -1,5 +1,9 @@
 #include "headless.h"
 
+#include "aov.h"
+#include "delivery.h"
+#include "shot.h"
+
 #include "gpu/context.h"
 #include "io/image.h"
 #include "io/preset/quality_file.h"
@@ -14,6 +18,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <map>
@@ -47,6 +52,8 @@ std::string prepareRender(const Options& o, Scene& scene, render::Renderer& rend
     renderer.setAllControlsLive(o.allControls);
     if (o.noBake) renderer.setBakePolicy(render::Renderer::BakePolicy::Off);
     applyOverrides(scene, o);
+    selectAnimations(scene, o.animation);
+    (void)resolveCameraNode(scene, o.camera); // a wrong --camera fails before anything renders
     if (!findStyle(scene.stylization.style)) {
         // The scene names a style this build does not have (it loaded with a warning): say where.
         std::string names;
@@ -86,8 +93,8 @@ std::string applyQualityLevel(const Options& o, Scene& scene, render::Renderer& 
     return level->name;
 }
 
-ViewCamera cameraFor(const Scene& scene, int w, int h) {
-    if (auto c = firstSceneCamera(scene, w, h)) {
+ViewCamera cameraFor(const Scene& scene, int w, int h, int cameraNode) {
+    if (auto c = cameraNode >= 0 ? nodeCamera(scene, cameraNode, w, h) : firstSceneCamera(scene, w, h)) {
         // Said once per problem: a sequence asks for the camera at every frame.
         static std::mutex mutex;
         static std::set<std::string> said;
@@ -134,7 +141,7 @@ void checkTarget(const render::Renderer& renderer, const std::string& name) {
 
 std::vector<Image> renderStill(const Options& o, const Scene& scene, gpu::ShaderLibrary& shaders,
                                render::Renderer& renderer, const std::vector<std::string>& targets) {
-    const ViewCamera cam = cameraFor(scene, o.width, o.height);
+    const ViewCamera cam = cameraFor(scene, o.width, o.height, resolveCameraNode(scene, o.camera));
     renderer.keepTargets({targets.begin(), targets.end()});
     // One frame's parameters: compiled in from the first frame, not after it (Renderer::setBakePolicy).
     if (!o.noBake) renderer.setBakePolicy(render::Renderer::BakePolicy::Always);
@@ -144,30 +151,32 @@ std::vector<Image> renderStill(const Options& o, const Scene& scene, gpu::Shader
     checkShaders(shaders);
     for (const auto& t : targets) checkTarget(renderer, t);
     std::vector<Image> images;
-    for (const auto& t : targets) images.push_back(renderer.readTarget(t));
+    for (const auto& t : targets) images.push_back(deliveredTarget(renderer, t));
     return images;
 }
 
 int runRender(const Options& o) {
     if (!o.frameSpec.empty() || hasFramePattern(o.output) || !o.aovs.empty()) return runSequence(o);
     Headless h(o);
-    std::vector<Image> images = renderStill(o, h.scene, h.shaders, h.renderer, {o.target});
-    writeStill(o, h.renderer.graph(), images.front());
+    (void)renderStill(o, h.scene, h.shaders, h.renderer, {o.target});
+    writeStill(o, h.scene, h.renderer);
     return 0;
 }
 
-void writeStill(const Options& o, const render::PassGraph& graph, const Image& image) {
+void writeStill(const Options& o, const Scene& scene, const render::Renderer& renderer) {
     std::string ext = o.output.size() >= 4 ? o.output.substr(o.output.size() - 4) : "";
     std::transform(ext.begin(), ext.end(), ext.begin(),
                    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
     bool exr = ext == ".exr";
     if (!exr && ext != ".png") throw std::runtime_error("--output: use a .png or .exr file name");
-    if (!exr && !isDisplayTarget(graph, o.target))
+    if (!exr && !isDisplayTarget(renderer.graph(), o.target))
         std::fprintf(
             stderr,
             "easel: warning: '%s' is a float target; PNG clamps it to 0..1 (use .exr to keep values)\n",
             o.target.c_str());
-    writeImage(o.output, image);
+    const FrameWriter writer(o, scene.stylization.style);
+    const int frame = static_cast<int>(std::lround(scene.timeline.time * scene.timeline.fps));
+    writer.capture(renderer, scene, frame, o.output, {})();
 }
 
 namespace {
@@ -302,7 +311,15 @@ int runBench(const Options& o) {
 
 int runInfo(const Options& o) {
     Scene scene = loadScene(o.scene);
-    std::cout << sceneInfo(scene).dump(2) << "\n";
+    nlohmann::json info = sceneInfo(scene);
+    // What `easel render` renders of it: the default camera, clip and frame range (app/shot.h).
+    Scene shot = scene;
+    selectAnimations(shot, o.animation);
+    const auto [first, last] = defaultFrameRange(shot);
+    info["timeline"]["renderRange"] = {first, last};
+    info["timeline"]["renderClip"] =
+        shot.animations.empty() ? nlohmann::json(nullptr) : nlohmann::json(shot.animations.front().name);
+    std::cout << info.dump(2) << "\n";
     return 0;
 }
 

@@ -24,12 +24,13 @@ struct Headless {
 // from presets/quality/<style>.json: sets the renderer's settings and, unless --scale is given, the scene's
 // renderScale. Returns the level's name, or empty when none applies. Throws when a level was asked for by
 // name and the style has no measured levels.
+std::string applyQualityLevel(const Options& o, Scene& scene, render::Renderer& renderer);
 // Light nodes in the scene.
 int sceneLightCount(const Scene& scene);
-std::string applyQualityLevel(const Options& o, Scene& scene, render::Renderer& renderer);
 
-// The scene's first camera, or else one framing the whole scene.
-ViewCamera cameraFor(const Scene& scene, int w, int h);
+// The camera of node `cameraNode` (app/shot.h, resolveCameraNode) or, for -1, the scene's first camera,
+// or else one framing the whole scene.
+ViewCamera cameraFor(const Scene& scene, int w, int h, int cameraNode = -1);
 // Throws (after printing the compiler logs) when a shader failed to compile.
 void checkShaders(const gpu::ShaderLibrary& shaders);
 // Throws listing the available targets when the graph has no target `name`.
@@ -38,16 +39,18 @@ bool isDisplayTarget(const render::PassGraph& graph, const std::string& name);
 
 // What `easel render` does to the scene and the renderer before it renders (Headless runs it): the
 // --all-controls and --no-bake switches, --preset, --material-preset, --style and --param, the check that
-// the style exists, the quality level. Returns the level applied (empty: none).
+// the style exists, --animation (the clips that play) and --camera, the quality level. Returns the level
+// applied (empty: none).
 std::string prepareRender(const Options& o, Scene& scene, render::Renderer& renderer);
 // One still as `easel render` renders it (the camera cameraFor gives, parameters baked, two frames: the
 // second has a valid previous-frame depth and velocity; shaders and targets checked). Returns `targets`
-// read back, in order.
+// read back at the delivery size (app/aov.h), in order.
 std::vector<Image> renderStill(const Options& o, const Scene& scene, gpu::ShaderLibrary& shaders,
                                render::Renderer& renderer, const std::vector<std::string>& targets);
-// Writes a still to o.output as `easel render` does: PNG or EXR by the extension, with a warning when PNG
-// clamps a float target.
-void writeStill(const Options& o, const render::PassGraph& graph, const Image& image);
+// Writes the renderer's last frame of o.target to o.output as `easel render` does (app/delivery.h: the
+// delivery size, the output colour transform, metadata): PNG or EXR by the extension, with a warning when
+// PNG clamps a float target.
+void writeStill(const Options& o, const Scene& scene, const render::Renderer& renderer);
 
 // `easel render`: one frame, headless, written to PNG or EXR. Returns the exit code.
 int runRender(const Options& options);

@@ -2,6 +2,7 @@
 // Command-line options of the `easel` executable.
 #include <cstdint>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -12,7 +13,19 @@ namespace easel::app {
 // of a style at 16384x16384 would need tens of GiB.
 inline constexpr uint64_t kMaxRenderPixels = uint64_t(8192) * 8192;
 
-enum class Command { Edit, Render, Bench, Info, Convert, Farm, Docs, Help };
+enum class Command { Edit, Render, Bench, Info, Convert, Farm, Docs, Help, Version };
+
+// Exit codes of `easel` (listed in its help).
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitFailed = 1;     // a file, scene, render or farm step failed (the reason is printed)
+inline constexpr int kExitUsage = 2;      // the command line is wrong (unknown option, bad value)
+inline constexpr int kExitIncomplete = 3; // farm collect: frames are missing or stale
+inline constexpr int kExitInterrupted = 130; // SIGINT/SIGTERM stopped a sequence after a complete frame
+
+// A command-line mistake: `easel` exits with kExitUsage.
+struct UsageError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
 
 enum class Progress { Auto, Bar, Lines, Json, None };
 
@@ -37,6 +50,7 @@ struct Options {
     bool ladder = false;      // bench: the speed/accuracy ladder (app/bench_ladder.h)
     bool allControls = false; // render, bench: every control channel counts as live (a fully painted scene)
     bool noBake = false;      // render, bench: no parameter compiled in (render::Renderer::setBakePolicy)
+    std::string helpFor;      // help: the command whose help was asked for (empty: all)
     std::string plot;         // bench --ladder: the plot's PNG
     std::string writeLevels;  // bench --ladder: write the derived quality levels (JSON) here
 
@@ -47,6 +61,11 @@ struct Options {
     bool resume = false;                // skip frames already on disk and valid
     Progress progress = Progress::Auto; // Auto: a bar on a terminal, plain lines otherwise
     std::vector<std::string> aovs;      // --aov NAME[,NAME...] ("all" = every target)
+    std::string camera;                 // --camera NAME|INDEX: a glTF camera (empty: the first by node order)
+    std::string animation;              // --animation NAME|INDEX|all (empty: the first clip)
+    std::string colorspace;             // --colorspace NAME: the output colour space (empty: by format)
+    std::string ocio;                   // --ocio FILE: an OCIO config (empty: $OCIO, else the built-in one)
+    bool captureDate = false;           // --capture-date: record the render's date and time in each file
 
     // farm: submit | status | collect
     std::string farmAction;
@@ -58,8 +77,12 @@ struct Options {
     std::vector<std::string> renderArgs; // farm submit: the render options passed on to each task
 };
 
-// Parses argv. Throws std::runtime_error with a one-line reason on bad input.
+// Parses argv.
+// Throws UsageError with a one-line reason on bad input.
 Options parseOptions(int argc, char** argv);
-std::string usage();
+// The whole help, or one command's ("render", "bench", "info", "convert", "docs", "farm", "edit").
+std::string usage(const std::string& command = "");
+// `name` in the spelling of the candidate it matches case-insensitively, or nullopt.
+std::optional<std::string> matchName(const std::string& name, const std::vector<std::string>& candidates);
 
 } // namespace easel::app

@@ -1,6 +1,7 @@
 #include "render_job.h"
 
 #include "aov.h"
+#include "delivery.h"
 #include "edit/editor.h"
 #include "headless.h"
 #include "io/image.h"
@@ -65,6 +66,7 @@ RenderJob::RenderJob(gpu::ShaderLibrary& shaders, const Scene& scene, const Rend
     sceneCamera_ = firstSceneCamera(*scene_, request.width, request.height).has_value();
     framed_ = cameraFor(*scene_, request.width, request.height);
     editor_ = std::make_unique<Editor>(*scene_);
+    writer_ = std::make_unique<FrameWriter>(renderOptions(request), scene_->stylization.style);
     const auto parent = std::filesystem::path(request.output).parent_path();
     if (!parent.empty()) {
         std::error_code ec;
@@ -144,14 +146,7 @@ bool RenderJob::step() {
         // the next frame renders (reading the targets back stays here, on the GL thread).
         settle();
         const std::string path = framePath(request_.output, f);
-        if (targets_.empty())
-            writing_ = std::async(std::launch::async, [path, img = renderer_.readTarget(request_.target)] {
-                writeImage(path, img);
-            });
-        else
-            writing_ = std::async(std::launch::async, [path, layers = readAovLayers(renderer_, targets_)] {
-                writeAovExr(path, layers);
-            });
+        writing_ = std::async(std::launch::async, writer_->capture(renderer_, *scene_, f, path, targets_));
         writingPath_ = path;
         ++next_;
         return true;

@@ -21,6 +21,8 @@ class Editor;
 
 namespace easel::app {
 
+class FrameWriter;
+
 struct RenderRequest {
     int width = 960, height = 540;
     // Frames first..last (step): one frame for an image. The output needs a #### frame pattern when more
@@ -77,6 +79,7 @@ class RenderJob {
     bool sceneCamera_ = false;
     ViewCamera framed_;
     std::vector<std::string> targets_; // AOV parts (empty: one image of the target)
+    std::unique_ptr<FrameWriter> writer_;
     bool checked_ = false;
     std::future<void> writing_;
     std::string writingPath_, lastPath_;

@@ -1,10 +1,12 @@
 #include "sequence.h"
 
 #include "aov.h"
+#include "delivery.h"
 #include "edit/editor.h"
 #include "headless.h"
 #include "io/image.h"
 #include "scene/animation.h"
+#include "shot.h"
 #include "style/style.h"
 
 #include <OpenImageIO/imageio.h>
@@ -239,17 +241,8 @@ bool frameFileValid(const std::string& path, int width, int height) {
     return ok;
 }
 
-std::vector<std::pair<int, int>> frameSizes(const Scene& scene, const Options& o) {
-    const ParamDecl* decl = frameworkDecl().params.find("renderScale");
-    float scale = o.scale > 0.0f ? o.scale
-                  : decl         ? static_cast<float>(paramNumber(scene.stylization.params, *decl))
-                                 : 1.0f;
-    scale = std::clamp(std::isfinite(scale) ? scale : 1.0f, 0.25f, 2.0f);
-    std::vector<std::pair<int, int>> sizes{{o.width, o.height}};
-    std::pair<int, int> scaled{std::max(1, static_cast<int>(std::lround(o.width * scale))),
-                               std::max(1, static_cast<int>(std::lround(o.height * scale)))};
-    if (scaled != sizes.front()) sizes.push_back(scaled);
-    return sizes;
+std::vector<std::pair<int, int>> frameSizes(const Options& o) {
+    return {{o.width, o.height}};
 }
 
 bool frameFileValid(const std::string& path, const std::vector<std::pair<int, int>>& sizes) {
@@ -258,8 +251,16 @@ bool frameFileValid(const std::string& path, const std::vector<std::pair<int, in
     return false;
 }
 
-FrameRange sequenceRange(const Options& o, int sceneFirst, int sceneLast) {
+FrameRange sequenceRange(const Options& o, const Scene& scene) {
     if (!o.frameSpec.empty()) return parseFrameRange(o.frameSpec);
+    // A still (no #### in the name): the frame at the scene's current time.
+    if (!hasFramePattern(o.output)) {
+        const double fps = scene.timeline.fps > 0.0 ? scene.timeline.fps : 24.0;
+        const double f = std::round(scene.timeline.time * fps);
+        const int frame = std::isfinite(f) && std::abs(f) < 1e7 ? static_cast<int>(f) : 0;
+        return {frame, frame, 1};
+    }
+    const auto [sceneFirst, sceneLast] = defaultFrameRange(scene);
     if (sceneLast < sceneFirst)
         throw std::runtime_error("the scene's frame range " + std::to_string(sceneFirst) + ".." +
                                  std::to_string(sceneLast) + " is empty; give --frames A-B");
@@ -309,7 +310,7 @@ int renderSequence(const Options& o, Scene& scene, gpu::ShaderLibrary& shaders, 
     renderer.keepTargets(keep);
     if (!o.aovs.empty()) renderer.setTargetSharing(false); // every AOV is read after its frame
     if (o.fps > 0.0) scene.timeline.fps = o.fps;
-    const FrameRange range = sequenceRange(o, scene.timeline.firstFrame, scene.timeline.lastFrame);
+    const FrameRange range = sequenceRange(o, scene);
     const std::vector<int> frames = range.frames();
     if (writes && frames.size() > 1 && !hasFramePattern(o.output))
         throw std::runtime_error("--output: " + std::to_string(frames.size()) +
@@ -317,12 +318,17 @@ int renderSequence(const Options& o, Scene& scene, gpu::ShaderLibrary& shaders, 
 
     // The scene's camera may be animated: it is evaluated per frame. Without one, the camera framing the
     // scene as loaded serves every frame (it must not follow animated bounds, or frames would not agree).
-    const bool sceneCamera = firstSceneCamera(scene, o.width, o.height).has_value();
-    const ViewCamera framed = cameraFor(scene, o.width, o.height);
-    auto camera = [&] { return sceneCamera ? cameraFor(scene, o.width, o.height) : framed; };
+    const int cameraNode = resolveCameraNode(scene, o.camera);
+    const bool sceneCamera = cameraNode >= 0 || firstSceneCamera(scene, o.width, o.height).has_value();
+    const ViewCamera framed = cameraFor(scene, o.width, o.height, cameraNode);
+    auto camera = [&] { return sceneCamera ? cameraFor(scene, o.width, o.height, cameraNode) : framed; };
 
-    const auto sizes = frameSizes(scene, o);
-    auto valid = [&](const std::string& path) { return frameFileValid(path, sizes); };
+    // A frame on disk is kept only when it is complete, of the delivery size and of this render's
+    // fingerprint (the same scene contents, settings and easel version).
+    const FrameWriter writer(o, scene.stylization.style);
+    auto valid = [&](const std::string& path) {
+        return frameFileValid(path, o.width, o.height) && fileFingerprint(path) == writer.fingerprint();
+    };
 
     Editor editor(scene);
     const render::Extent size{o.width, o.height};
@@ -399,10 +405,7 @@ int renderSequence(const Options& o, Scene& scene, gpu::ShaderLibrary& shaders, 
             }
             if (hooks.rendered) hooks.rendered(f, renderer);
             std::function<void()> write;
-            if (writes && targets.empty())
-                write = [path, img = renderer.readTarget(o.target)] { writeImage(path, img); };
-            else if (writes)
-                write = [path, layers = readAovLayers(renderer, targets)] { writeAovExr(path, layers); };
+            if (writes) write = writer.capture(renderer, scene, f, path, targets);
             settle();
             if (writes) {
                 writing = std::async(std::launch::async, std::move(write));

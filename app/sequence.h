@@ -35,16 +35,16 @@ bool hasFramePattern(const std::string& pattern);
 // ("shot.####.png", 7 -> "shot.0007.png"; -3 -> "shot.-003.png"). Without a run: the pattern itself.
 std::string framePath(const std::string& pattern, int frame);
 
-// A frame on disk is valid when it can be read completely (every part of a multi-part EXR) and has the
-// expected size.
+// A frame on disk is complete when it can be read completely (every part of a multi-part EXR) and has the
+// expected size. (--resume and farm collect also compare its fingerprint: app/delivery.h.)
 bool frameFileValid(const std::string& path, int width, int height);
-// The sizes a frame of this render may have: the output size, and the render-scaled size when it differs
-// (internal targets are rendered at --scale or the scene's renderScale).
-std::vector<std::pair<int, int>> frameSizes(const Scene& scene, const Options& o);
+// The sizes a frame of this render has: every part is at the delivery size (--size).
+std::vector<std::pair<int, int>> frameSizes(const Options& o);
 bool frameFileValid(const std::string& path, const std::vector<std::pair<int, int>>& sizes);
 
-// The frames `o` asks for: --frames, else the scene's timeline range (firstFrame..lastFrame).
-FrameRange sequenceRange(const Options& o, int sceneFirst, int sceneLast);
+// The frames `o` asks for: --frames; else, for an output with a #### pattern, the scene's default range
+// (app/shot.h, defaultFrameRange); else one frame, the one at the scene's current time.
+FrameRange sequenceRange(const Options& o, const Scene& scene);
 
 // Evaluates everything that varies with time at `frame` (time = frame / fps): painted keys and parameter
 // keys through the editor's own evaluation, then the scene's node animations; uploads the changed painted

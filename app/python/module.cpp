@@ -4,7 +4,9 @@
 // command line's option parser and commands.
 #include "easel_py.h"
 
+#include "aov.h"
 #include "bench_ladder.h"
+#include "command_line.h"
 #include "docs_command.h"
 #include "edit/script.h"
 #include "farm.h"
@@ -295,7 +297,7 @@ pyb::object collect(const render::Renderer& renderer, const RenderArgs& a, bool 
     pyb::dict out;
     for (const auto& t : a.targets) {
         const bool bytes = a.uint8 && app::isDisplayTarget(renderer.graph(), t);
-        out[pyb::str(t)] = toArray(renderer.readTarget(t), bytes);
+        out[pyb::str(t)] = toArray(app::deliveredTarget(renderer, t), bytes);
     }
     if (single) return out[pyb::str(a.targets.front())];
     return out;
@@ -380,7 +382,7 @@ pyb::object render(const ScenePtr& s, const RenderArgs& a, const pyb::object& fr
         if (std::string(e.what()).rfind("--target: ", 0) == 0) checkTargets(renderer, a.targets);
         throw;
     }
-    if (!o.output.empty()) app::writeStill(o, renderer.graph(), images.front());
+    if (!o.output.empty()) app::writeStill(o, copy, renderer);
     pyb::dict out;
     for (size_t i = 0; i < a.targets.size(); ++i)
         out[pyb::str(a.targets[i])] =
@@ -561,46 +563,16 @@ int commandLine(std::vector<std::string> args) {
     args.insert(args.begin(), "easel");
     std::vector<char*> argv;
     for (auto& a : args) argv.push_back(a.data());
-    int rc = 0;
-    try {
-        app::Options o = app::parseOptions(static_cast<int>(argv.size()), argv.data());
-        switch (o.command) {
-        case app::Command::Help:
-            std::fputs(app::usage().c_str(), stdout);
-            break;
-        case app::Command::Render:
-            rc = app::runRender(o);
-            break;
-        case app::Command::Bench:
-            rc = o.ladder ? app::runLadder(o) : app::runBench(o);
-            break;
-        case app::Command::Info:
-            rc = app::runInfo(o);
-            break;
-        case app::Command::Convert:
-            rc = app::runConvert(o);
-            break;
-        case app::Command::Docs:
-            rc = app::runDocs(o);
-            break;
-        case app::Command::Farm:
-            if (o.farmAction == "submit")
-                throw std::runtime_error(
-                    "farm submit: run it with the easel executable (each task runs easel "
-                    "render through the program that submitted it)");
-            rc = app::runFarm(o);
-            break;
-        case app::Command::Edit:
+    app::CommandHooks hooks;
+    hooks.beforeRun = [](const app::Options& o) {
+        if (o.command == app::Command::Farm && o.farmAction == "submit")
+            throw std::runtime_error("farm submit: run it with the easel executable (each task runs easel "
+                                     "render through the program that submitted it)");
+        if (o.command == app::Command::Edit)
             throw std::runtime_error("the editor window is the easel executable's; python3 -m easel runs the "
                                      "command-line commands (render, bench, info, convert, docs, farm)");
-        }
-    } catch (const pyb::error_already_set&) {
-        throw;
-    } catch (const std::exception& e) {
-        std::cout.flush();
-        std::fprintf(stderr, "easel: %s\n", boundedLine(e.what()).c_str());
-        rc = 1;
-    }
+    };
+    const int rc = app::runCommandLine(static_cast<int>(argv.size()), argv.data(), hooks);
     std::cout.flush();
     std::fflush(stdout);
     std::fflush(stderr);

@@ -4,8 +4,10 @@
 #include "io/gltf/gltf_export.h"
 #include "io/gltf/gltf_import.h"
 #include "io/mesh/mesh_import.h"
+#include "scene/animation.h"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
@@ -90,6 +92,61 @@ nlohmann::json sceneInfo(const Scene& scene) {
     }
     size_t trackKeys = 0;
     for (const auto& t : scene.paramTracks) trackKeys += t.keys.size();
+    auto nodeName = [&](int n) {
+        return n >= 0 && static_cast<size_t>(n) < scene.nodes.size()
+                   ? json(scene.nodes[static_cast<size_t>(n)].name)
+                   : json(nullptr);
+    };
+    const double fps = scene.timeline.fps > 0.0 ? scene.timeline.fps : 24.0;
+    json animations = json::array();
+    for (size_t a = 0; a < scene.animations.size(); ++a) {
+        const Animation& anim = scene.animations[a];
+        json channels = json::array();
+        for (const AnimationChannel& c : anim.channels) {
+            const bool ok = c.sampler >= 0 && static_cast<size_t>(c.sampler) < anim.samplers.size();
+            const AnimationSampler* smp = ok ? &anim.samplers[static_cast<size_t>(c.sampler)] : nullptr;
+            channels.push_back({{"node", nodeName(c.node)},
+                                {"path", animationPathName(c.path)},
+                                {"interpolation", smp ? animationInterpolationName(smp->interpolation) : ""},
+                                {"keys", smp ? smp->input.size() : 0}});
+        }
+        json entry = {{"index", a}, {"name", anim.name}, {"channels", channels}};
+        if (auto r = animationTimeRange({anim})) {
+            entry["start"] = r->first;
+            entry["end"] = r->second;
+            // The frames a render of this clip alone covers at the timeline's fps (app/shot.h).
+            entry["frames"] = {static_cast<long long>(std::floor(r->first * fps + 1e-6)),
+                               static_cast<long long>(std::ceil(r->second * fps - 1e-6))};
+        }
+        animations.push_back(entry);
+    }
+    json skins = json::array();
+    for (const Skin& sk : scene.skins) {
+        json joints = json::array();
+        for (int j : sk.joints) joints.push_back(nodeName(j));
+        skins.push_back({{"name", sk.name}, {"joints", sk.joints.size()}, {"jointNames", joints}});
+    }
+    json morphs = json::array();
+    for (const Mesh& m : scene.meshes) {
+        size_t targets = 0;
+        for (const Primitive& p : m.primitives) targets = std::max(targets, p.targets.size());
+        if (targets > 0) morphs.push_back({{"mesh", m.name}, {"targets", targets}, {"weights", m.weights}});
+    }
+    json cameras = json::array();
+    for (size_t c = 0; c < scene.cameras.size(); ++c) {
+        const Camera& cam = scene.cameras[c];
+        json nodes = json::array();
+        for (size_t n = 0; n < scene.nodes.size(); ++n)
+            if (scene.nodes[n].camera == static_cast<int>(c)) nodes.push_back(scene.nodes[n].name);
+        json entry = {{"index", c},         {"name", cam.name},
+                      {"nodes", nodes},     {"projection", cam.orthographic ? "orthographic" : "perspective"},
+                      {"znear", cam.znear}, {"zfar", cam.zfar}};
+        if (cam.orthographic)
+            entry["xmag"] = cam.xmag, entry["ymag"] = cam.ymag;
+        else
+            entry["yfov"] = cam.yfov;
+        cameras.push_back(entry);
+    }
     return json{{"name", scene.name},
                 {"nodes", scene.nodes.size()},
                 {"meshes", scene.meshes.size()},
@@ -104,6 +161,15 @@ nlohmann::json sceneInfo(const Scene& scene) {
                 {"paramTracks", scene.paramTracks.size()},
                 {"paramKeyframes", trackKeys},
                 {"meshList", meshes},
+                {"animations", animations},
+                {"skins", skins},
+                {"morphTargets", morphs},
+                {"cameraList", cameras},
+                {"timeline",
+                 {{"fps", scene.timeline.fps},
+                  {"firstFrame", scene.timeline.firstFrame},
+                  {"lastFrame", scene.timeline.lastFrame},
+                  {"setByFile", scene.timeline.fromFile}}},
                 {"warnings", scene.warnings}};
 }
 

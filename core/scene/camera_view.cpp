@@ -155,6 +155,14 @@ std::optional<ViewCamera> firstSceneCamera(const Scene& scene, int width, int he
     return std::nullopt;
 }
 
+std::optional<ViewCamera> nodeCamera(const Scene& scene, int node, int width, int height) {
+    if (node < 0 || static_cast<size_t>(node) >= scene.nodes.size()) return std::nullopt;
+    const int c = scene.nodes[static_cast<size_t>(node)].camera;
+    if (c < 0 || static_cast<size_t>(c) >= scene.cameras.size()) return std::nullopt;
+    return viewFromCamera(scene.cameras[static_cast<size_t>(c)],
+                          scene.worldMatrices()[static_cast<size_t>(node)], width, height);
+}
+
 OrbitCamera framedCamera(const Scene& scene) {
     OrbitCamera cam;
     if (auto b = scene.bounds()) cam.frame(b->min, b->max);

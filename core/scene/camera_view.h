@@ -66,6 +66,8 @@ std::optional<std::string> degenerateCamera(const ViewCamera& camera);
 
 // The scene's first camera (by node order) as a ViewCamera, if it has one.
 std::optional<ViewCamera> firstSceneCamera(const Scene& scene, int width, int height);
+// The camera of node `node` as a ViewCamera; nullopt when the node holds no valid camera.
+std::optional<ViewCamera> nodeCamera(const Scene& scene, int node, int width, int height);
 
 // A camera that frames the whole scene from the default orbit direction.
 OrbitCamera framedCamera(const Scene& scene);

@@ -113,6 +113,8 @@ struct Timeline {
     int firstFrame = 1;
     int lastFrame = 120;
     double time = 0.0; // seconds
+    // The file set the range (Easel's extension); else a render's default range is its playing clips'.
+    bool fromFile = false;
 };
 
 // Easel's scene-level stylization state: the active style and every declared global value that differs

@@ -1,7 +1,8 @@
 #!/bin/bash
 # The render farm end to end on a throwaway loopback Slurm cluster (slurm_loopback.sh): a job array renders
 # an animated sequence in chunks; the frames equal a local render bit for bit; a cancelled task's frames
-# and a broken frame are found missing by `easel farm collect`, resubmitted, and then complete.
+# and a broken frame are found missing by `easel farm collect`, resubmitted, and then complete; `easel farm
+# status` reports a cancelled task and a task killed with SIGKILL, with their exit and log.
 # Usage: test_farm.sh EASEL. Exit 77 = skipped (no Slurm/munge, or not root).
 set -u
 EASEL="$1"
@@ -78,6 +79,10 @@ job=$(sed -n 's/^submitted job \([0-9]*\):.*/\1/p' "$work/submit2.txt")
 scancel "${job}_1" || fail "scancel ${job}_1"
 scontrol release "$job" || fail "scontrol release $job"
 wait_job "$work/job2"
+# farm status names the cancelled task, its exit and its log.
+"$EASEL" farm status "$work/job2" >"$work/status2.txt" 2>&1 || fail "farm status: $(cat "$work/status2.txt")"
+grep -q "task ${job}_1 CANCELLED (exit 0), log $work/job2/easel_farm_submit_${job}_1.log" "$work/status2.txt" \
+  || fail "status should report the cancelled task: $(cat "$work/status2.txt")"
 echo "broken" >"$work/farm2/f.0002.png"
 "$EASEL" farm collect "$work/job2" >"$work/collect2.txt" 2>&1
 rc=$?
@@ -93,4 +98,21 @@ scontrol release "$job3" || fail "scontrol release $job3"
 wait_job "$work/job2"
 "$EASEL" farm collect "$work/job2" >"$work/collect3.txt" 2>&1 || fail "collect after resubmit: $(cat "$work/collect3.txt")"
 same_frames "$work/local" "$work/farm2"
+
+# 3. A task killed while it renders (kill -9, as a crash or the OOM killer would): Slurm records FAILED, and
+# farm status says so with the signal and the task's log.
+"$EASEL" farm submit "$work/shot.gltf" --frames 1-60 --chunk 60 --output "$work/farm3/f.####.png" \
+  --job-dir "$work/job3" --size 320x180 >"$work/submit3.txt" 2>&1 || fail "farm submit: $(cat "$work/submit3.txt")"
+job=$(sed -n 's/^submitted job \([0-9]*\):.*/\1/p' "$work/submit3.txt")
+[ -n "$job" ] || fail "no job id in: $(cat "$work/submit3.txt")"
+for i in $(seq 1 600); do
+  ls "$work/farm3"/f.*.png >/dev/null 2>&1 && break
+  sleep 0.2
+done
+pkill -9 -f "farm3/f.####.png" || fail "no running task to kill"
+wait_job "$work/job3"
+"$EASEL" farm status "$work/job3" >"$work/status3.txt" 2>&1 || fail "farm status: $(cat "$work/status3.txt")"
+grep -q "task ${job}_0 FAILED (killed by signal 9), log $work/job3/easel_farm_submit_${job}_0.log" \
+  "$work/status3.txt" || fail "status should report the killed task: $(cat "$work/status3.txt")"
+grep -q "1 task(s) failed or were cancelled" "$work/status3.txt" || fail "status: $(cat "$work/status3.txt")"
 echo "PASS"

@@ -49,7 +49,8 @@ inline int runScript(const std::filesystem::path& dir, const std::string& lines)
 // easel's exit status for bad input and failed work alike: main prints the exception's one-line reason as
 // "easel: REASON" on stderr and returns 1 (app/main.cpp), and so does a failed editor script
 // (EditorApp::runScript). There is no separate status for usage errors.
-inline constexpr int kEaselFailed = 1;
+inline constexpr int kEaselFailed = 1; // a file, scene or render failed
+inline constexpr int kEaselUsage = 2;  // the command line was wrong
 
 inline std::string fileText(const std::filesystem::path& path) {
     std::ifstream in(path);
@@ -58,10 +59,10 @@ inline std::string fileText(const std::filesystem::path& path) {
     return s.str();
 }
 
-// A run of easel that failed as the project requires: it exited by itself with kEaselFailed (a crash
-// reports 128 + N, see shellStatus), and its output (the file `output`), warnings ("easel: warning: ...")
-// and blank lines aside, is exactly one line, "easel: REASON", where REASON holds every one of `parts` (the
-// file, the option or field, the problem).
+// A run of easel that failed as the project requires: it exited by itself with kEaselFailed or, for a
+// wrong command line, kEaselUsage (a crash reports 128 + N, see shellStatus), and its output (the file
+// `output`), warnings ("easel: warning: ...") and blank lines aside, is exactly one line, "easel: REASON",
+// where REASON holds every one of `parts` (the file, the option or field, the problem).
 inline ::testing::AssertionResult failedWithOneLine(int status, const std::filesystem::path& output,
                                                     std::initializer_list<std::string_view> parts) {
     const std::string text = fileText(output);
@@ -70,7 +71,9 @@ inline ::testing::AssertionResult failedWithOneLine(int status, const std::files
                << what << " (exit status " << status << "; " << output << " holds:\n"
                << text << ")";
     };
-    if (status != kEaselFailed) return failure("expected exit status " + std::to_string(kEaselFailed));
+    if (status != kEaselFailed && status != kEaselUsage)
+        return failure("expected exit status " + std::to_string(kEaselFailed) + " or " +
+                       std::to_string(kEaselUsage));
     std::vector<std::string> lines;
     std::istringstream in(text);
     for (std::string line; std::getline(in, line);) {

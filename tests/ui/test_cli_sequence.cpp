@@ -273,11 +273,12 @@ TEST(CliSequence, AovsAreLayersOfOneMultiPartExr) {
         const std::string name = spec.get_string_attribute("oiio:subimagename");
         parts.push_back(name);
         ASSERT_GE(spec.nchannels, 1);
-        EXPECT_EQ(spec.channelnames[0], name + ".R");
+        // The first part is the beauty in compositing convention (R, G, B, A and Z); the others are named.
+        EXPECT_EQ(spec.channelnames[0], s == 0 ? std::string("R") : name + ".R");
         if (name == "pigmentCtrl") {
             ASSERT_EQ(spec.nchannels, 4);
             EXPECT_EQ(spec.channelnames[2], "pigmentCtrl.B");
-            EXPECT_EQ(spec.format, OIIO::TypeDesc::FLOAT);
+            EXPECT_EQ(spec.format, OIIO::TypeDesc::HALF); // a 16-bit target: half suffices
             std::vector<float> px(static_cast<size_t>(spec.width) * spec.height * 4);
             ASSERT_TRUE(in->read_image(s, 0, 0, 4, OIIO::TypeDesc::FLOAT, px.data()));
             // The sphere's density was flooded with -1 (x 0.5) at frame 1: the signed value survives. The
@@ -289,7 +290,7 @@ TEST(CliSequence, AovsAreLayersOfOneMultiPartExr) {
             negativeDensity = lo < -0.4f;
         }
     }
-    EXPECT_EQ(parts, (std::vector<std::string>{"output", "pigmentCtrl", "velocity"}));
+    EXPECT_EQ(parts, (std::vector<std::string>{"rgba", "pigmentCtrl", "velocity"}));
     EXPECT_TRUE(negativeDensity);
     // --aov all: one part per render target.
     ASSERT_EQ(run("render " + scene + " --frames 2 --aov all --output " + dir() + "/all.exr" + kSize), 0);

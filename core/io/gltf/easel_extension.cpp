@@ -409,6 +409,7 @@ void readSceneExtension(const json& ext, const std::string& ptr, Scene& s) {
         const json& t = ext["timeline"];
         const std::string tp = ptr + "/timeline";
         requireObject(t, tp);
+        s.timeline.fromFile = true;
         if (t.contains("fps")) s.timeline.fps = number(t["fps"], tp + "/fps");
         if (t.contains("firstFrame"))
             s.timeline.firstFrame =

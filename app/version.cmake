@@ -1,0 +1,23 @@
+# Writes OUT (a header with EASEL_VERSION_STRING) from VERSION and the source tree's git commit, at every
+# build, touching the file only when the text changes. Run by the easel_version target (app/CMakeLists.txt).
+set(described "")
+find_program(GIT git)
+if(GIT AND EXISTS "${SOURCE}/.git")
+  execute_process(COMMAND ${GIT} -C "${SOURCE}" describe --always --dirty --abbrev=10
+                  OUTPUT_VARIABLE described OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    set(described "")
+  endif()
+endif()
+if(described)
+  set(text "#define EASEL_VERSION_STRING \"${VERSION} (${described})\"\n")
+else()
+  set(text "#define EASEL_VERSION_STRING \"${VERSION}\"\n")
+endif()
+set(old "")
+if(EXISTS "${OUT}")
+  file(READ "${OUT}" old)
+endif()
+if(NOT old STREQUAL text)
+  file(WRITE "${OUT}" "${text}")
+endif()
