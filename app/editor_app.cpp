@@ -1,8 +1,10 @@
 #include "editor_app.h"
+
 #include "editor_window.h"
 
 #include <imgui_internal.h> // ClosePopupsExceptModals
 
+#include "io/colour.h"
 #include "io/image.h"
 #include "scene_source.h"
 
@@ -49,6 +51,23 @@ EditorApp::EditorApp(const Options& o)
     recovery_.start();
     if (!path_.empty()) recent_.add(path_);
     editor_.evaluateKeys();
+    applyViewTransform();
+}
+
+void EditorApp::applyViewTransform() {
+    // The display's view transform of the config `easel render` uses (--ocio, else $OCIO, else the built-in
+    // sRGB one, whose display shows Easel's colour as it is).
+    try {
+        const ColourConfig config = ColourConfig::select(options_.ocio);
+        const ColourTransform view = config.toDisplay();
+        if (!view.identity()) {
+            constexpr int kLutSize = 33;
+            renderer_.setViewTransform(view.lut(kLutSize), kLutSize);
+            setMessage("view transform: " + view.description() + " (" + config.source() + ")");
+        }
+    } catch (const std::exception& e) {
+        setMessage(std::string("view transform: ") + e.what() + "; showing colour as it is");
+    }
 }
 
 EditorApp::~EditorApp() {

@@ -194,6 +194,7 @@ class EditorApp {
     GizmoHandle gizmoHover_ = GizmoHandle::None; // the handle under the cursor, drawn highlighted
     void setTool(GizmoMode mode);
     void installInputCallbacks();
+    void applyViewTransform(); // the OCIO display view transform, when it is not the identity
     void queuePointer(PointerEvent::Kind kind, double x, double y);
     std::vector<PointerEvent> viewportPointerEvents() const;
     GLuint presented_ = 0;

@@ -12,6 +12,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -167,21 +168,43 @@ std::string field(const std::string& line, const std::string& key) {
     return {};
 }
 
-// The manifest's tasks that failed, were cancelled, timed out or ran out of memory.
+// Slurm's ArrayTaskId: "3", "0,2", "0-4", "1-7%2" (at most 2 at once) or a mix.
+std::set<int> taskIds(std::string text) {
+    std::set<int> ids;
+    if (auto pct = text.find('%'); pct != std::string::npos) text = text.substr(0, pct);
+    std::istringstream in(text);
+    for (std::string item; std::getline(in, item, ',');) {
+        const auto dash = item.find('-');
+        char* end = nullptr;
+        const long a = std::strtol(item.c_str(), &end, 10);
+        if (end == item.c_str()) continue;
+        const long b = dash == std::string::npos ? a : std::strtol(item.c_str() + dash + 1, nullptr, 10);
+        for (long k = a; k <= b && k - a < 100000; ++k) ids.insert(static_cast<int>(k));
+    }
+    return ids;
+}
+
+// The manifest's tasks that failed, were cancelled, timed out or ran out of memory. A task cancelled before
+// it started leaves no record in Slurm (without accounting): a task of a job Slurm still knows that no
+// record mentions was cancelled then.
 std::vector<EndedTask> endedTasks(const json& m) {
     std::vector<EndedTask> out;
+    const json counts = m.value("taskCounts", json::object());
     for (const auto& j : m["jobs"]) {
+        const std::string id = j.get<std::string>();
         std::string text;
-        if (capture("scontrol show job --oneliner " + quote(j.get<std::string>()) + " 2>/dev/null", text) !=
-            0)
+        if (capture("scontrol show job --oneliner " + quote(id) + " 2>/dev/null", text) != 0)
             continue; // forgotten (older than MinJobAge): only the frames on disk tell
+        std::set<int> seen;
         std::istringstream in(text);
         for (std::string line; std::getline(in, line);) {
             const std::string state = field(line, "JobState");
+            const std::string array = field(line, "ArrayJobId"), task = field(line, "ArrayTaskId");
+            const std::set<int> ids = taskIds(task);
+            seen.insert(ids.begin(), ids.end());
             static const std::set<std::string> bad = {"FAILED",    "CANCELLED", "TIMEOUT",   "OUT_OF_MEMORY",
                                                       "NODE_FAIL", "PREEMPTED", "BOOT_FAIL", "DEADLINE"};
             if (!bad.count(state)) continue;
-            const std::string array = field(line, "ArrayJobId"), task = field(line, "ArrayTaskId");
             EndedTask t;
             t.id = array.empty() ? field(line, "JobId") : array + "_" + task;
             t.state = state;
@@ -189,12 +212,17 @@ std::vector<EndedTask> endedTasks(const json& m) {
             t.log = field(line, "StdOut");
             out.push_back(t);
         }
+        if (!counts.contains(id) || seen.empty()) continue;
+        for (int k = 0; k < counts[id].get<int>(); ++k)
+            if (!seen.count(k)) out.push_back({id + "_" + std::to_string(k), "CANCELLED", "", ""});
     }
     return out;
 }
 
-// "1:0" -> "exit 1"; "0:9" -> "killed by signal 9" (Slurm's ExitCode is status:signal).
+// "1:0" -> "exit 1"; "0:9" -> "killed by signal 9" (Slurm's ExitCode is status:signal); none: the task
+// never started.
 std::string describeExit(const std::string& code) {
+    if (code.empty()) return "never started";
     const auto colon = code.find(':');
     if (colon == std::string::npos) return "exit code " + code;
     const std::string status = code.substr(0, colon), signal = code.substr(colon + 1);
@@ -262,6 +290,7 @@ int submit(const Options& o) {
     const std::vector<std::string> chunks = chunkSpecs(frames, range.step, o.chunk);
     const std::string id = submitArray(m, dir, chunks, "submit");
     m["jobs"].push_back(id);
+    m["taskCounts"][id] = chunks.size();
     writeText((fs::path(dir) / kManifest).string(), m.dump(2) + "\n");
     std::printf("submitted job %s: %zu frames in %zu array tasks of up to %d frames; job folder %s\n",
                 id.c_str(), frames.size(), chunks.size(), o.chunk, dir.c_str());
@@ -322,6 +351,7 @@ int collect(const Options& o) {
     const std::string id = submitArray(m, fs::absolute(o.jobDir).string(), chunks,
                                        "resubmit" + std::to_string(m["jobs"].size()));
     m["jobs"].push_back(id);
+    m["taskCounts"][id] = chunks.size();
     writeText((fs::path(o.jobDir) / kManifest).string(), m.dump(2) + "\n");
     std::printf("resubmitted %zu frames as job %s (%zu array tasks)\n", missing.size(), id.c_str(),
                 chunks.size());

@@ -111,6 +111,21 @@ Texture2D::Texture2D(int width, int height, Format format, bool linearFilter, in
     setWrap(GL_CLAMP_TO_EDGE);
 }
 
+Texture3D::Texture3D(int size, const std::vector<float>& rgba) : size_(size) {
+    if (size < 2) throw std::invalid_argument("a 3D lookup table needs at least 2 texels per side");
+    const size_t n = static_cast<size_t>(size) * static_cast<size_t>(size) * static_cast<size_t>(size) * 4;
+    if (rgba.size() != n) throw std::invalid_argument("3D lookup table: expected size^3 RGBA values");
+    GLuint id = 0;
+    glCreateTextures(GL_TEXTURE_3D, 1, &id);
+    handle_ = Handle<deleteTexture>(id);
+    glTextureStorage3D(id, 1, GL_RGBA32F, size, size, size);
+    glTextureSubImage3D(id, 0, 0, 0, 0, size, size, size, GL_RGBA, GL_FLOAT, rgba.data());
+    glTextureParameteri(id, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTextureParameteri(id, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    for (GLenum w : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R})
+        glTextureParameteri(id, w, GL_CLAMP_TO_EDGE);
+}
+
 void Texture2D::upload(const void* data, GLenum dataFormat, GLenum dataType, int level) {
     glTextureSubImage2D(id(), level, 0, 0, std::max(1, width_ >> level), std::max(1, height_ >> level),
                         dataFormat, dataType, data);

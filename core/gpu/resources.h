@@ -85,6 +85,22 @@ class Texture2D {
     Format format_ = Format::RGBA8;
 };
 
+// A size^3 RGBA32F lookup table, linearly filtered, clamped at its edges (colour transforms).
+class Texture3D {
+  public:
+    Texture3D() = default;
+    // `rgba`: size^3 texels, red varying fastest.
+    Texture3D(int size, const std::vector<float>& rgba);
+    GLuint id() const { return handle_.id(); }
+    int size() const { return size_; }
+    explicit operator bool() const { return static_cast<bool>(handle_); }
+    void bind(int unit) const { glBindTextureUnit(static_cast<GLuint>(unit), handle_.id()); }
+
+  private:
+    Handle<deleteTexture> handle_;
+    int size_ = 0;
+};
+
 class Framebuffer {
   public:
     Framebuffer() = default;

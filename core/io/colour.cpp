@@ -40,6 +40,20 @@ void ColourTransform::apply(float* pixels, size_t pixelCount, int channels) cons
     }
 }
 
+std::vector<float> ColourTransform::lut(int size) const {
+    const size_t n = static_cast<size_t>(std::max(size, 2));
+    std::vector<float> t;
+    t.reserve(n * n * n * 4);
+    const float step = 1.0f / static_cast<float>(n - 1);
+    for (size_t b = 0; b < n; ++b)
+        for (size_t g = 0; g < n; ++g)
+            for (size_t r = 0; r < n; ++r)
+                t.insert(t.end(), {static_cast<float>(r) * step, static_cast<float>(g) * step,
+                                   static_cast<float>(b) * step, 1.0f});
+    apply(t.data(), n * n * n, 4);
+    return t;
+}
+
 namespace {
 
 OCIO::ConstConfigRcPtr makeBuiltIn() {

@@ -30,6 +30,9 @@ class ColourTransform {
     // Converts RGB in place (alpha and further channels untouched); `channels` per pixel (3 or more).
     void apply(float* pixels, size_t pixelCount, int channels) const;
     void apply(Image& image) const { apply(image.pixels.data(), image.pixels.size() / 4, image.channels); }
+    // The transform sampled on a size^3 grid over 0..1 (red fastest), RGBA with alpha 1: a lookup table
+    // for a display (the editor's view transform).
+    std::vector<float> lut(int size) const;
 
   private:
     friend class ColourConfig;

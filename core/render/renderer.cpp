@@ -354,6 +354,20 @@ const gpu::Texture2D& Renderer::present(const DebugView& view, const EditorOverl
         prog->set("u_lab", view.lab ? 1 : 0);
         prog->set("u_isDepth", src->format() == gpu::Format::Depth32F ? 1 : 0);
         prog->set("u_exposure", view.exposure);
+        // The view transform: for colour images shown as colour (not a channel, sign or Lab view).
+        bool colour = false;
+        for (const auto& t : graph_.targets())
+            if (t.name == (graph_.has(view.target) ? view.target : std::string("output")))
+                colour = t.kind == TargetKind::Colour;
+        const bool viewLut = viewLut_ && colour && !view.negative && !view.lab && !view.toSrgb &&
+                             view.channels.r && view.channels.g && view.channels.b;
+        prog->set("u_viewLut", viewLut ? 1 : 0);
+        // Its own unit even when off: two samplers of different types on one unit fail the draw.
+        prog->set("u_viewLutTexture", 2);
+        if (viewLut) {
+            viewLut_.bind(2);
+            prog->set("u_viewLutSize", static_cast<float>(viewLut_.size()));
+        }
         const gpu::Texture2D* overlay =
             view.overlayTarget.empty() ? nullptr : graph_.target(view.overlayTarget);
         prog->set("u_overlay", overlay ? 1 : 0);
@@ -475,6 +489,10 @@ Image Renderer::readTarget(const std::string& name) const {
                                  "' reused its texture later in the frame (keep it with keepTargets before "
                                  "rendering)");
     return toImage(*tex);
+}
+
+void Renderer::setViewTransform(const std::vector<float>& lut, int size) {
+    viewLut_ = size > 0 ? gpu::Texture3D(size, lut) : gpu::Texture3D();
 }
 
 Image Renderer::readPresented() const {

@@ -86,6 +86,10 @@ class Renderer {
     Image readTarget(const std::string& name) const;
     // Reads the presented image (after present()).
     Image readPresented() const;
+    // The display's view transform, applied by present() to colour targets shown in colour: a size^3 RGBA
+    // lookup table (io/colour.h, ColourTransform::lut); size 0 = none (the identity).
+    void setViewTransform(const std::vector<float>& lut, int size);
+    bool hasViewTransform() const { return static_cast<bool>(viewLut_); }
 
     PassGraph& graph() { return graph_; }
     const PassGraph& graph() const { return graph_; }
@@ -160,6 +164,7 @@ class Renderer {
     const Scene* scene_ = nullptr;
     const StyleDecl* style_ = nullptr;
     ViewCamera camera_;
+    gpu::Texture3D viewLut_;
     Extent viewport_;
     float renderScale_ = 1.0f;
     glm::vec2 depthRange_{0.0f, 1.0f};

@@ -12,6 +12,9 @@ uniform float u_exposure;
 uniform int u_overlay;            // 1: tint by one signed control channel
 uniform sampler2D u_overlaySource;
 uniform int u_overlayComponent;
+uniform int u_viewLut;                // 1: the display's view transform (an OCIO config's), as a 3D table
+uniform sampler3D u_viewLutTexture;
+uniform float u_viewLutSize;
 
 layout(location = 0) out vec4 o_colour;
 
@@ -53,6 +56,11 @@ void main() {
         }
     }
     if (u_toSrgb != 0) c = linearToSrgb(c);
+    if (u_viewLut != 0) {
+        // Texel centres: 0 and 1 fall on the table's first and last entries.
+        vec3 at = (clamp(c, 0.0, 1.0) * (u_viewLutSize - 1.0) + 0.5) / u_viewLutSize;
+        c = texture(u_viewLutTexture, at).rgb;
+    }
     if (u_overlay != 0) {
         // The painted channel over a muted grey copy of the image, so that blue (+) and red (-) read on any
         // paint colour (a blue wash, a red object), with a dark or light contour where painting begins.

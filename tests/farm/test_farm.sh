@@ -79,9 +79,9 @@ job=$(sed -n 's/^submitted job \([0-9]*\):.*/\1/p' "$work/submit2.txt")
 scancel "${job}_1" || fail "scancel ${job}_1"
 scontrol release "$job" || fail "scontrol release $job"
 wait_job "$work/job2"
-# farm status names the cancelled task, its exit and its log.
+# farm status names the cancelled task (it never started: Slurm keeps no record of it, Easel infers it).
 "$EASEL" farm status "$work/job2" >"$work/status2.txt" 2>&1 || fail "farm status: $(cat "$work/status2.txt")"
-grep -q "task ${job}_1 CANCELLED (exit 0), log $work/job2/easel_farm_submit_${job}_1.log" "$work/status2.txt" \
+grep -q "task ${job}_1 CANCELLED (never started), log (none)" "$work/status2.txt" \
   || fail "status should report the cancelled task: $(cat "$work/status2.txt")"
 echo "broken" >"$work/farm2/f.0002.png"
 "$EASEL" farm collect "$work/job2" >"$work/collect2.txt" 2>&1

@@ -123,3 +123,34 @@ TEST_F(EditorOverlay, PaintedChannelOverlayReadsOnARedObject) {
         << "," << unpainted.g << "," << unpainted.b;
     EXPECT_GT(painted.r, painted.b + 0.4f) << "negative values read red";
 }
+
+// The display's view transform (an OCIO config's, as a 3D table) changes what the viewport shows of colour
+// targets only: an inverting table shows 1 - colour; a control map shows as it is.
+TEST_F(EditorOverlay, TheViewTransformAppliesToColourTargetsOnly) {
+    render::DebugView view;
+    const Image plain = present(view, {});
+    render::DebugView control;
+    control.target = "pigmentCtrl";
+    const Image plainControl = present(control, {});
+    const int n = 9;
+    std::vector<float> lut;
+    for (int b = 0; b < n; ++b)
+        for (int g = 0; g < n; ++g)
+            for (int r = 0; r < n; ++r)
+                lut.insert(lut.end(),
+                           {1.0f - r / float(n - 1), 1.0f - g / float(n - 1), 1.0f - b / float(n - 1), 1.0f});
+    renderer->setViewTransform(lut, n);
+    EXPECT_TRUE(renderer->hasViewTransform());
+    const Image inverted = present(view, {});
+    const Image invertedControl = present(control, {});
+    ASSERT_EQ(plain.pixels.size(), inverted.pixels.size());
+    double worst = 0.0;
+    for (size_t i = 0; i < plain.pixels.size(); ++i)
+        if (i % 4 != 3)
+            worst = std::max(worst, double(std::abs(inverted.pixels[i] - (1.0f - plain.pixels[i]))));
+    EXPECT_LE(worst, 2.0 / 255.0);
+    EXPECT_EQ(invertedControl.pixels, plainControl.pixels);
+    renderer->setViewTransform({}, 0);
+    EXPECT_FALSE(renderer->hasViewTransform());
+    EXPECT_EQ(present(view, {}).pixels, plain.pixels);
+}

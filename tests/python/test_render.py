@@ -114,13 +114,13 @@ def test_python_m_easel_is_easel(easel_exe, painted_scene, tmp_path):
     info_cli = run([easel_exe, "info", path])
     assert info_py.stdout == info_cli.stdout
 
-    # The same one-line reasons and exit status.
-    for bad in (["render", "--size", "0x5", "--output", "x.png"], ["render", path, "--param", "nope=1",
-                                                                   "--output", tmp_path / "x.png"],
-                ["render", tmp_path / "missing.glb", "--output", tmp_path / "x.png"]):
+    # The same one-line reasons and exit status (2: a wrong command line; 1: the work failed).
+    for bad, status in ((["render", "--size", "0x5", "--output", "x.png"], 2),
+                        (["render", path, "--param", "nope=1", "--output", tmp_path / "x.png"], 1),
+                        (["render", tmp_path / "missing.glb", "--output", tmp_path / "x.png"], 1)):
         a = run(["/usr/bin/python3", "-m", "easel", *bad], env=env, check=False)
         b = run([easel_exe, *bad], check=False)
-        assert a.returncode == b.returncode == 1
+        assert a.returncode == b.returncode == status
         assert a.stderr == b.stderr and a.stderr.startswith("easel: ") and a.stderr.count("\n") == 1
     assert easel.main(["--help"]) == 0
 

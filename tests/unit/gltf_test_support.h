@@ -2,6 +2,7 @@
 // Helpers for the scene I/O tests: hand-made glTF files (data-URI buffers), scene comparison, the Khronos
 // validator (node + tests/tools/node_modules/gltf-validator, installed by `npm install --prefix
 // tests/tools`).
+#include "io/scene_io.h"
 #include "scene/scene.h"
 
 #include <gtest/gtest.h>
@@ -21,6 +22,16 @@
 namespace easel::test {
 
 using nlohmann::json;
+
+// loadScene's error message for `path`, or "" when it loads.
+inline std::string loadError(const std::string& path) {
+    try {
+        loadScene(path);
+    } catch (const std::runtime_error& e) {
+        return e.what();
+    }
+    return "";
+}
 
 inline std::string base64(const std::vector<unsigned char>& in) {
     static const char* t = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";

@@ -35,15 +35,6 @@ void writeJson(const json& doc, const std::string& path) {
     std::ofstream(path) << doc.dump(1);
 }
 
-std::string loadError(const std::string& path) {
-    try {
-        loadScene(path);
-    } catch (const std::runtime_error& e) {
-        return e.what();
-    }
-    return "";
-}
-
 bool warned(const Scene& s, const std::string& part) {
     return std::any_of(s.warnings.begin(), s.warnings.end(),
                        [&](const std::string& w) { return w.find(part) != std::string::npos; });

@@ -21,15 +21,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string loadError(const std::string& path) {
-    try {
-        loadScene(path);
-    } catch (const std::runtime_error& e) {
-        return e.what();
-    }
-    return "";
-}
-
 // The refusal names the file first, is one line, and shows no raw library text.
 void expectReadable(const std::string& path, const std::string& err) {
     EXPECT_EQ(err.rfind(path + ": ", 0), 0u) << err;

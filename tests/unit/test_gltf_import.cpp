@@ -63,15 +63,6 @@ std::vector<std::string> modelFiles() {
     return files;
 }
 
-std::string loadError(const std::string& path) {
-    try {
-        loadScene(path);
-    } catch (const std::runtime_error& e) {
-        return e.what();
-    }
-    return "";
-}
-
 } // namespace
 
 TEST(GltfImport, EveryAssimpModelLoadsOrFailsWithItsReason) {

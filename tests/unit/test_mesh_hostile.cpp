@@ -30,15 +30,6 @@ std::string refusal(MeshFormat f, const std::string& bytes, const std::string& s
     return "";
 }
 
-std::string loadError(const std::string& path) {
-    try {
-        loadScene(path);
-    } catch (const std::runtime_error& e) {
-        return e.what();
-    }
-    return "";
-}
-
 // loadScene on another thread: a refusal must come back within a few seconds (a FIFO or a device would
 // block an open or a read for ever).
 std::string loadErrorWithin(const std::string& path, std::chrono::seconds limit) {

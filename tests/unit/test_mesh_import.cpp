@@ -13,14 +13,6 @@ namespace fs = std::filesystem;
 namespace {
 const std::string kModels = "/usr/share/assimp/models";
 
-std::string loadError(const std::string& path) {
-    try {
-        loadScene(path);
-    } catch (const std::runtime_error& e) {
-        return e.what();
-    }
-    return "";
-}
 } // namespace
 
 TEST(MeshImport, AssimpSamplesLoad) {
