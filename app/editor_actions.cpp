@@ -50,6 +50,15 @@ ViewCamera EditorApp::viewCamera(int w, int h) const {
     return camera_.view(w, h, sceneRadius(scene_));
 }
 
+int EditorApp::cameraFromView(const std::string& name) {
+    const ViewCamera view = viewCamera(std::max(viewportW_, 1), std::max(viewportH_, 1));
+    const int node = editor_.addCameraFromView(view, name);
+    setLookThrough(node);
+    setMessage("Camera from view: " + scene_.nodes[static_cast<size_t>(node)].name +
+               " (looking through it; F12 renders it; Ctrl+Z removes it)");
+    return node;
+}
+
 void EditorApp::setLookThrough(int node) {
     lookThrough_ = node;
     sceneDirty_ = true;

@@ -66,6 +66,10 @@ void EditorApp::drawMenu() {
         }
         ImGui::TextDisabled("(any value 0.25..2: Style > Framework > Output)");
         drawQualityMenu();
+        if (ImGui::MenuItem("Camera from view")) cameraFromView();
+        if (ImGui::IsItemHovered())
+            ImGui::SetTooltip(
+                "A scene camera (a glTF camera node) where the viewport looks from; F12 renders it");
         if (ImGui::BeginMenu("Look through")) {
             if (ImGui::MenuItem("Editor camera", nullptr, lookThrough_ < 0))
                 leaveLookThrough(), sceneDirty_ = true;

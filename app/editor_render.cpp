@@ -51,6 +51,22 @@ void EditorApp::openRenderDialog() {
     showRender_ = true;
 }
 
+void EditorApp::setRenderCamera(RenderRequest& r) const {
+    r.cameraNode = -1;
+    r.view.reset();
+    const int chosen = renderCamera_ >= 0 ? renderCamera_ : lookThrough_;
+    if (chosen >= 0 && static_cast<size_t>(chosen) < scene_.nodes.size() &&
+        scene_.nodes[static_cast<size_t>(chosen)].camera >= 0)
+        r.cameraNode = chosen;
+    else
+        r.view = camera_;
+}
+
+std::string EditorApp::renderCameraLabel(const RenderRequest& r) const {
+    if (r.cameraNode >= 0) return "'" + scene_.nodes[static_cast<size_t>(r.cameraNode)].name + "'";
+    return "the editor's view (make a scene camera from it with View > Camera from view)";
+}
+
 std::optional<std::string> EditorApp::startRender(const RenderRequest& request) {
     if (renderJob_) return std::string("a render is already running (cancel it first)");
     try {
@@ -132,6 +148,25 @@ void EditorApp::drawRenderDialog() {
     } else {
         ImGui::Text("Frame %d (the timeline's current frame)", current);
     }
+    // The camera: the viewport's by default (what the artist sees), or any scene camera.
+    {
+        const bool viewport = renderCamera_ < 0;
+        const std::string now =
+            viewport ? "Viewport (" +
+                           (lookThrough_ >= 0 ? scene_.nodes[static_cast<size_t>(lookThrough_)].name
+                                              : std::string("editor view")) +
+                           ")"
+                     : scene_.nodes[static_cast<size_t>(renderCamera_)].name;
+        if (ImGui::BeginCombo("Camera", now.c_str())) {
+            if (ImGui::Selectable("Viewport (what the viewport shows)", viewport)) renderCamera_ = -1;
+            for (size_t n = 0; n < scene_.nodes.size(); ++n)
+                if (scene_.nodes[n].camera >= 0 &&
+                    ImGui::Selectable(scene_.nodes[n].name.c_str(), renderCamera_ == static_cast<int>(n)))
+                    renderCamera_ = static_cast<int>(n);
+            ImGui::EndCombo();
+        }
+        if (renderCamera_ >= static_cast<int>(scene_.nodes.size())) renderCamera_ = -1;
+    }
     int format = renderExr_ ? 1 : 0;
     const char* formats[] = {"PNG (8-bit)", "OpenEXR (float, AOV parts)"};
     if (ImGui::Combo("Format", &format, formats, 2)) renderExr_ = format == 1, changedFormat = true;
@@ -158,6 +193,8 @@ void EditorApp::drawRenderDialog() {
         ImGui::TreePop();
     }
     RenderRequest request = r;
+    setRenderCamera(request);
+    ImGui::TextDisabled("Renders through %s", renderCameraLabel(request).c_str());
     if (!renderSequence_) request.first = request.last = current, request.step = 1;
     request.output = renderPath_;
     request.aovs = renderExr_ ? renderAovs_ : std::vector<std::string>{};
@@ -169,8 +206,12 @@ void EditorApp::drawRenderDialog() {
     }
     ImGui::EndDisabled();
     ImGui::SameLine();
-    ImGui::TextDisabled("as: easel render --frames %d-%d:%d --size %dx%d", request.first, request.last,
-                        request.step, request.width, request.height);
+    ImGui::TextDisabled(
+        "as: easel render --frames %d-%d:%d --size %dx%d%s", request.first, request.last, request.step,
+        request.width, request.height,
+        request.cameraNode >= 0
+            ? (" --camera '" + scene_.nodes[static_cast<size_t>(request.cameraNode)].name + "'").c_str()
+            : "");
     if (!renderResult_.empty()) ImGui::TextWrapped("%s", renderResult_.c_str());
     ImGui::End();
 }

@@ -88,6 +88,23 @@ class AppScriptHost : public ScriptHost {
             if (op == "screenshot")
                 return screenshot(outputPath(), command.value("region", std::string("image")));
             if (op == "look") return look(command);
+            if (op == "orbit") {
+                // {"op":"orbit","yaw":RAD,"pitch":RAD}: the editor camera turned as Alt+LMB turns it.
+                if (!command.value("yaw", nlohmann::json(0.0)).is_number() ||
+                    !command.value("pitch", nlohmann::json(0.0)).is_number())
+                    return std::string("fields 'yaw' and 'pitch' must be numbers (radians)");
+                app_.leaveLookThrough();
+                app_.camera_.orbit(command.value("yaw", 0.0f), command.value("pitch", 0.0f));
+                app_.sceneDirty_ = true;
+                return std::nullopt;
+            }
+            if (op == "camera_from_view") {
+                // {"op":"camera_from_view","name":N}: View > Camera from view.
+                if (command.contains("name") && !command["name"].is_string())
+                    return std::string("field 'name' must be a string");
+                app_.cameraFromView(command.value("name", std::string("Camera")));
+                return std::nullopt;
+            }
             if (op == "quality") return quality(command);
             if (op == "close") {
                 // As the window manager's close button: with unsaved changes the prompt opens and the
@@ -220,7 +237,8 @@ class AppScriptHost : public ScriptHost {
     }
 
     // {"op":"render","path":"shot.####.png","size":[w,h],"frames":"A-B[:STEP]","aovs":[...],"target":T,
-    //  "background":false}: File > Render's job (frames: the current one when absent). Unless in the
+    //  "camera":NODE,"background":false}: File > Render's job (frames: the current one when absent; the
+    //  camera: the viewport's when absent). Unless in the
     // background, the UI runs frame by frame until the render is over, as it does for the artist.
     EditError render(const nlohmann::json& command, const std::string& output) {
         RenderRequest r;
@@ -249,6 +267,23 @@ class AppScriptHost : public ScriptHost {
             }
         }
         r.target = command.value("target", r.target);
+        // The camera: "camera" names a scene camera node; without it, the viewport's (as F12).
+        const int chosen = app_.renderCamera_;
+        if (command.contains("camera")) {
+            if (!command["camera"].is_string())
+                return std::string("field 'camera' must be a camera node's name");
+            const std::string name = command["camera"].get<std::string>();
+            int found = -1;
+            for (size_t n = 0; n < app_.scene_.nodes.size(); ++n)
+                if (app_.scene_.nodes[n].name == name && app_.scene_.nodes[n].camera >= 0)
+                    found = static_cast<int>(n);
+            if (found < 0) return "field 'camera': no camera node named '" + name + "'";
+            app_.renderCamera_ = found;
+        } else {
+            app_.renderCamera_ = -1;
+        }
+        app_.setRenderCamera(r);
+        app_.renderCamera_ = chosen;
         if (auto err = app_.startRender(r)) return err;
         if (command.value("background", false)) return std::nullopt;
         return waitRender();

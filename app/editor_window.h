@@ -95,6 +95,13 @@ class EditorApp {
     std::string renderResult_; // the last render's outcome, shown in the dialog
     bool renderFailed_ = false;
     void openRenderDialog();
+    // View > Camera from view: a scene camera where the viewport looks from, looked through at once.
+    int cameraFromView(const std::string& name = "Camera");
+    // The camera File > Render uses by default: the viewport's (the camera looked through, else the
+    // editor's view); `renderCamera_` >= 0 picks a scene camera node instead.
+    void setRenderCamera(RenderRequest& r) const;
+    std::string renderCameraLabel(const RenderRequest& r) const;
+    int renderCamera_ = -1;
     // Starts a render of the open scene (replacing none that runs); returns the problem when refused.
     std::optional<std::string> startRender(const RenderRequest& request);
     void cancelRender();

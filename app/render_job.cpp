@@ -63,10 +63,21 @@ RenderJob::RenderJob(gpu::ShaderLibrary& shaders, const Scene& scene, const Rend
     // per frame) or else one framing the scene as it is now, the same for every frame.
     applyQualityLevel(renderOptions(request), *scene_, renderer_);
     frames_ = FrameRange{request.first, request.last, request.step}.frames();
-    sceneCamera_ = firstSceneCamera(*scene_, request.width, request.height).has_value();
-    framed_ = cameraFor(*scene_, request.width, request.height);
+    if (request.cameraNode >= 0 && !nodeCamera(*scene_, request.cameraNode, 1, 1))
+        throw std::runtime_error("camera: node " + std::to_string(request.cameraNode) + " holds no camera");
+    sceneCamera_ = request.cameraNode >= 0 ||
+                   (!request.view && firstSceneCamera(*scene_, request.width, request.height).has_value());
+    if (request.view && request.cameraNode < 0) {
+        const auto b = scene_->bounds();
+        const float radius = b ? std::max(glm::length(b->max - b->min) * 0.5f, 1e-6f) : 1.0f;
+        framed_ = request.view->view(request.width, request.height, radius);
+    } else {
+        framed_ = cameraFor(*scene_, request.width, request.height, request.cameraNode);
+    }
     editor_ = std::make_unique<Editor>(*scene_);
-    writer_ = std::make_unique<FrameWriter>(renderOptions(request), scene_->stylization.style);
+    Options written = renderOptions(request);
+    if (request.cameraNode >= 0) written.camera = scene_->nodes[static_cast<size_t>(request.cameraNode)].name;
+    writer_ = std::make_unique<FrameWriter>(written, scene_->stylization.style);
     const auto parent = std::filesystem::path(request.output).parent_path();
     if (!parent.empty()) {
         std::error_code ec;
@@ -124,7 +135,8 @@ bool RenderJob::step() {
         auto renderAt = [&](int frame) {
             evaluateFrame(*editor_, renderer_, frame);
             const ViewCamera cam =
-                sceneCamera_ ? cameraFor(*scene_, request_.width, request_.height) : framed_;
+                sceneCamera_ ? cameraFor(*scene_, request_.width, request_.height, request_.cameraNode)
+                             : framed_;
             renderer_.render(*scene_, cam, {request_.width, request_.height});
             previous_ = frame;
         };

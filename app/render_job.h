@@ -31,6 +31,10 @@ struct RenderRequest {
     std::string output;            // .png or .exr
     std::string target = "output"; // the image written (the first part of an EXR)
     std::vector<std::string> aovs; // further targets as parts of a multi-part EXR ("all" = every target)
+    // The camera: a scene camera node (evaluated per frame), else `view` (the editor's orbit view, the same
+    // for every frame), else as `easel render` picks one (the scene's first camera, or one framing it).
+    int cameraNode = -1;
+    std::optional<OrbitCamera> view;
 };
 
 // The request's problem in one line ("output: ..."), or nullopt when it can be rendered.

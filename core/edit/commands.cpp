@@ -154,6 +154,24 @@ size_t AddNodeCommand::bytes() const {
     return n;
 }
 
+void AddCameraCommand::apply(Scene& scene, SceneChanges& changes) {
+    scene.cameras.push_back(camera_);
+    Node node = node_;
+    node.camera = static_cast<int>(scene.cameras.size()) - 1;
+    scene.nodes.push_back(std::move(node));
+    scene.roots.push_back(static_cast<int>(scene.nodes.size()) - 1);
+    changes.markStructure();
+}
+
+void AddCameraCommand::revert(Scene& scene, SceneChanges& changes) {
+    const int ni = static_cast<int>(scene.nodes.size()) - 1;
+    if (ni < 0) return;
+    std::erase(scene.roots, ni);
+    scene.nodes.pop_back();
+    if (!scene.cameras.empty()) scene.cameras.pop_back();
+    changes.markStructure();
+}
+
 void NodeTreeCommand::put(Scene& scene, SceneChanges& changes, const Tree& tree) {
     scene.nodes = tree.nodes;
     scene.roots = tree.roots;

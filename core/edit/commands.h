@@ -130,6 +130,20 @@ class AddNodeCommand : public Command {
     std::optional<Material> material_;
 };
 
+// Adds a camera and a root node that holds it; undo removes both (appended last, as AddNodeCommand).
+class AddCameraCommand : public Command {
+  public:
+    AddCameraCommand(Node node, Camera camera) : node_(std::move(node)), camera_(std::move(camera)) {}
+    void apply(Scene& scene, SceneChanges& changes) override;
+    void revert(Scene& scene, SceneChanges& changes) override;
+    size_t bytes() const override { return sizeof(*this) + node_.name.capacity() + camera_.name.capacity(); }
+    std::string label() const override { return "Camera from view (" + node_.name + ")"; }
+
+  private:
+    Node node_;
+    Camera camera_;
+};
+
 // The node hierarchy (nodes, roots and the animations that target nodes) as a whole: deleting nodes, which
 // renumbers the ones after them. Meshes, materials and everything else stay, so undo restores the exact
 // scene.

@@ -479,6 +479,34 @@ EditError Editor::setTimeline(int firstFrame, int lastFrame, double fps) {
     return std::nullopt;
 }
 
+int Editor::addCameraFromView(const ViewCamera& view, const std::string& name) {
+    std::string unique = name.empty() ? std::string("Camera") : name;
+    auto taken = [&](const std::string& n) {
+        for (const Node& node : scene_.nodes)
+            if (node.name == n) return true;
+        return false;
+    };
+    for (int k = 2; taken(unique); ++k)
+        unique = (name.empty() ? std::string("Camera") : name) + " " + std::to_string(k);
+    Camera cam;
+    cam.name = unique;
+    cam.orthographic = view.orthographic;
+    cam.yfov = view.yfov;
+    cam.aspectRatio = static_cast<float>(view.width) / static_cast<float>(std::max(view.height, 1));
+    cam.znear = view.znear;
+    cam.zfar = view.zfar;
+    cam.ymag = view.orthoHeight * 0.5f;
+    cam.xmag = cam.ymag * cam.aspectRatio;
+    // The camera's world placement: the inverse of the view (a rigid motion), as translation and rotation.
+    const glm::mat4 world = glm::inverse(view.view);
+    Node node;
+    node.name = unique;
+    node.transform.translation = glm::vec3(world[3]);
+    node.transform.rotation = glm::normalize(glm::quat_cast(glm::mat3(world)));
+    history_.execute(std::make_unique<AddCameraCommand>(std::move(node), std::move(cam)), scene_, changes_);
+    return static_cast<int>(scene_.nodes.size()) - 1;
+}
+
 int Editor::addProxy(const std::string& name, Primitive geometry, const Transform& transform,
                      Material material) {
     material.kind = MaterialKind::Proxy;

@@ -104,6 +104,9 @@ class Editor {
     // The timeline's range and rate (one step): first <= last, fps in (0, 1000].
     EditError setTimeline(int firstFrame, int lastFrame, double fps);
     // Adds a proxy: a root node named `name` holding `geometry` with a new proxy material. Returns the node.
+    // A glTF camera placed where `view` looks from (its view matrix, field of view and clip planes), as a
+    // new root node named `name` (made unique: "Camera", "Camera 2", ...); one undo step. Returns the node.
+    int addCameraFromView(const ViewCamera& view, const std::string& name = "Camera");
     int addProxy(const std::string& name, Primitive geometry, const Transform& transform,
                  Material material = {});
 

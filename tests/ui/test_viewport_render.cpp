@@ -127,3 +127,47 @@ TEST(ViewportRender, QualityLevelAndKeyedTimeEqualTheHeadlessRender) {
               0);
     EXPECT_GT(compareRgb(at4, easel::readImage(at9)).meanLevels, 2.0);
 }
+
+// View > Camera from view, then F12 (File > Render with its default camera: the viewport's; the Final level,
+// which the viewport is set to) and `easel render --camera` of the saved scene: both equal the viewport.
+TEST(ViewportRender, ACameraFromTheViewRendersWhatTheViewportShows) {
+    ASSERT_NE(std::getenv("DISPLAY"), nullptr) << "the viewport test needs a display (xvfb-run)";
+    // The viewport's size first (the window's layout fixes it).
+    const fs::path probe = freshDir("easel_viewport_camera_probe");
+    ASSERT_EQ(runScript(probe, "{\"op\":\"screenshot\",\"path\":\"" + (probe / "v.png").string() +
+                                   "\",\"region\":\"viewport\"}\n{\"op\":\"quit\"}\n"),
+              0);
+    const easel::Image size = easel::readImage((probe / "v.png").string());
+    ASSERT_GT(size.width, 400);
+    const std::string wh = "[" + std::to_string(size.width) + "," + std::to_string(size.height) + "]";
+
+    const fs::path dir = freshDir("easel_viewport_camera");
+    const std::string shot = (dir / "viewport.png").string(), f12 = (dir / "f12.png").string(),
+                      saved = (dir / "shot.gltf").string();
+    // Away from the default framing, then a camera from the view; F12 renders through it.
+    ASSERT_EQ(runScript(dir, "{\"op\":\"quality\",\"level\":\"Final\"}\n"
+                             "{\"op\":\"orbit\",\"yaw\":0.7,\"pitch\":0.2}\n"
+                             "{\"op\":\"camera_from_view\",\"name\":\"Shot\"}\n"
+                             "{\"op\":\"screenshot\",\"path\":\"" +
+                                 shot + "\",\"region\":\"viewport\"}\n{\"op\":\"render\",\"path\":\"" + f12 +
+                                 "\",\"size\":" + wh + "}\n{\"op\":\"save\",\"path\":\"" + saved +
+                                 "\"}\n{\"op\":\"quit\"}\n"),
+              0)
+        << slurp(dir / "log.txt");
+    const easel::Image viewport = easel::readImage(shot), gui = easel::readImage(f12);
+    ASSERT_EQ(gui.width, viewport.width);
+    ASSERT_EQ(gui.height, viewport.height);
+    const Difference d = compareRgb(viewport, gui);
+    std::printf("camera from view, F12: max difference %d/255, mean %.4f/255\n", d.maxLevels, d.meanLevels);
+    EXPECT_LE(d.maxLevels, 1) << "F12 does not render what the viewport shows; see " << shot << " and "
+                              << f12;
+    // The saved scene holds the camera: the command line renders the same picture through it.
+    const std::string cli = (dir / "cli.png").string();
+    ASSERT_EQ(runRender(dir, saved + " --camera Shot --output " + cli + " --size " +
+                                 std::to_string(viewport.width) + "x" + std::to_string(viewport.height)),
+              0)
+        << slurp(dir / "render.log");
+    EXPECT_LE(compareRgb(viewport, easel::readImage(cli)).maxLevels, 1);
+    // And it is not the default framing: the orbit moved the view.
+    EXPECT_GT(compareRgb(viewport, size).meanLevels, 2.0);
+}
