@@ -3,6 +3,7 @@
 #include "aov.h"
 #include "io/image.h"
 #include "io/preset/quality_file.h"
+#include "io/scene_io.h"
 #include "render/renderer.h"
 #include "scene/camera_view.h"
 #include "scene/scene.h"
@@ -22,6 +23,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <unistd.h>
 
 namespace easel::app {
 namespace fs = std::filesystem;
@@ -97,11 +99,34 @@ ColourTransform outputColour(const Options& o, const std::string& output) {
     return config.toDisplay();
 }
 
-std::string renderFingerprint(const Options& o, const std::string& style) {
+std::string sceneContentDigest(const Scene& scene) {
+    // Saved as a .glb beside the other temporary files, hashed, removed.
+    const fs::path temp =
+        fs::temp_directory_path() / ("easel-digest-" + std::to_string(::getpid()) + "-" +
+                                     std::to_string(reinterpret_cast<uintptr_t>(&scene)) + ".glb");
+    Digest d;
+    try {
+        saveScene(scene, temp.string());
+        d.file(temp.string());
+    } catch (const std::exception& e) {
+        // Contents that cannot be saved cannot be compared: a digest no other render has, so that a resume
+        // renders every frame again rather than keep one it cannot vouch for.
+        d.text(std::string("(unsaved: ") + e.what() + ")");
+        const auto now = std::chrono::steady_clock::now().time_since_epoch().count();
+        d.bytes(&now, sizeof now);
+    }
+    std::error_code ec;
+    fs::remove(temp, ec);
+    return d.hex();
+}
+
+std::string renderFingerprint(const Options& o, const std::string& style, const std::string& sceneDigest) {
     Digest d;
     d.text("easel " + versionString());
-    d.text(o.scene.empty() ? std::string("(demo)") : std::string("scene"));
-    if (!o.scene.empty()) {
+    d.text(!sceneDigest.empty() ? "contents " + sceneDigest
+           : o.scene.empty()    ? std::string("(demo)")
+                                : std::string("scene"));
+    if (sceneDigest.empty() && !o.scene.empty()) {
         d.file(o.scene);
         for (const auto& r : gltfResources(o.scene)) d.file(r);
     }
@@ -178,8 +203,9 @@ FileMetadata frameMetadata(const Options& o, const Scene& scene, const ViewCamer
     return m;
 }
 
-FrameWriter::FrameWriter(const Options& o, const std::string& style)
-    : options_(o), colour_(outputColour(o, o.output)), fingerprint_(renderFingerprint(o, style)) {}
+FrameWriter::FrameWriter(const Options& o, const std::string& style, const std::string& sceneDigest)
+    : options_(o), colour_(outputColour(o, o.output)),
+      fingerprint_(renderFingerprint(o, style, sceneDigest)) {}
 
 std::function<void()> FrameWriter::capture(const render::Renderer& renderer, const Scene& scene, int frame,
                                            const std::string& path,

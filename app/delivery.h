@@ -31,7 +31,12 @@ ColourTransform outputColour(const Options& o, const std::string& output);
 // space and OCIO config, the control and bake switches, and the easel version. Not the frame range,
 // the output name or how progress is shown: every frame of one render has the same fingerprint.
 // `style`: the style the render uses (after --preset and --style), whose quality file is read.
-std::string renderFingerprint(const Options& o, const std::string& style);
+// `sceneDigest`: the scene's contents when they are not the file's (a scene edited in memory: the editor,
+// Python; sceneContentDigest), else empty.
+std::string renderFingerprint(const Options& o, const std::string& style,
+                              const std::string& sceneDigest = "");
+// A digest of a scene as it is in memory: of the glTF file it saves as.
+std::string sceneContentDigest(const Scene& scene);
 
 // The metadata of frame `frame` (text fields prefixed "easel/"; the camera matrices, fps and
 // chromaticities as io/exr_file.h writes them).
@@ -46,7 +51,7 @@ std::string fileFingerprint(const std::string& path);
 // writes it (on any thread).
 class FrameWriter {
   public:
-    FrameWriter(const Options& o, const std::string& style);
+    FrameWriter(const Options& o, const std::string& style, const std::string& sceneDigest = "");
     // `aovs`: the parts of a multi-part EXR (app/aov.h, aovTargets); empty: o.target alone.
     std::function<void()> capture(const render::Renderer& renderer, const Scene& scene, int frame,
                                   const std::string& path, const std::vector<std::string>& aovs) const;

@@ -163,7 +163,8 @@ int runRender(const Options& o) {
     return 0;
 }
 
-void writeStill(const Options& o, const Scene& scene, const render::Renderer& renderer) {
+void writeStill(const Options& o, const Scene& scene, const render::Renderer& renderer,
+                const std::string& sceneDigest) {
     std::string ext = o.output.size() >= 4 ? o.output.substr(o.output.size() - 4) : "";
     std::transform(ext.begin(), ext.end(), ext.begin(),
                    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
@@ -174,7 +175,7 @@ void writeStill(const Options& o, const Scene& scene, const render::Renderer& re
             stderr,
             "easel: warning: '%s' is a float target; PNG clamps it to 0..1 (use .exr to keep values)\n",
             o.target.c_str());
-    const FrameWriter writer(o, scene.stylization.style);
+    const FrameWriter writer(o, scene.stylization.style, sceneDigest);
     const int frame = static_cast<int>(std::lround(scene.timeline.time * scene.timeline.fps));
     writer.capture(renderer, scene, frame, o.output, {})();
 }

@@ -50,7 +50,9 @@ std::vector<Image> renderStill(const Options& o, const Scene& scene, gpu::Shader
 // Writes the renderer's last frame of o.target to o.output as `easel render` does (app/delivery.h: the
 // delivery size, the output colour transform, metadata): PNG or EXR by the extension, with a warning when
 // PNG clamps a float target.
-void writeStill(const Options& o, const Scene& scene, const render::Renderer& renderer);
+// `sceneDigest`: as SequenceHooks::sceneDigest (app/sequence.h).
+void writeStill(const Options& o, const Scene& scene, const render::Renderer& renderer,
+                const std::string& sceneDigest = "");
 
 // `easel render`: one frame, headless, written to PNG or EXR. Returns the exit code.
 int runRender(const Options& options);

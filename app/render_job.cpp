@@ -77,7 +77,7 @@ RenderJob::RenderJob(gpu::ShaderLibrary& shaders, const Scene& scene, const Rend
     editor_ = std::make_unique<Editor>(*scene_);
     Options written = renderOptions(request);
     if (request.cameraNode >= 0) written.camera = scene_->nodes[static_cast<size_t>(request.cameraNode)].name;
-    writer_ = std::make_unique<FrameWriter>(written, scene_->stylization.style);
+    writer_ = std::make_unique<FrameWriter>(written, scene_->stylization.style, sceneContentDigest(*scene_));
     const auto parent = std::filesystem::path(request.output).parent_path();
     if (!parent.empty()) {
         std::error_code ec;

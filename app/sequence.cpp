@@ -325,7 +325,7 @@ int renderSequence(const Options& o, Scene& scene, gpu::ShaderLibrary& shaders, 
 
     // A frame on disk is kept only when it is complete, of the delivery size and of this render's
     // fingerprint (the same scene contents, settings and easel version).
-    const FrameWriter writer(o, scene.stylization.style);
+    const FrameWriter writer(o, scene.stylization.style, hooks.sceneDigest);
     auto valid = [&](const std::string& path) {
         return frameFileValid(path, o.width, o.height) && fileFingerprint(path) == writer.fingerprint();
     };

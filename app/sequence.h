@@ -67,6 +67,9 @@ struct SequenceHooks {
     std::function<void(int frame, const render::Renderer& renderer)> rendered; // each frame, once rendered
     std::function<void(const FrameProgress&)> progress; // each frame written or skipped
     std::function<bool()> stop; // asked after each frame: true stops the sequence (as SIGINT does)
+    // The scene's contents when they are not its file's (app/delivery.h, sceneContentDigest): what the
+    // frames' fingerprint (--resume) is made of then.
+    std::string sceneDigest;
 };
 
 // The sequence `o` asks for, of `scene` (evaluated frame by frame in place), through `renderer` (set up by

@@ -7,6 +7,7 @@
 #include "aov.h"
 #include "bench_ladder.h"
 #include "command_line.h"
+#include "delivery.h"
 #include "docs_command.h"
 #include "edit/script.h"
 #include "farm.h"
@@ -346,6 +347,8 @@ int runFrames(const PyScene& s, const app::Options& o, const FrameHooks& f,
         if (PyErr_CheckSignals() != 0) throw pyb::error_already_set();
         return false;
     };
+    // The scene as Python holds it (maybe edited since it was read): what the frames' fingerprint is of.
+    if (!o.output.empty()) hooks.sceneDigest = app::sceneContentDigest(*s.scene);
     return app::renderSequence(o, copy, lib, renderer, hooks);
 }
 
@@ -382,7 +385,7 @@ pyb::object render(const ScenePtr& s, const RenderArgs& a, const pyb::object& fr
         if (std::string(e.what()).rfind("--target: ", 0) == 0) checkTargets(renderer, a.targets);
         throw;
     }
-    if (!o.output.empty()) app::writeStill(o, copy, renderer);
+    if (!o.output.empty()) app::writeStill(o, copy, renderer, app::sceneContentDigest(*s->scene));
     pyb::dict out;
     for (size_t i = 0; i < a.targets.size(); ++i)
         out[pyb::str(a.targets[i])] =

@@ -80,6 +80,13 @@ def test_sequence_with_progress(easel_exe, painted_scene, tmp_path):
                           progress=seen.append)
     assert all(p.skipped for p in seen)
 
+    # ... of the same render only: the scene edited in memory (its file unchanged) renders them again.
+    scene.params["saturation"] = 0.3
+    seen.clear()
+    easel.render_sequence(scene, frames="1-3", output=tmp_path / "py.####.png", size=SIZE, resume=True,
+                          progress=seen.append)
+    assert not any(p.skipped for p in seen)
+
 
 def test_progress_exception_stops_the_sequence(tmp_path):
     scene = easel.open()
