@@ -37,6 +37,7 @@ void EditorApp::replaceScene(Scene scene, const std::string& path) {
     transformEdit_.reset();
     materialEdit_.reset();
     message_.clear();
+    playheadIntoRange();
     sceneDirty_ = presentDirty_ = true;
 }
 
@@ -158,6 +159,27 @@ void EditorApp::saveAs() {
     browserIntent_ = BrowserIntent::SaveAs;
     browser_.open("Save scene as", std::filesystem::path(path_).parent_path().string(), {".gltf", ".glb"},
                   true, path_.empty() ? "scene.glb" : std::filesystem::path(path_).stem().string() + ".glb");
+}
+
+void EditorApp::playheadIntoRange() {
+    // A scene opens with the playhead inside its timeline (time 0 is frame 0, before a 1..120 range).
+    const Timeline& t = scene_.timeline;
+    const double frame = std::round(t.time * (t.fps > 0.0 ? t.fps : 24.0));
+    if (frame < t.firstFrame || frame > t.lastFrame) editor_.setFrame(t.firstFrame);
+}
+
+void EditorApp::recover() {
+    const std::string file = recovery_.path(), source = recovery_.crashedScenePath();
+    try {
+        replaceScene(loadScene(file), source);
+        savedRevision_ = ~0ull; // the recovered changes are not in any file yet
+        if (!source.empty()) recent_.add(source);
+        setMessage("Recovered " + (source.empty() ? std::string("an untitled scene") : source) +
+                   " with the changes it had when Easel stopped; save to keep them");
+    } catch (const std::exception& e) {
+        setMessage(std::string("Recovery failed: ") + e.what());
+    }
+    recovery_.offered();
 }
 
 void EditorApp::openFile(const std::string& path) {

@@ -51,6 +51,7 @@ EditorApp::EditorApp(const Options& o)
     recovery_.start();
     if (!path_.empty()) recent_.add(path_);
     editor_.evaluateKeys();
+    playheadIntoRange();
     applyViewTransform();
 }
 
@@ -278,7 +279,7 @@ int EditorApp::run() {
         if (Clock::now() - lastReloadCheck_ > std::chrono::milliseconds(500)) {
             lastReloadCheck_ = Clock::now();
             if (shaders_.reloadChanged() > 0) sceneDirty_ = true;
-            if (modified()) recovery_.maybeAutosave(scene_);
+            if (modified()) recovery_.maybeAutosave(scene_, path_);
         }
         frame();
         ++framesRun_;

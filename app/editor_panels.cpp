@@ -510,12 +510,11 @@ void EditorApp::drawModals() {
     if (recovery_.offer()) ImGui::OpenPopup("Recover");
     if (ImGui::BeginPopupModal("Recover", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
         ImGui::TextUnformatted("Easel did not exit cleanly last time. Open the recovered scene?");
-        ImGui::TextDisabled("%s", recovery_.path().c_str());
+        const std::string source = recovery_.crashedScenePath();
+        ImGui::TextDisabled("%s (unsaved changes to %s)", recovery_.path().c_str(),
+                            source.empty() ? "an untitled scene" : source.c_str());
         if (ImGui::Button("Recover")) {
-            openFile(recovery_.path());
-            path_.clear(); // a recovered scene has not been saved anywhere yet
-            savedRevision_ = ~0ull;
-            recovery_.offered();
+            recover();
             ImGui::CloseCurrentPopup();
         }
         ImGui::SameLine();

@@ -74,8 +74,17 @@ class AppScriptHost : public ScriptHost {
                 app_.cancelLoad();
                 return std::nullopt;
             }
+            if (op == "recover") {
+                // {"op":"recover"}: the Recover button of the offer a start makes after a crash.
+                if (app_.recovery_.path().empty()) return std::string("no recovered scene is offered");
+                app_.recover();
+                return std::nullopt;
+            }
             if (op == "save") {
-                std::string p = outputPath();
+                // Without "path": File > Save, to the scene's own file (inside the script's folders).
+                if (!command.contains("path") && app_.path_.empty())
+                    return std::string("the scene has no file yet: give a 'path' (File > Save As)");
+                std::string p = command.contains("path") ? outputPath() : writablePath(app_.path_);
                 uint64_t before = app_.savedRevision_;
                 app_.savedRevision_ = ~0ull;
                 app_.saveTo(p);
@@ -129,6 +138,9 @@ class AppScriptHost : public ScriptHost {
                                     {"bytesUploaded", c.uploads.bytesUploaded},
                                     {"controlRangeUploads", c.uploads.controlRangeUploads},
                                     {"recoveryOffered", app_.recovery_.path()},
+                                    {"scenePath", app_.path_},
+                                    {"modified", app_.modified()},
+                                    {"recentFiles", app_.recent_.files()},
                                     {"recoveryFile", app_.recovery_.ownPath()}};
                 std::ofstream out(p);
                 out << j.dump(2) << "\n";

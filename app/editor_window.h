@@ -202,6 +202,10 @@ class EditorApp {
     void setTool(GizmoMode mode);
     void installInputCallbacks();
     void applyViewTransform(); // the OCIO display view transform, when it is not the identity
+    // Opens the crashed session's autosave as the scene it was: its own file name (a save goes there), its
+    // changes unsaved; the recovery file is never a recent file.
+    void recover();
+    void playheadIntoRange(); // a scene opens with the playhead inside its timeline's range
     void queuePointer(PointerEvent::Kind kind, double x, double y);
     std::vector<PointerEvent> viewportPointerEvents() const;
     GLuint presented_ = 0;

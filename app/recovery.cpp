@@ -75,7 +75,15 @@ void Recovery::start() {
 void Recovery::remove(Session& s, bool file) {
     std::error_code ec;
     if (!s.lock.empty()) fs::remove(s.lock, ec);
-    if (file && !s.file.empty()) fs::remove(s.file, ec);
+    if (file && !s.file.empty()) fs::remove(s.file, ec), fs::remove(s.file + ".path", ec);
+}
+
+std::string Recovery::crashedScenePath() const {
+    if (crashed_.file.empty()) return {};
+    std::ifstream in(crashed_.file + ".path");
+    std::string line;
+    std::getline(in, line);
+    return line;
 }
 
 void Recovery::stop(bool keepAutosave) {
@@ -94,17 +102,22 @@ bool Recovery::offer() {
 void Recovery::discard() {
     std::error_code ec;
     fs::remove(own_.file, ec);
+    fs::remove(own_.file + ".path", ec);
     remove(crashed_, true);
     crashed_ = {};
     pending_ = false;
 }
 
-void Recovery::maybeAutosave(const Scene& scene) {
+void Recovery::maybeAutosave(const Scene& scene, const std::string& scenePath) {
     auto now = std::chrono::steady_clock::now();
     if (now - last_ < kInterval) return;
     last_ = now;
     try {
         saveScene(scene, own_.file);
+        std::error_code ec;
+        writeTextFileAtomically(own_.file + ".path", scenePath.empty()
+                                                         ? std::string()
+                                                         : fs::absolute(scenePath, ec).string() + "\n");
         // This session's autosave now holds the work: a crashed session it recovered is done with.
         if (!pending_ && !crashed_.file.empty()) remove(crashed_, true), crashed_ = {};
     } catch (const std::exception& e) {
@@ -112,14 +125,29 @@ void Recovery::maybeAutosave(const Scene& scene) {
     }
 }
 
+namespace {
+
+// Recovery files live in the state folder: never a recent file.
+bool listable(const std::string& path) {
+    std::error_code ec;
+    const fs::path p = fs::absolute(path, ec).lexically_normal();
+    if (p.parent_path() == fs::absolute(stateDirectory(), ec).lexically_normal() &&
+        p.filename().string().starts_with("recovery"))
+        return false;
+    return fs::exists(p, ec);
+}
+
+} // namespace
+
 RecentFiles::RecentFiles() : store_(stateDirectory() + "/recent.txt") {
     std::ifstream in(store_);
     std::string line;
     while (std::getline(in, line))
-        if (!line.empty()) files_.push_back(line);
+        if (!line.empty() && listable(line)) files_.push_back(line);
 }
 
 void RecentFiles::add(const std::string& path) {
+    if (!listable(path)) return;
     std::error_code ec;
     std::string abs = fs::absolute(path, ec).string();
     std::erase(files_, abs);

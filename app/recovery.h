@@ -27,9 +27,15 @@ class Recovery {
     void discard();
     // The crashed session's recovery file (what the offer opens).
     const std::string& path() const { return crashed_.file; }
+    // The file the crashed session's scene was opened from or saved to (empty: it was never saved), which a
+    // recovered scene keeps as its own path.
+    std::string crashedScenePath() const;
     // This session's recovery file.
     const std::string& ownPath() const { return own_.file; }
-    void maybeAutosave(const Scene& scene);
+    // Every kInterval: the scene to this session's recovery file, with `scenePath` (the scene's own file,
+    // empty when untitled) beside it (recovery-<pid>.glb.path).
+    void maybeAutosave(const Scene& scene, const std::string& scenePath);
+
     static constexpr std::chrono::minutes kInterval{3};
 
   private:
@@ -43,6 +49,8 @@ class Recovery {
     std::chrono::steady_clock::time_point last_;
 };
 
+// The last files opened or saved (newest first): recovery files and files that no longer exist are never
+// listed.
 class RecentFiles {
   public:
     RecentFiles();

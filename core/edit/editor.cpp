@@ -7,6 +7,8 @@
 #include "style/material_decl.h"
 #include "style/style.h"
 
+#include <glm/gtx/matrix_decompose.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -435,6 +437,32 @@ EditError Editor::deleteNodes(const std::vector<int>& nodes) {
     return std::nullopt;
 }
 
+namespace {
+
+// A root node's transform for world matrix `m`: translation, rotation and scale (what the transform fields
+// and handles edit) when they give `m` back to 1e-5 of its size; else the matrix itself (a shear).
+Transform worldPlacement(const glm::mat4& m) {
+    Transform t;
+    glm::vec3 skew;
+    glm::vec4 perspective;
+    glm::quat q;
+    if (glm::decompose(m, t.scale, q, t.translation, skew, perspective)) {
+        t.rotation = glm::normalize(q);
+        const glm::mat4 back = t.local();
+        float err = 0.0f, size = 1e-30f;
+        for (int i = 0; i < 4; ++i)
+            for (int j = 0; j < 4; ++j)
+                err = std::max(err, std::abs(back[i][j] - m[i][j])), size = std::max(size, std::abs(m[i][j]));
+        if (std::isfinite(err) && err <= 1e-5f * size) return t;
+    }
+    Transform exact;
+    exact.useMatrix = true;
+    exact.matrix = m;
+    return exact;
+}
+
+} // namespace
+
 EditError Editor::duplicateNodes(const std::vector<int>& nodes) {
     auto world = scene_.worldMatrices();
     auto composite = std::make_unique<CompositeCommand>("Duplicate");
@@ -447,8 +475,7 @@ EditError Editor::duplicateNodes(const std::vector<int>& nodes) {
         Node copy;
         copy.name = src.name + " copy";
         copy.visible = src.visible;
-        copy.transform.useMatrix = true; // the world placement, exactly, whatever the hierarchy above it
-        copy.transform.matrix = world[static_cast<size_t>(n)];
+        copy.transform = worldPlacement(world[static_cast<size_t>(n)]);
         composite->add(std::make_unique<AddNodeCommand>(
             "Duplicate " + src.name, copy, scene_.meshes[static_cast<size_t>(src.mesh)], std::nullopt));
         copies.push_back(next++);

@@ -287,6 +287,51 @@ TEST(EditorWorkflow, RecoveryOffersOnlyACrashedSessionsAutosave) {
     EXPECT_EQ(locks, 3u);
 }
 
+// A recovered scene is the scene it was: its own file name (File > Save writes there, not to the recovery
+// file), its changes unsaved, and the recent-files list never shows a recovery file.
+TEST(EditorWorkflow, ARecoveredSceneKeepsItsOwnPathAndSavesBackToIt) {
+    ASSERT_NE(std::getenv("DISPLAY"), nullptr) << "the editor tests need a display (xvfb-run)";
+    const fs::path dir = freshDir("easel_recovery_path");
+    const fs::path state = dir / "state" / "easel";
+    fs::create_directories(state);
+    const std::string mine = (dir / "mine.glb").string();
+    easel::Scene original = easel::makeDemoScene();
+    easel::saveScene(original, mine);
+    // The crashed editor had mine.glb open with an unsaved change (saturation 0.25) when it died.
+    const pid_t gone = ::fork();
+    if (gone == 0) ::_exit(0);
+    ASSERT_GT(gone, 0);
+    ::waitpid(gone, nullptr, 0);
+    easel::Scene changed = original;
+    changed.stylization.params["saturation"] = 0.25;
+    const std::string autosave = (state / ("recovery-" + std::to_string(gone) + ".glb")).string();
+    easel::saveScene(changed, autosave);
+    std::ofstream(autosave + ".path") << mine << "\n";
+    std::ofstream(state / ("session-" + std::to_string(gone) + ".lock")) << gone << "\n";
+    // A recent-files list from before, naming a recovery file and a file since deleted.
+    std::ofstream(state / "recent.txt") << autosave << "\n" << (dir / "deleted.glb").string() << "\n";
+
+    const std::string stats = (dir / "stats.json").string();
+    ASSERT_EQ(runScript(dir, "{\"op\":\"recover\"}\n{\"op\":\"stats\",\"path\":\"" + stats +
+                                 "\"}\n{\"op\":\"save\"}\n{\"op\":\"quit\"}\n"),
+              0)
+        << "see " << (dir / "log.txt");
+    std::ifstream in(stats);
+    const nlohmann::json j = nlohmann::json::parse(in);
+    EXPECT_EQ(j.at("scenePath").get<std::string>(), mine);
+    EXPECT_TRUE(j.at("modified").get<bool>()) << "the recovered changes are not saved anywhere yet";
+    for (const auto& f : j.at("recentFiles")) {
+        EXPECT_EQ(f.get<std::string>().find("recovery-"), std::string::npos) << f;
+        EXPECT_EQ(f.get<std::string>().find("deleted.glb"), std::string::npos) << f;
+    }
+    ASSERT_FALSE(j.at("recentFiles").empty());
+    EXPECT_EQ(j.at("recentFiles")[0].get<std::string>(), mine);
+    // File > Save wrote the recovered change into the scene's own file.
+    const easel::Scene saved = easel::loadScene(mine);
+    ASSERT_TRUE(saved.stylization.params.count("saturation"));
+    EXPECT_EQ(std::get<double>(saved.stylization.params.at("saturation")), 0.25);
+}
+
 // File > Open loads on a worker thread: the result replaces the scene when it is done; a cancelled load
 // leaves the open scene as it was.
 TEST(EditorWorkflow, BackgroundOpenLoadsOrCancels) {

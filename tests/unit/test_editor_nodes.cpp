@@ -99,7 +99,9 @@ TEST(EditorNodes, DuplicateCopiesTheMeshAtTheWorldPlacementAndUndoClearsTheSelec
               0.5f);
     const glm::mat4 copyWorld = s.worldMatrices()[3];
     for (int i = 0; i < 4; ++i)
-        for (int j = 0; j < 4; ++j) EXPECT_FLOAT_EQ(copyWorld[i][j], world[i][j]);
+        for (int j = 0; j < 4; ++j) EXPECT_NEAR(copyWorld[i][j], world[i][j], 1e-5f);
+    // As translation, rotation and scale (the fields and handles edit those), not a matrix.
+    EXPECT_FALSE(copy.transform.useMatrix);
     // Painting the copy leaves the original alone.
     s.meshes[static_cast<size_t>(copy.mesh)].primitives[0].painted.ensure(ControlMap::Pigment, 9)[0] =
         glm::vec3(0, 0, -1);
@@ -127,4 +129,26 @@ TEST(EditorNodes, TimelineRangeAndFpsAreOneValidatedUndoStep) {
     EXPECT_EQ(s.timeline.lastFrame, 120);
     EXPECT_EQ(s.timeline.fps, 24.0);
     EXPECT_FALSE(ed.history().canUndo());
+}
+
+// A duplicate is a root at the original's world placement: translation, rotation and scale when they give
+// that placement back, the matrix itself when the hierarchy above shears it.
+TEST(EditorNodes, ADuplicateIsTrsUnlessTheHierarchyShearsIt) {
+    Scene s = threeNodes();
+    Node& b = s.nodes[1];
+    b.transform.rotation = glm::angleAxis(0.7f, glm::normalize(glm::vec3(1, 2, 0.5f)));
+    b.transform.scale = glm::vec3(2.0f);
+    Editor ed(s);
+    ASSERT_FALSE(ed.duplicateNodes({2}));
+    EXPECT_FALSE(s.nodes.back().transform.useMatrix);
+    EXPECT_NEAR(s.nodes.back().transform.scale.x, 2.0f, 1e-5f);
+    // A non-uniform scale above a rotated child shears it: only a matrix holds that.
+    s.nodes[1].transform.rotation = glm::quat(1, 0, 0, 0);
+    s.nodes[1].transform.scale = glm::vec3(1.0f, 3.0f, 1.0f);
+    s.nodes[2].transform.rotation = glm::angleAxis(0.6f, glm::vec3(0, 0, 1));
+    ASSERT_FALSE(ed.duplicateNodes({2}));
+    EXPECT_TRUE(s.nodes.back().transform.useMatrix);
+    const auto world = s.worldMatrices();
+    for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) EXPECT_FLOAT_EQ(world.back()[i][j], world[2][i][j]);
 }
