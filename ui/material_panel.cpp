@@ -108,6 +108,7 @@ void MaterialPanel::drawPresets(Editor& editor, int index, const MaterialPanelHo
                 "Applied " + loaded.preset->name + (warnings.empty() ? "" : " (" + warnings.front() + ")");
         }
     };
+    ImGui::TextDisabled("Click a preset to apply it. Yours are saved in %s", library_.folder().c_str());
     const float cell = 64.0f;
     int columns = std::max(1, static_cast<int>(ImGui::GetContentRegionAvail().x / (cell + 12.0f)));
     int col = 0;
@@ -131,9 +132,10 @@ void MaterialPanel::drawPresets(Editor& editor, int index, const MaterialPanelHo
         bool clicked = tex ? ImGui::ImageButton(tex, ImVec2(cell, cell))
                            : ImGui::Button(e.name.c_str(), ImVec2(cell + 8, cell + 8));
         if (ImGui::IsItemHovered())
-            ImGui::SetTooltip(
-                "%s [%s]%s\nclick: apply to the selection\nright-click: re-render, rename, delete",
-                e.name.c_str(), e.style.c_str(), e.readOnly ? " (shipped)" : " (yours)");
+            ImGui::SetTooltip("%s [%s]%s\nclick: apply to the selection (Ctrl+Z undoes it)\nright-click: "
+                              "re-render, rename, "
+                              "delete",
+                              e.name.c_str(), e.style.c_str(), e.readOnly ? " (shipped)" : " (yours)");
         if (clicked) apply(e.id);
         if (ImGui::BeginPopupContextItem("ctx")) {
             if (e.readOnly) ImGui::TextDisabled("shipped, read-only: save a copy to change it");

@@ -28,6 +28,7 @@ void PresetBrowser::draw(Editor& editor, const PresetBrowserHooks& hooks) {
     }
     ImGui::SameLine();
     if (ImGui::SmallButton("Rescan")) library_.refresh();
+    ImGui::TextDisabled("Click a preset to apply it. Yours are saved in %s", library_.folder().c_str());
 
     auto entries =
         library_.filter(filter_, styleFilter_ == 0 ? "" : styles[static_cast<size_t>(styleFilter_)]);
@@ -42,26 +43,27 @@ void PresetBrowser::draw(Editor& editor, const PresetBrowserHooks& hooks) {
         bool clicked =
             tex ? ImGui::ImageButton(tex, ImVec2(cell - 8, cell - 8))
                 : ImGui::Button(e.error.empty() ? "(no thumbnail)" : "(refused)", ImVec2(cell, cell));
-        if (clicked) selected_ = e.id;
+        // One behaviour for style and material presets: a click applies (one undo step) and selects.
+        if (clicked) {
+            selected_ = e.id;
+            auto loaded = library_.loadStyle(e.id);
+            if (!loaded.preset)
+                message_ = loaded.error;
+            else {
+                std::vector<std::string> warnings = loaded.warnings;
+                auto err = editor.applyStylePreset(*loaded.preset, &warnings);
+                message_ =
+                    err ? *err
+                        : "Applied " + e.name + (warnings.empty() ? "" : ":\n" + joinWarnings(warnings));
+            }
+        }
         if (ImGui::IsItemHovered()) {
             std::string tip = e.name + " [" + e.style + "]" + (e.readOnly ? " (shipped)" : " (yours)");
             if (!e.error.empty())
                 tip += "\n" + e.error;
             else if (e.warnings)
                 tip += "\n" + std::to_string(e.warnings) + " warnings";
-            ImGui::SetTooltip("%s\ndouble-click to apply", tip.c_str());
-            if (ImGui::IsMouseDoubleClicked(0)) {
-                auto loaded = library_.loadStyle(e.id);
-                if (!loaded.preset)
-                    message_ = loaded.error;
-                else {
-                    std::vector<std::string> warnings = loaded.warnings;
-                    auto err = editor.applyStylePreset(*loaded.preset, &warnings);
-                    message_ =
-                        err ? *err
-                            : "Applied " + e.name + (warnings.empty() ? "" : ":\n" + joinWarnings(warnings));
-                }
-            }
+            ImGui::SetTooltip("%s\nclick: apply (Ctrl+Z undoes it)", tip.c_str());
         }
         ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + cell);
         ImGui::TextColored(e.id == selected_ ? ImVec4(1, 0.85f, 0.3f, 1) : ImVec4(1, 1, 1, 1), "%s",
