@@ -158,9 +158,13 @@ class NodeTreeCommand : public StateCommand<NodeTree> {
     using Tree = NodeTree;
     using StateCommand::StateCommand;
     size_t bytes() const override;
+    // The selection the edit was made on (the deleted nodes): an undo selects them again.
+    void setSelectionBefore(std::vector<int> s) { selectionBefore_ = std::move(s); }
+    const std::vector<int>* selectionBefore() const override { return &selectionBefore_; }
 
   private:
     void put(Scene& scene, SceneChanges& changes, const Tree& tree) override;
+    std::vector<int> selectionBefore_;
 };
 
 // The timeline's range and rate (the current time is not an edit and is left alone).

@@ -428,12 +428,12 @@ EditError Editor::deleteNodes(const std::vector<int>& nodes) {
     const size_t removed = count - after.nodes.size();
     std::string label = removed == 1 ? "Delete " + scene_.nodes[static_cast<size_t>(nodes.front())].name
                                      : "Delete " + std::to_string(removed) + " nodes";
+    auto command = std::make_unique<NodeTreeCommand>(
+        label, NodeTreeCommand::Tree{scene_.nodes, scene_.roots, scene_.animations, scene_.skins},
+        std::move(after));
+    command->setSelectionBefore(nodes);
     selection_.clear();
-    history_.execute(std::make_unique<NodeTreeCommand>(
-                         label,
-                         NodeTreeCommand::Tree{scene_.nodes, scene_.roots, scene_.animations, scene_.skins},
-                         std::move(after)),
-                     scene_, changes_);
+    history_.execute(std::move(command), scene_, changes_);
     return std::nullopt;
 }
 
@@ -684,14 +684,21 @@ void Editor::evaluateKeys() {
 bool Editor::undo() {
     if (stroking_) endStroke();
     bool done = history_.undo(scene_, changes_);
-    if (changes_.structure) setSelection(selection_); // nodes may have gone: keep only those that exist
+    if (const Command* c = done ? history_.nextRedo() : nullptr; c && c->selectionBefore())
+        setSelection(*c->selectionBefore()); // an undone delete selects its nodes again
+    else if (changes_.structure)
+        setSelection(selection_); // nodes may have gone: keep only those that exist
     return done;
 }
 
 bool Editor::redo() {
     if (stroking_) endStroke();
+    const Command* next = history_.nextRedo();
     bool done = history_.redo(scene_, changes_);
-    if (changes_.structure) setSelection(selection_);
+    if (done && next && next->selectionBefore())
+        setSelection({}); // a redone delete removes the nodes it selected again
+    else if (changes_.structure)
+        setSelection(selection_);
     return done;
 }
 

@@ -21,6 +21,9 @@ class Command {
     virtual void revert(Scene& scene, SceneChanges& changes) = 0;
     virtual size_t bytes() const = 0;
     virtual std::string label() const = 0;
+    // The node selection an undo of this command restores (a delete: the nodes it removed, back again);
+    // null: the undo leaves the selection as it is.
+    virtual const std::vector<int>* selectionBefore() const { return nullptr; }
 };
 
 class History {
@@ -37,6 +40,10 @@ class History {
     bool redo(Scene& scene, SceneChanges& changes);
     bool canUndo() const { return undoCount_ > 0; }
     bool canRedo() const { return undoCount_ < steps_.size(); }
+    // The step the last undo reverted (the next redo's), or null.
+    const Command* nextRedo() const {
+        return undoCount_ < steps_.size() ? steps_[undoCount_].get() : nullptr;
+    }
     std::string undoLabel() const;
     std::string redoLabel() const;
 

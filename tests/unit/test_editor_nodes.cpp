@@ -152,3 +152,22 @@ TEST(EditorNodes, ADuplicateIsTrsUnlessTheHierarchyShearsIt) {
     for (int i = 0; i < 4; ++i)
         for (int j = 0; j < 4; ++j) EXPECT_FLOAT_EQ(world.back()[i][j], world[2][i][j]);
 }
+
+// Undoing a delete selects the deleted nodes again (as Maya and Blender do); redoing it leaves nothing
+// selected, never a node that took the deleted one's index.
+TEST(EditorNodes, UndoingADeleteReselectsItsNodes) {
+    Scene s = threeNodes();
+    s.nodes.push_back(s.nodes[0]);
+    s.nodes.back().name = "d";
+    s.roots.push_back(3);
+    Editor ed(s);
+    ed.setSelection({0});
+    ASSERT_FALSE(ed.deleteNodes(ed.selection()));
+    EXPECT_TRUE(ed.selection().empty());
+    ASSERT_TRUE(ed.undo());
+    EXPECT_EQ(ed.selection(), std::vector<int>{0});
+    EXPECT_EQ(s.nodes[0].name, "a");
+    ASSERT_TRUE(ed.redo());
+    EXPECT_TRUE(ed.selection().empty()) << "index 0 is now another node";
+    EXPECT_EQ(s.nodes[0].name, "b");
+}
