@@ -24,12 +24,6 @@ bool halfSuffices(TargetFormat f) {
     return f != TargetFormat::RGBA32F && f != TargetFormat::Depth32F;
 }
 
-const render::TargetInfo* info(const render::PassGraph& graph, const std::string& name) {
-    for (const auto& t : graph.targets())
-        if (t.name == name) return &t;
-    return nullptr;
-}
-
 // Each delivered pixel's footprint [d * n / m, (d + 1) * n / m) over the source's n pixels, as (pixel,
 // weight) pairs whose weights sum to 1.
 std::vector<std::vector<std::pair<int, float>>> footprints(int n, int m) {
@@ -53,6 +47,12 @@ int nearestIndex(int d, int n, int m) {
 
 } // namespace
 
+const render::TargetInfo* targetInfo(const render::PassGraph& graph, const std::string& name) {
+    for (const auto& t : graph.targets())
+        if (t.name == name) return &t;
+    return nullptr;
+}
+
 std::vector<std::string> aovTargets(const render::PassGraph& graph, const std::string& first,
                                     const std::vector<std::string>& requested) {
     std::vector<std::string> out{first};
@@ -67,7 +67,7 @@ std::vector<std::string> aovTargets(const render::PassGraph& graph, const std::s
                 if (t.size != TargetSize::Fixed) add(t.name);
             continue;
         }
-        const render::TargetInfo* t = info(graph, r);
+        const render::TargetInfo* t = targetInfo(graph, r);
         if (!t) {
             std::string names;
             for (const auto& g : graph.targets())
@@ -187,7 +187,7 @@ Image cameraDepth(const Image& hardwareDepth, const glm::mat4& projection) {
 }
 
 Image deliveredTarget(const render::Renderer& renderer, const std::string& name) {
-    const render::TargetInfo* t = info(renderer.graph(), name);
+    const render::TargetInfo* t = targetInfo(renderer.graph(), name);
     Image img = renderer.readTarget(name);
     if (!t || t->size == TargetSize::Fixed) return img;
     const render::Extent out = renderer.graph().outputExtent();
@@ -197,7 +197,7 @@ Image deliveredTarget(const render::Renderer& renderer, const std::string& name)
 AovFrame readAovFrame(const render::Renderer& renderer, const std::vector<std::string>& targets) {
     AovFrame frame;
     for (const auto& name : targets) {
-        const render::TargetInfo* t = info(renderer.graph(), name);
+        const render::TargetInfo* t = targetInfo(renderer.graph(), name);
         if (!t) throw std::runtime_error("no render target '" + name + "'");
         frame.layers.push_back({name, t->format, t->kind, deliveredTarget(renderer, name)});
     }

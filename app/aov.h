@@ -20,6 +20,9 @@
 
 namespace easel::app {
 
+// The graph's target `name`, or null.
+const render::TargetInfo* targetInfo(const render::PassGraph& graph, const std::string& name);
+
 // Z where no surface was drawn (as Blender writes it): far beyond any scene, and finite.
 inline constexpr float kBackgroundZ = 1e10f;
 

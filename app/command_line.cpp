@@ -34,11 +34,10 @@ int runCommandLine(int argc, char** argv, const CommandHooks& hooks) {
         if (hooks.beforeRun) hooks.beforeRun(o);
         switch (o.command) {
         case Command::Help: {
-            const std::string text = usage(o.helpFor);
-            if (text == usage("-"))
+            if (!o.helpFor.empty() && !hasHelp(o.helpFor))
                 throw UsageError("help: no command '" + o.helpFor +
                                  "' (commands: edit, render, bench, info, convert, docs, farm)");
-            std::fputs(text.c_str(), stdout);
+            std::fputs(usage(o.helpFor).c_str(), stdout);
             return kExitOk;
         }
         case Command::Version:

@@ -1,6 +1,7 @@
 #include "delivery.h"
 
 #include "aov.h"
+#include "io/files.h"
 #include "io/image.h"
 #include "io/preset/quality_file.h"
 #include "io/scene_io.h"
@@ -29,12 +30,6 @@ namespace easel::app {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string lowerExtension(const std::string& path) {
-    std::string e = fs::path(path).extension().string();
-    for (char& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    return e;
-}
 
 // FNV-1a, 64 bits: a fingerprint, not a defence against a forger.
 struct Digest {
@@ -215,9 +210,8 @@ std::function<void()> FrameWriter::capture(const render::Renderer& renderer, con
         return [path, f = readAovFrame(renderer, aovs), colour = colour_, meta = std::move(meta)] {
             writeAovExr(path, f, colour, meta);
         };
-    TargetKind kind = TargetKind::Data;
-    for (const auto& t : renderer.graph().targets())
-        if (t.name == options_.target) kind = t.kind;
+    const render::TargetInfo* t = targetInfo(renderer.graph(), options_.target);
+    const TargetKind kind = t ? t->kind : TargetKind::Data;
     return [path, img = deliveredTarget(renderer, options_.target), kind, colour = colour_,
             meta = std::move(meta)]() mutable {
         if (kind == TargetKind::Colour) colour.apply(img);

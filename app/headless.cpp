@@ -5,6 +5,7 @@
 #include "shot.h"
 
 #include "gpu/context.h"
+#include "io/files.h"
 #include "io/image.h"
 #include "io/preset/quality_file.h"
 #include "io/scene_io.h"
@@ -165,9 +166,7 @@ int runRender(const Options& o) {
 
 void writeStill(const Options& o, const Scene& scene, const render::Renderer& renderer,
                 const std::string& sceneDigest) {
-    std::string ext = o.output.size() >= 4 ? o.output.substr(o.output.size() - 4) : "";
-    std::transform(ext.begin(), ext.end(), ext.begin(),
-                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    const std::string ext = lowerExtension(o.output);
     bool exr = ext == ".exr";
     if (!exr && ext != ".png") throw std::runtime_error("--output: use a .png or .exr file name");
     if (!exr && !isDisplayTarget(renderer.graph(), o.target))

@@ -134,6 +134,12 @@ std::string usage(const std::string& command) {
     return out + (command.empty() ? "" : "\n") + kHelpTail;
 }
 
+bool hasHelp(const std::string& command) {
+    for (const auto& h : kHelp)
+        if (command == h.name) return true;
+    return false;
+}
+
 std::optional<std::string> matchName(const std::string& name, const std::vector<std::string>& candidates) {
     auto lower = [](std::string t) {
         for (char& c : t) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));

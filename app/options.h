@@ -82,6 +82,8 @@ struct Options {
 Options parseOptions(int argc, char** argv);
 // The whole help, or one command's ("render", "bench", "info", "convert", "docs", "farm", "edit").
 std::string usage(const std::string& command = "");
+// Whether `command` has a help section (usage(command)).
+bool hasHelp(const std::string& command);
 // `name` in the spelling of the candidate it matches case-insensitively, or nullopt.
 std::optional<std::string> matchName(const std::string& name, const std::vector<std::string>& candidates);
 

@@ -4,6 +4,7 @@
 #include "delivery.h"
 #include "edit/editor.h"
 #include "headless.h"
+#include "io/files.h"
 #include "io/image.h"
 #include "sequence.h"
 
@@ -14,15 +15,7 @@
 #include <stdexcept>
 
 namespace easel::app {
-namespace {
-
-std::string extensionOf(const std::string& path) {
-    std::string e = std::filesystem::path(path).extension().string();
-    for (char& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    return e;
-}
-
-} // namespace
+namespace {} // namespace
 
 std::optional<std::string> checkRenderRequest(const RenderRequest& r) {
     if (r.width < 1 || r.height < 1 || r.width > 16384 || r.height > 16384)
@@ -34,7 +27,7 @@ std::optional<std::string> checkRenderRequest(const RenderRequest& r) {
                std::to_string(r.first);
     if (static_cast<long>(r.last) - r.first > 1000000)
         return std::string("frames: more than a million frames");
-    const std::string ext = extensionOf(r.output);
+    const std::string ext = lowerExtension(r.output);
     if (r.output.empty()) return std::string("output: no file name");
     if (ext != ".png" && ext != ".exr") return "output: '" + r.output + "' is not a .png or .exr file name";
     if (!r.aovs.empty() && ext != ".exr")

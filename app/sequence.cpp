@@ -4,6 +4,7 @@
 #include "delivery.h"
 #include "edit/editor.h"
 #include "headless.h"
+#include "io/files.h"
 #include "io/image.h"
 #include "scene/animation.h"
 #include "shot.h"
@@ -60,16 +61,6 @@ int parseFrame(const std::string& text, const std::string& whole) {
         throw std::runtime_error("--frames: expected A-B[:STEP] or N (whole frame numbers), got '" + whole +
                                  "'");
     return static_cast<int>(v);
-}
-
-std::string lowerExtension(const std::string& path) {
-    auto dot = path.rfind('.');
-    auto slash = path.rfind('/');
-    if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
-    std::string e = path.substr(dot);
-    std::transform(e.begin(), e.end(), e.begin(),
-                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    return e;
 }
 
 std::string clockText(double seconds) {

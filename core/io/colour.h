@@ -29,7 +29,11 @@ class ColourTransform {
     const std::string& destination() const { return destination_; } // the colour space written
     // Converts RGB in place (alpha and further channels untouched); `channels` per pixel (3 or more).
     void apply(float* pixels, size_t pixelCount, int channels) const;
-    void apply(Image& image) const { apply(image.pixels.data(), image.pixels.size() / 4, image.channels); }
+    void apply(Image& image) const {
+        if (image.channels > 0)
+            apply(image.pixels.data(), image.pixels.size() / static_cast<size_t>(image.channels),
+                  image.channels);
+    }
     // The transform sampled on a size^3 grid over 0..1 (red fastest), RGBA with alpha 1: a lookup table
     // for a display (the editor's view transform).
     std::vector<float> lut(int size) const;

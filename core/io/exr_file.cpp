@@ -7,9 +7,7 @@
 #include <ImfFloatAttribute.h>
 #include <ImfFrameBuffer.h>
 #include <ImfHeader.h>
-#include <ImfIntAttribute.h>
 #include <ImfMatrixAttribute.h>
-#include <ImfMultiPartInputFile.h>
 #include <ImfMultiPartOutputFile.h>
 #include <ImfOutputPart.h>
 #include <ImfPartType.h>
@@ -114,24 +112,6 @@ void writeExrParts(const std::string& path, const std::vector<ExrPart>& parts, c
             throw std::runtime_error(path + ": EXR write failed (" + std::string(e.what()) + ")");
         }
     });
-}
-
-std::optional<std::string> readExrAttribute(const std::string& path, const std::string& name, int part) {
-    try {
-        Imf::MultiPartInputFile in(path.c_str());
-        if (part < 0 || part >= in.parts()) return std::nullopt;
-        const Imf::Header& h = in.header(part);
-        if (const auto* s = h.findTypedAttribute<Imf::StringAttribute>(name)) return s->value();
-        if (const auto* f = h.findTypedAttribute<Imf::FloatAttribute>(name)) {
-            char buf[64];
-            std::snprintf(buf, sizeof buf, "%.9g", static_cast<double>(f->value()));
-            return std::string(buf);
-        }
-        if (const auto* i = h.findTypedAttribute<Imf::IntAttribute>(name)) return std::to_string(i->value());
-        return std::nullopt;
-    } catch (const std::exception&) {
-        return std::nullopt;
-    }
 }
 
 } // namespace easel

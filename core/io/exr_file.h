@@ -41,8 +41,4 @@ struct ExrPart {
 // same display window, the first part's size. Throws std::runtime_error naming the file and the problem.
 void writeExrParts(const std::string& path, const std::vector<ExrPart>& parts, const FileMetadata& meta);
 
-// Reads an attribute of part `part` as text (strings as they are, numbers printed); nullopt when absent
-// or the file cannot be read.
-std::optional<std::string> readExrAttribute(const std::string& path, const std::string& name, int part = 0);
-
 } // namespace easel

@@ -1,5 +1,7 @@
 #include "io/files.h"
 
+#include <cctype>
+
 #include "io/atomic_file.h"
 #include "scene/message.h"
 
@@ -166,6 +168,12 @@ ConfinedPath confinePath(const std::string& p, const std::string& baseDir, const
     out.reason = "'" + quoteExcerpt(p) + "' resolves to " + shown + ", outside " + owner +
                  " (trust another folder with --asset-path DIR or EASEL_ASSET_PATH)";
     return out;
+}
+
+std::string lowerExtension(const std::string& path) {
+    std::string ext = std::filesystem::path(path).extension().string();
+    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return ext;
 }
 
 } // namespace easel

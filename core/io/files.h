@@ -14,6 +14,9 @@ void requireRegularFile(const std::string& path);
 // Whole-file reads. Both call requireRegularFile first and throw std::runtime_error naming the file.
 // `maxBytes` refuses larger files with a message (0 = no limit).
 std::vector<unsigned char> readFileBytes(const std::string& path, uint64_t maxBytes = 0);
+// The extension of `path`'s file name, lower-cased, with its dot (".glb"); "" when it has none.
+std::string lowerExtension(const std::string& path);
+
 std::string readFileText(const std::string& path, uint64_t maxBytes = 0);
 
 // Atomic writes (atomic_file.h): a failure leaves the file already on disk byte-identical.

@@ -134,9 +134,7 @@ void writePng(const std::string& path, const Image& image, const FileMetadata& m
 void writeImage(const std::string& path, const Image& image, const FileMetadata& meta) {
     if (image.width <= 0 || image.height <= 0 || image.channels <= 0)
         throw std::runtime_error(path + ": nothing to write (empty image)");
-    std::string ext = OIIO::Filesystem::extension(path);
-    std::transform(ext.begin(), ext.end(), ext.begin(),
-                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    const std::string ext = lowerExtension(path);
     if (ext == ".png") return writePng(path, image, meta);
     if (ext != ".exr")
         throw std::runtime_error(path + ": unsupported output format '" + ext + "' (use .png or .exr)");

@@ -15,13 +15,6 @@
 namespace easel {
 namespace {
 
-std::string lowerExtension(const std::string& path) {
-    std::string ext = std::filesystem::path(path).extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(),
-                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    return ext;
-}
-
 // A glTF file with an unusual name is still recognised by its content.
 bool looksLikeGltf(const std::string& path) {
     std::ifstream in(path, std::ios::binary);

@@ -121,8 +121,7 @@ TEST(ExrFile, PartsChannelsTypesAndAttributesAreAsGivenAndRepeatable) {
     ASSERT_TRUE(in->read_image(1, 0, 0, 1, OIIO::TypeDesc::FLOAT, e.data()));
     EXPECT_TRUE(std::isnan(e[4]));
     EXPECT_TRUE(std::isinf(e[5]));
-    EXPECT_EQ(readExrAttribute(p1, "easel/style", 1), std::optional<std::string>("oil"));
-    EXPECT_FALSE(readExrAttribute(p1, "nope").has_value());
+    EXPECT_EQ(in->spec().get_string_attribute("easel/style"), "oil"); // on every part
 }
 
 TEST(ExrFile, AFailedWriteLeavesTheFileOnDisk) {

@@ -9,16 +9,6 @@
 #include <stdexcept>
 
 namespace easel {
-namespace {
-
-std::string lowerExtension(const std::string& path) {
-    std::string ext = std::filesystem::path(path).extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(),
-                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    return ext;
-}
-
-} // namespace
 
 bool isMeshFormat(const std::string& path) {
     const std::string ext = lowerExtension(path);
