@@ -2,7 +2,8 @@
 # `easel render` and its sequences, bench, info, convert, farm, docs, thumbnails, File > Render's job. The
 # `easel` executable and the Python module (app/python) link the same code.
 file(GLOB EASEL_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-file(GLOB EASEL_EDITOR_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/editor_*.cpp)
+file(GLOB EASEL_EDITOR_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/editor_*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/synthetic_input.cpp)
 set(EASEL_HEADLESS_SOURCES ${EASEL_APP_SOURCES})
 list(REMOVE_ITEM EASEL_HEADLESS_SOURCES ${EASEL_EDITOR_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 if(EASEL_APP_SOURCES)
@@ -22,8 +23,9 @@ if(EASEL_APP_SOURCES)
     set_target_properties(easel_headless PROPERTIES POSITION_INDEPENDENT_CODE ON)
   endif()
 
+  # The editor window; scripts post real X input events to it through XTEST (synthetic_input.*).
   add_executable(easel ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp ${EASEL_EDITOR_SOURCES})
-  target_link_libraries(easel PRIVATE easel_headless easel_render easel_ui easel_imgui_backends)
+  target_link_libraries(easel PRIVATE easel_headless easel_render easel_ui easel_imgui_backends PkgConfig::XTST)
   easel_target_warnings(easel)
 endif()
 

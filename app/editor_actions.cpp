@@ -134,11 +134,92 @@ void EditorApp::setBrowserBookmarks() {
     browser_.setBookmarks(std::move(marks));
 }
 
+std::string EditorApp::startFolder() const {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    if (!path_.empty()) {
+        const fs::path dir = fs::absolute(path_, ec).parent_path();
+        if (!ec && fs::is_directory(dir, ec)) return dir.string();
+    }
+    if (!settings_.lastFolder.empty() && fs::is_directory(settings_.lastFolder, ec))
+        return settings_.lastFolder;
+    if (const char* home = std::getenv("HOME"); home && *home && fs::is_directory(home, ec)) return home;
+    return fs::current_path(ec).string();
+}
+
+const char* EditorApp::shadingName(Shading s) {
+    switch (s) {
+    case Shading::Style:
+        return "Style";
+    case Shading::Framework:
+        return "Framework (no style)";
+    case Shading::FlatColour:
+        return "Flat colour";
+    case Shading::Controls:
+        return "Control overlay";
+    }
+    return "Style";
+}
+
+void EditorApp::setShading(Shading s) {
+    shading_ = s;
+    // The framework alone renders the scene's lighting and paper without a style's passes; flat colour
+    // shows its albedo target. The scene keeps its style: this is how the viewport looks, not an edit.
+    renderer_.setStyleOverride(s == Shading::Framework || s == Shading::FlatColour ? "framework" : "");
+    sceneDirty_ = presentDirty_ = true;
+}
+
+void EditorApp::addBookmark() {
+    if (lookThrough_ >= 0) leaveLookThrough(); // the bookmark keeps the view as it is now
+    std::vector<Scene::ViewBookmark> marks = scene_.viewBookmarks;
+    std::string name;
+    for (size_t k = marks.size() + 1;; ++k) {
+        name = "View " + std::to_string(k);
+        if (std::none_of(marks.begin(), marks.end(), [&](const auto& m) { return m.name == name; })) break;
+    }
+    marks.push_back({name, camera_});
+    if (auto err = editor_.setViewBookmarks(std::move(marks), "Add bookmark " + name))
+        setMessage(*err);
+    else
+        setMessage("bookmark " + name + " added (Ctrl+" + std::to_string(scene_.viewBookmarks.size()) +
+                   " goes back to it)");
+}
+
+void EditorApp::goToBookmark(size_t index) {
+    if (index >= scene_.viewBookmarks.size()) return;
+    if (lookThrough_ >= 0) leaveLookThrough();
+    camera_ = scene_.viewBookmarks[index].camera;
+    sceneDirty_ = true;
+}
+
+void EditorApp::drawBookmarksMenu() {
+    if (!ImGui::BeginMenu("Bookmarks")) return;
+    if (ImGui::MenuItem("Add bookmark", "Ctrl+B")) addBookmark();
+    const auto& marks = scene_.viewBookmarks;
+    if (marks.empty()) ImGui::TextDisabled("(none yet: saved with the scene)");
+    for (size_t i = 0; i < marks.size(); ++i) {
+        const std::string keys = i < 9 ? "Ctrl+" + std::to_string(i + 1) : std::string();
+        if (ImGui::MenuItem(marks[i].name.c_str(), keys.empty() ? nullptr : keys.c_str())) goToBookmark(i);
+    }
+    if (!marks.empty() && ImGui::BeginMenu("Delete")) {
+        for (size_t i = 0; i < marks.size(); ++i)
+            if (ImGui::MenuItem(marks[i].name.c_str())) {
+                std::vector<Scene::ViewBookmark> left = marks;
+                const std::string name = left[i].name;
+                left.erase(left.begin() + static_cast<std::ptrdiff_t>(i));
+                if (auto err = editor_.setViewBookmarks(std::move(left), "Delete bookmark " + name))
+                    setMessage(*err);
+                break;
+            }
+        ImGui::EndMenu();
+    }
+    ImGui::EndMenu();
+}
+
 void EditorApp::showOpenBrowser() {
     setBrowserBookmarks();
     browserIntent_ = BrowserIntent::Open;
-    browser_.open("Open scene", std::filesystem::path(path_).parent_path().string(),
-                  {".gltf", ".glb", ".obj", ".ply", ".off", ".stl"}, false);
+    browser_.open("Open scene", startFolder(), {".gltf", ".glb", ".obj", ".ply", ".off", ".stl"}, false);
 }
 
 bool EditorApp::savesInPlace() const {
@@ -157,8 +238,8 @@ void EditorApp::save() {
 void EditorApp::saveAs() {
     setBrowserBookmarks();
     browserIntent_ = BrowserIntent::SaveAs;
-    browser_.open("Save scene as", std::filesystem::path(path_).parent_path().string(), {".gltf", ".glb"},
-                  true, path_.empty() ? "scene.glb" : std::filesystem::path(path_).stem().string() + ".glb");
+    browser_.open("Save scene as", startFolder(), {".gltf", ".glb"}, true,
+                  path_.empty() ? "scene.glb" : std::filesystem::path(path_).stem().string() + ".glb");
 }
 
 void EditorApp::playheadIntoRange() {

@@ -2,6 +2,8 @@
 
 #include "editor_window.h"
 
+#include "item_rects.h"
+
 #include <imgui_internal.h> // ClosePopupsExceptModals
 
 #include "io/colour.h"
@@ -48,11 +50,30 @@ EditorApp::EditorApp(const Options& o)
     installInputCallbacks();
     ImGui_ImplGlfw_InitForOpenGL(window_.window(), true);
     ImGui_ImplOpenGL3_Init("#version 450");
+    settingsPath_ = editorSettingsPath();
+    std::string settingsProblem;
+    settings_ = savedSettings_ = loadEditorSettings(settingsPath_, &settingsProblem);
+    leftW_ = settings_.leftPanelWidth, rightW_ = settings_.rightPanelWidth;
+    editor_.autoKey = settings_.autoKey;
     recovery_.start();
     if (!path_.empty()) recent_.add(path_);
     editor_.evaluateKeys();
     playheadIntoRange();
     applyViewTransform();
+    if (!settingsProblem.empty()) setMessage(settingsProblem);
+}
+
+void EditorApp::syncSettings() {
+    settings_.leftPanelWidth = leftW_, settings_.rightPanelWidth = rightW_;
+    settings_.autoKey = editor_.autoKey;
+    // Not in the middle of a drag (a panel edge, a checkbox held): once, when it ends.
+    if (settings_ == savedSettings_ || ImGui::IsAnyMouseDown()) return;
+    try {
+        saveEditorSettings(settingsPath_, settings_);
+    } catch (const std::exception& e) {
+        setMessage(std::string("cannot keep the editor's settings: ") + e.what());
+    }
+    savedSettings_ = settings_;
 }
 
 void EditorApp::applyViewTransform() {
@@ -148,7 +169,8 @@ void EditorApp::renderSceneIfNeeded(int w, int h) {
     v.toSrgb = debug_.srgb;
     v.lab = debug_.lab;
     v.exposure = debug_.exposure;
-    if (brushPanel_.active() && brushPanel_.overlay()) {
+    if (shading_ == Shading::FlatColour) v.target = "colour"; // the framework's painterly albedo, unlit
+    if ((brushPanel_.active() && brushPanel_.overlay()) || shading_ == Shading::Controls) {
         v.overlayTarget = std::string(controlMapName(editor_.brush.channel.map)) + "Ctrl";
         v.overlayComponent = editor_.brush.channel.component;
     }
@@ -189,6 +211,7 @@ void EditorApp::frame() {
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
     ImGui::NewFrame();
+    ui::beginItemFrame();
     // Escape closes open menus and pop-ups first (the modal dialogs answer it themselves: Cancel).
     if (ImGui::IsKeyPressed(GLFW_KEY_ESCAPE) && ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId))
         ImGui::ClosePopupsExceptModals();
@@ -233,7 +256,9 @@ void EditorApp::frame() {
     ImGui::Render();
 
     // The channel overlay follows the brush: re-present when it appears, goes or changes channel.
-    int overlayKey = brushPanel_.active() && brushPanel_.overlay() ? editor_.brush.channel.index() : -1;
+    int overlayKey = (brushPanel_.active() && brushPanel_.overlay()) || shading_ == Shading::Controls
+                         ? editor_.brush.channel.index()
+                         : -1;
     if (overlayKey != overlayKey_) presentDirty_ = true, overlayKey_ = overlayKey;
     if (editor_.selection() != shownSelection_) presentDirty_ = true, shownSelection_ = editor_.selection();
     renderSceneIfNeeded(viewportW_, viewportH_);
@@ -245,6 +270,7 @@ void EditorApp::frame() {
     glClear(GL_COLOR_BUFFER_BIT);
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
     pointerQueue_.clear(); // this frame's input is consumed
+    syncSettings();
 }
 
 int EditorApp::run() {

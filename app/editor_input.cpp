@@ -19,14 +19,19 @@ void EditorApp::installInputCallbacks() {
     // Installed before ImGui's backend, which chains to the mouse-button callback it finds.
     glfwSetWindowUserPointer(window_.window(), this);
     glfwSetCursorPosCallback(window_.window(), [](GLFWwindow* w, double x, double y) {
-        appOf(w)->queuePointer(PointerEvent::Kind::Move, x, y);
+        EditorApp* app = appOf(w);
+        app->pointerX_ = x, app->pointerY_ = y, app->pointerSeen_ = true;
+        app->queuePointer(PointerEvent::Kind::Move, x, y);
     });
     glfwSetMouseButtonCallback(window_.window(), [](GLFWwindow* w, int button, int action, int) {
         if (button != GLFW_MOUSE_BUTTON_LEFT) return;
-        double x = 0.0, y = 0.0;
-        glfwGetCursorPos(w, &x, &y);
-        appOf(w)->queuePointer(action == GLFW_PRESS ? PointerEvent::Kind::Press : PointerEvent::Kind::Release,
-                               x, y);
+        // A button event happens where the last motion event left the cursor: the pointer's position now
+        // (glfwGetCursorPos asks the server) may already be far on if the frame was slow.
+        EditorApp* app = appOf(w);
+        if (!app->pointerSeen_)
+            glfwGetCursorPos(w, &app->pointerX_, &app->pointerY_), app->pointerSeen_ = true;
+        app->queuePointer(action == GLFW_PRESS ? PointerEvent::Kind::Press : PointerEvent::Kind::Release,
+                          app->pointerX_, app->pointerY_);
     });
     glfwSetWindowCloseCallback(window_.window(), [](GLFWwindow* w) {
         // Never close with unsaved work: the frame loop asks Save / Discard / Cancel first.
@@ -76,6 +81,18 @@ void EditorApp::handleViewportInput(ImVec2 origin, ImVec2 size) {
         if (io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f) sceneDirty_ = true;
         return;
     }
+    if (hovered && settings_.middleDragOrbits && ImGui::IsMouseDown(ImGuiMouseButton_Middle)) {
+        // Blender's navigation: middle-drag orbits, Shift pans, Ctrl dollies.
+        if (lookThrough_ >= 0) leaveLookThrough();
+        if (io.KeyShift)
+            camera_.pan(io.MouseDelta.x, io.MouseDelta.y, static_cast<int>(size.y));
+        else if (io.KeyCtrl)
+            camera_.dolly(-io.MouseDelta.y * 0.01f);
+        else
+            camera_.orbit(-io.MouseDelta.x * 0.01f, -io.MouseDelta.y * 0.01f);
+        if (io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f) sceneDirty_ = true;
+        return;
+    }
     if (hovered && io.MouseWheel != 0.0f) camera_.dolly(io.MouseWheel * 0.15f), sceneDirty_ = true;
     ViewCamera cam = viewCamera(static_cast<int>(size.x), static_cast<int>(size.y));
     if (brushPanel_.active()) {
@@ -105,7 +122,7 @@ void EditorApp::handleViewportInput(ImVec2 origin, ImVec2 size) {
         if (gizmo_.dragging())
             gizmoHover_ = gizmo_.activeHandle();
         else if (hovered)
-            gizmoHover_ = gizmo_.hit(scene_, gizmo_.targetNode(editor_), cam, uv);
+            gizmoHover_ = gizmo_.hit(scene_, gizmo_.targetNodes(editor_), cam, uv);
         if (used || gizmo_.dragging()) return;
     }
     if (hovered && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
@@ -153,6 +170,13 @@ void EditorApp::handleShortcuts() {
         if (auto err = editor_.duplicateNodes(editor_.selection())) setMessage(*err);
     }
     if (!ctrl && ImGui::IsKeyPressed(GLFW_KEY_B)) brushPanel_.toggle();
+    if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_B)) addBookmark();
+    for (int k = 1; k <= 9; ++k)
+        if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_0 + k)) goToBookmark(static_cast<size_t>(k - 1));
+    // Viewport shading, as Maya's number keys: 5 the style, 6 the framework alone, 7 flat colour, 8 the
+    // control overlay.
+    for (int k = 5; k <= 8; ++k)
+        if (!ctrl && ImGui::IsKeyPressed(GLFW_KEY_0 + k)) setShading(static_cast<Shading>(k - 5));
     if (!ctrl && ImGui::IsKeyPressed(GLFW_KEY_Q)) setTool(GizmoMode::Select);
     if (!ctrl && ImGui::IsKeyPressed(GLFW_KEY_W)) setTool(GizmoMode::Move);
     if (!ctrl && ImGui::IsKeyPressed(GLFW_KEY_E)) setTool(GizmoMode::Rotate);

@@ -5,6 +5,7 @@
 #include "edit/rename_command.h"
 #include "gizmo_overlay.h"
 #include "headless.h"
+#include "item_rects.h"
 #include "style/material_decl.h"
 
 #define GLFW_INCLUDE_NONE
@@ -86,6 +87,20 @@ void EditorApp::drawMenu() {
         }
         if (ImGui::MenuItem("Orthographic", nullptr, camera_.orthographic))
             camera_.orthographic = !camera_.orthographic, sceneDirty_ = true;
+        drawBookmarksMenu();
+        if (ImGui::BeginMenu("Shading")) {
+            for (Shading sh : {Shading::Style, Shading::Framework, Shading::FlatColour, Shading::Controls}) {
+                const std::string key = std::to_string(5 + static_cast<int>(sh));
+                if (ImGui::MenuItem(shadingName(sh), key.c_str(), shading_ == sh)) setShading(sh);
+            }
+            ImGui::TextDisabled("(the control overlay shows the brush's channel)");
+            ImGui::EndMenu();
+        }
+        if (ImGui::MenuItem("Middle-drag orbits (Blender)", nullptr, settings_.middleDragOrbits))
+            settings_.middleDragOrbits = !settings_.middleDragOrbits;
+        if (ImGui::IsItemHovered())
+            ImGui::SetTooltip("On: middle-drag orbits, Shift+middle-drag pans, Ctrl+middle-drag dollies.\n"
+                              "Alt+left/middle/right drag (Maya) works either way.");
         ImGui::EndMenu();
     }
     if (ImGui::BeginMenu("Help")) {
@@ -150,6 +165,30 @@ void EditorApp::drawQualityMenu() {
     ImGui::EndMenu();
 }
 
+std::vector<int> EditorApp::outlinerSelection(const ui::OutlinerActions& a) {
+    const int clicked = *a.select;
+    const auto& rows = a.rows;
+    auto row = [&](int node) { return std::find(rows.begin(), rows.end(), node) - rows.begin(); };
+    if (a.range && outlinerAnchor_ >= 0 && static_cast<size_t>(row(outlinerAnchor_)) < rows.size()) {
+        // Shift: the rows from the anchor to the clicked one, the clicked one last (the active node).
+        auto lo = std::min(row(outlinerAnchor_), row(clicked)),
+             hi = std::max(row(outlinerAnchor_), row(clicked));
+        std::vector<int> sel(rows.begin() + lo, rows.begin() + hi + 1);
+        sel.erase(std::remove(sel.begin(), sel.end(), clicked), sel.end());
+        sel.push_back(clicked);
+        return sel;
+    }
+    outlinerAnchor_ = clicked;
+    if (!a.toggle) return {clicked};
+    std::vector<int> sel = editor_.selection();
+    auto it = std::find(sel.begin(), sel.end(), clicked);
+    if (it != sel.end())
+        sel.erase(it);
+    else
+        sel.push_back(clicked);
+    return sel;
+}
+
 void EditorApp::drawLeftPanel(float top, float height) {
     // Side panels follow the window's height and keep the width the artist drags them to.
     const ImGuiViewport* vp = ImGui::GetMainViewport();
@@ -158,18 +197,11 @@ void EditorApp::drawLeftPanel(float top, float height) {
     ImGui::SetNextWindowSizeConstraints(ImVec2(180, height),
                                         ImVec2(std::max(vp->WorkSize.x * 0.35f, 180.0f), height));
     ImGui::Begin("Scene", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse);
+    ui::noteWindow("panel/left");
     if (ImGui::IsWindowHovered() || ImGui::IsWindowFocused()) leftW_ = ImGui::GetWindowWidth();
     if (ImGui::CollapsingHeader("Outliner", ImGuiTreeNodeFlags_DefaultOpen)) {
         ui::OutlinerActions a = ui::drawOutliner(scene_, editor_.selection());
-        if (a.select) {
-            std::vector<int> sel = a.additive ? editor_.selection() : std::vector<int>{};
-            auto it = std::find(sel.begin(), sel.end(), *a.select);
-            if (it != sel.end())
-                sel.erase(it);
-            else
-                sel.push_back(*a.select);
-            editor_.setSelection(sel);
-        }
+        if (a.select) editor_.setSelection(outlinerSelection(a));
         if (a.toggleVisible)
             editor_.setVisible(*a.toggleVisible,
                                !scene_.nodes[static_cast<size_t>(*a.toggleVisible)].visible);
@@ -319,7 +351,9 @@ void EditorApp::drawRightPanel(float top, float height) {
     ImGui::Begin("Style", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse);
     if (ImGui::IsWindowHovered() || ImGui::IsWindowFocused()) rightW_ = ImGui::GetWindowWidth();
     if (ImGui::BeginTabBar("tabs")) {
-        if (ImGui::BeginTabItem("Style")) {
+        const bool tabStyle = ImGui::BeginTabItem("Style");
+        ui::noteItem("tab/Style");
+        if (tabStyle) {
             const StyleDecl* style = findStyle(scene_.stylization.style);
             if (ImGui::BeginCombo("Style", style ? style->label.c_str() : "?")) {
                 for (const auto& s : styleDecls())
@@ -342,18 +376,24 @@ void EditorApp::drawRightPanel(float top, float height) {
             if (style) ui::drawSceneControls(*style, scene_.stylization.controls);
             ImGui::EndTabItem();
         }
-        if (ImGui::BeginTabItem("Presets")) {
+        const bool tabPresets = ImGui::BeginTabItem("Presets");
+        ui::noteItem("tab/Presets");
+        if (tabPresets) {
             PresetBrowserHooks hooks{
                 [this](const std::string& p) { return thumbnailTexture(p); },
                 [this](const StylePreset& pr, const std::string& p) { renderThumbnail(pr, p); }};
             presets_.draw(editor_, hooks);
             ImGui::EndTabItem();
         }
-        if (ImGui::BeginTabItem("Paint")) {
+        const bool tabPaint = ImGui::BeginTabItem("Paint");
+        ui::noteItem("tab/Paint");
+        if (tabPaint) {
             brushPanel_.draw(editor_, findStyle(scene_.stylization.style));
             ImGui::EndTabItem();
         }
-        if (ImGui::BeginTabItem("Debug")) {
+        const bool tabDebug = ImGui::BeginTabItem("Debug");
+        ui::noteItem("tab/Debug");
+        if (tabDebug) {
             ui::DebugActions a = ui::drawDebugPanel(report(), debug_);
             for (const auto& [name, on] : a.passToggles)
                 renderer_.graph().setEnabled(name, on), sceneDirty_ = true;
@@ -411,7 +451,7 @@ void EditorApp::drawViewport(float left, float top, float width, float height) {
     }
     if (w > 0 && h > 0 && !brushPanel_.active()) {
         const ViewCamera cam = viewCamera(static_cast<int>(avail.x), static_cast<int>(avail.y));
-        if (auto g = gizmo_.geometry(scene_, gizmo_.targetNode(editor_), cam))
+        if (auto g = gizmo_.geometry(scene_, gizmo_.targetNodes(editor_), cam))
             ui::drawGizmo(ImGui::GetWindowDrawList(), viewportOrigin_, avail, cam, gizmo_.mode, *g,
                           gizmoHover_);
     }
@@ -427,6 +467,7 @@ void EditorApp::drawModals() {
     ui::drawHelpWindow(showHelp_, std::string(EASEL_SOURCE_DIR) + "/docs");
     ui::drawWarningsWindow(showWarnings_, path_, scene_.warnings);
     if (auto chosen = browser_.draw()) {
+        settings_.lastFolder = std::filesystem::path(*chosen).parent_path().string();
         if (browserIntent_ == BrowserIntent::Open) {
             openFileInBackground(*chosen);
         } else if (browserIntent_ == BrowserIntent::SaveAs) {

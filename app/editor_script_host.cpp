@@ -3,8 +3,10 @@
 #include "edit/script.h"
 #include "io/files.h"
 #include "io/image.h"
+#include "item_rects.h"
 #include "scene/message.h"
 #include "sequence.h"
+#include "synthetic_input.h"
 
 #include <nlohmann/json.hpp>
 
@@ -15,6 +17,9 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <map>
+#include <thread>
+#include <variant>
 
 namespace easel::app {
 
@@ -142,12 +147,42 @@ class AppScriptHost : public ScriptHost {
                                     {"modified", app_.modified()},
                                     {"recentFiles", app_.recent_.files()},
                                     {"recoveryFile", app_.recovery_.ownPath()}};
+                // What the window shows and holds, for workflow tests that drive it with real events.
+                nlohmann::json selection = nlohmann::json::array(), marks = nlohmann::json::array();
+                for (int n : app_.editor_.selection())
+                    selection.push_back(app_.scene_.nodes[static_cast<size_t>(n)].name);
+                for (const auto& b : app_.scene_.viewBookmarks) marks.push_back(b.name);
+                const OrbitCamera& view = app_.camera_;
+                j["selection"] = selection;
+                j["undoSteps"] = app_.editor_.history().undoCount();
+                j["undoLabel"] = app_.editor_.history().undoLabel();
+                j["leftPanelWidth"] = app_.leftW_;
+                j["shading"] = EditorApp::shadingName(app_.shading_);
+                j["autoKey"] = app_.editor_.autoKey;
+                j["unkeyedPaint"] = app_.editor_.unkeyedPaint().size();
+                j["bookmarks"] = marks;
+                j["camera"] = {{"target", {view.target.x, view.target.y, view.target.z}},
+                               {"distance", view.distance},
+                               {"yaw", view.yaw},
+                               {"pitch", view.pitch}};
+                j["lookThrough"] = app_.lookThrough_;
+                j["fileDialog"] = app_.browser_.isOpen() ? app_.browser_.folder() : std::string();
+                j["brush"] = app_.brushPanel_.active();
+                j["widgets"] = ui::itemNames();
+                for (const std::string& w : ui::itemNames())
+                    if (auto r = ui::itemRect(w))
+                        j["widgetRects"][w] = {r->min.x, r->min.y, r->max.x, r->max.y};
+                j["pointer"] = {app_.pointerX_, app_.pointerY_};
+                const ImVec2 mouse = ImGui::GetIO().MousePos;
+                j["imguiMouse"] = {mouse.x, mouse.y};
+                j["frame"] = std::lround(app_.scene_.timeline.time * app_.scene_.timeline.fps);
                 std::ofstream out(p);
                 out << j.dump(2) << "\n";
                 if (!out) return "stats: cannot write '" + p + "'";
                 return std::nullopt;
             }
             if (op == "pointer") return pointer(command);
+            if (op == "input") return input(command);
             if (op == "tool") return tool(command);
             if (op == "drag") return drag(command);
             if (op == "slide") return slide(command);
@@ -334,16 +369,208 @@ class AppScriptHost : public ScriptHost {
         }
         if (!app_.brushPanel_.active())
             app_.brushPanel_.toggle(); // pointer events paint with the brush tool (B)
-        // The cursor goes where the first event is, so the viewport is hovered as under a real mouse.
-        // The window takes the input focus first (another window on the same display may hold it), as a
-        // window does when the artist clicks into it.
+        // Real events through the X server, as a mouse makes them: the pointer goes to the first position
+        // (one frame, so the viewport knows it is hovered), then every press, motion and release.
+        std::vector<SyntheticEvent> real;
+        for (const auto& e : events) {
+            real.push_back(moveTo(e.x, e.y));
+            if (e.kind != PointerEvent::Kind::Move)
+                real.push_back(button(1, e.kind == PointerEvent::Kind::Press));
+        }
+        return postAfterHover(real);
+    }
+
+    static SyntheticEvent moveTo(double x, double y) {
+        SyntheticEvent e;
+        e.kind = SyntheticEvent::Kind::Move, e.x = x, e.y = y;
+        return e;
+    }
+    static SyntheticEvent button(int b, bool down) {
+        SyntheticEvent e;
+        e.kind = SyntheticEvent::Kind::Button, e.button = b, e.down = down;
+        return e;
+    }
+    static SyntheticEvent key(const std::string& name, bool down) {
+        SyntheticEvent e;
+        e.kind = SyntheticEvent::Kind::Key, e.key = name, e.down = down;
+        return e;
+    }
+
+    // The window takes the input focus (another window on the display may hold it), as a window does when
+    // the artist clicks into it; then the events go to the X server.
+    EditError postReal(const std::vector<SyntheticEvent>& events) {
         glfwFocusWindow(app_.window_.window());
         glfwPollEvents();
-        glfwSetCursorPos(app_.window_.window(), events.front().x, events.front().y);
-        glfwPollEvents();
+        return postEvents(app_.window_.window(), events);
+    }
+
+    // Moves the pointer to the first event's position and runs a frame there, then posts the rest: the next
+    // frame takes them all (one frame's input, in order).
+    EditError postAfterHover(const std::vector<SyntheticEvent>& events) {
+        if (events.empty()) return std::nullopt;
+        if (auto err = postReal({events.front()})) return err;
+        afterCommand();
         app_.pointerQueue_.clear();
-        for (const auto& e : events) app_.queuePointer(e.kind, e.x, e.y);
-        return std::nullopt;
+        return postReal(std::vector<SyntheticEvent>(events.begin() + 1, events.end()));
+    }
+
+    // Where an input event's "move" goes: [u, v] in the viewport (0..1), or the name of a widget drawn in the
+    // last frame (ui/item_rects.h) for its centre, or {"widget":NAME,"dx":px,"dy":px} for a point offset
+    // from its centre (or "edge":"right" for a point on its right edge).
+    std::variant<glm::dvec2, std::string> eventPosition(const nlohmann::json& at, size_t n) {
+        if (at.is_array() && at.size() == 2 && at[0].is_number() && at[1].is_number()) {
+            const double u = at[0].get<double>(), v = at[1].get<double>();
+            if (auto err = checkViewPoint(u, v, n)) return *err;
+            return glm::dvec2(app_.viewportOrigin_.x + u * app_.viewportSize_.x,
+                              app_.viewportOrigin_.y + v * app_.viewportSize_.y);
+        }
+        std::string name;
+        double dx = 0.0, dy = 0.0;
+        bool rightEdge = false;
+        if (at.is_string()) {
+            name = at.get<std::string>();
+        } else if (at.is_object() && at.contains("widget") && at["widget"].is_string()) {
+            name = at["widget"].get<std::string>();
+            dx = at.value("dx", 0.0), dy = at.value("dy", 0.0);
+            rightEdge = at.value("edge", std::string()) == "right";
+        } else {
+            return "event " + std::to_string(n) +
+                   ": 'move' must be [u, v], a widget name or {\"widget\":NAME}";
+        }
+        auto r = ui::itemRect(name);
+        if (!r) {
+            std::string names;
+            for (const auto& k : ui::itemNames()) names += (names.empty() ? "" : ", ") + k;
+            return "event " + std::to_string(n) + ": no widget '" + name +
+                   "' in the window (there are: " + names + ")";
+        }
+        const ImVec2 c = r->centre();
+        return glm::dvec2((rightEdge ? r->max.x - 1.0 : c.x) + dx, c.y + dy);
+    }
+
+    // {"op":"input","events":[...],"frame_ms":MS}: real mouse and keyboard events through the X server, in
+    // order. Each event is one of {"move":AT} (AT: [u, v] in the viewport, a widget name, or
+    // {"widget":NAME,"dx":..,"dy":..,"edge":"right"}), {"press":B}, {"release":B}, {"click":B} (B: "left",
+    // "middle", "right"), {"scroll":N} (wheel notches, + away from the user), {"key":K} (a tap),
+    // {"key_down":K}, {"key_up":K} (K: an X keysym name: "Return", "Shift_L", "Control_L", "F12", "w"),
+    // {"wait":MS} and {"frames":N} (N editor frames run between events). A click and a key tap take a frame
+    // between press and release, as a hand does. With "frame_ms" every frame takes at least MS
+    // milliseconds (a loaded machine) and the events arrive from another connection while frames run, as
+    // a hand goes on moving during a slow frame; "frames" cannot be used then.
+    EditError input(const nlohmann::json& command) {
+        if (!command.contains("events") || !command["events"].is_array() || command["events"].empty())
+            return std::string("field 'events' must be a non-empty array");
+        const int frameMs = command.value("frame_ms", 0);
+        if (frameMs < 0 || frameMs > 10000) return std::string("field 'frame_ms' must be 0..10000");
+        static const std::map<std::string, int> buttons = {{"left", 1}, {"middle", 2}, {"right", 3}};
+        size_t n = 0; // the event being read
+        // Chunks of events separated by frames to run. A move's position is found when its chunk is posted,
+        // from the frame just drawn (a widget may have moved since the script started).
+        struct Pending {
+            SyntheticEvent event;
+            nlohmann::json at; // a move's target
+            size_t index = 0;
+        };
+        std::vector<std::pair<std::vector<Pending>, int>> chunks(1);
+        auto add = [&](SyntheticEvent e, nlohmann::json at = nullptr) {
+            chunks.back().first.push_back({std::move(e), std::move(at), n});
+        };
+        auto resolve = [&](const std::vector<Pending>& pending,
+                           std::vector<SyntheticEvent>& out) -> EditError {
+            for (const Pending& p : pending) {
+                SyntheticEvent e = p.event;
+                if (!p.at.is_null()) {
+                    auto pos = eventPosition(p.at, p.index);
+                    if (auto* err = std::get_if<std::string>(&pos)) return *err;
+                    e.x = std::get<glm::dvec2>(pos).x, e.y = std::get<glm::dvec2>(pos).y;
+                }
+                out.push_back(e);
+            }
+            return std::nullopt;
+        };
+        auto frames = [&](int count) { chunks.back().second += count, chunks.emplace_back(); };
+        for (const auto& e : command["events"]) {
+            ++n;
+            const std::string where = "event " + std::to_string(n);
+            if (!e.is_object() || e.size() != 1) return where + ": must be an object with one field";
+            const std::string kind = e.begin().key();
+            const nlohmann::json& v = e.begin().value();
+            if (kind == "move") {
+                if (auto p = eventPosition(v, n);
+                    std::holds_alternative<std::string>(p) && !v.is_string() && !v.is_object())
+                    return std::get<std::string>(p); // malformed (a widget may appear later)
+                add(moveTo(0.0, 0.0), v);
+            } else if (kind == "press" || kind == "release" || kind == "click") {
+                const std::string b = v.is_string() ? v.get<std::string>() : std::string();
+                auto it = buttons.find(b);
+                if (it == buttons.end()) return where + ": button '" + b + "' is not left, middle or right";
+                if (kind == "click") {
+                    add(button(it->second, true));
+                    if (frameMs == 0) frames(1);
+                    add(button(it->second, false));
+                } else {
+                    add(button(it->second, kind == "press"));
+                }
+            } else if (kind == "scroll") {
+                if (!v.is_number_integer() || std::abs(v.get<int>()) > 100)
+                    return where + ": 'scroll' must be a whole number of notches, -100..100";
+                for (int i = 0; i < std::abs(v.get<int>()); ++i) {
+                    add(button(v.get<int>() > 0 ? 4 : 5, true));
+                    add(button(v.get<int>() > 0 ? 4 : 5, false));
+                }
+            } else if (kind == "key" || kind == "key_down" || kind == "key_up") {
+                if (!v.is_string() || v.get<std::string>().empty()) return where + ": the key must be a name";
+                if (kind != "key_up") add(key(v.get<std::string>(), true));
+                if (kind == "key" && frameMs == 0) frames(1);
+                if (kind != "key_down") add(key(v.get<std::string>(), false));
+            } else if (kind == "wait") {
+                if (!v.is_number_integer() || v.get<int>() < 0 || v.get<int>() > 10000)
+                    return where + ": 'wait' must be 0..10000 milliseconds";
+                SyntheticEvent w;
+                w.kind = SyntheticEvent::Kind::Wait, w.waitMs = v.get<int>();
+                add(w);
+            } else if (kind == "frames") {
+                if (frameMs > 0) return where + ": 'frames' cannot be used with 'frame_ms'";
+                if (!v.is_number_integer() || v.get<int>() < 0 || v.get<int>() > 1000)
+                    return where + ": 'frames' must be 0..1000";
+                frames(v.get<int>());
+            } else {
+                return where + ": unknown event '" + kind +
+                       "' (move, press, release, click, scroll, key, key_down, key_up, wait, frames)";
+            }
+        }
+        afterCommand(); // the layout the positions are found in is the one on screen
+        if (frameMs == 0) {
+            for (const auto& [pending, after] : chunks) {
+                std::vector<SyntheticEvent> events;
+                if (auto err = resolve(pending, events)) return err;
+                if (auto err = postReal(events)) return err;
+                for (int i = 0; i < after; ++i) afterCommand();
+            }
+            return std::nullopt; // the script runner's frame after the command takes the last events
+        }
+        std::vector<SyntheticEvent> all;
+        for (const auto& c : chunks)
+            if (auto err = resolve(c.first, all)) return err;
+        glfwFocusWindow(app_.window_.window());
+        glfwPollEvents();
+        EventPoster poster(app_.window_.window(), std::move(all));
+        const auto slowFrame = [&] {
+            const auto start = Clock::now();
+            afterCommand();
+            std::this_thread::sleep_until(start + std::chrono::milliseconds(frameMs));
+        };
+        while (!poster.done()) slowFrame();
+        auto err = poster.join();
+        XSyncWindowDisplay();
+        slowFrame(); // the events that arrived during the last frame
+        return err;
+    }
+
+    void XSyncWindowDisplay() {
+        // What the poster's connection sent is handled by the server; a round trip on the window's own
+        // connection brings the resulting events into its queue.
+        postEvents(app_.window_.window(), {});
     }
 
     // {"op":"tool","tool":"select"|"move"|"rotate"|"scale"}: as Q / W / E / R.
@@ -377,8 +604,9 @@ class AppScriptHost : public ScriptHost {
             return std::string("field 'pixels' must be [dx, dy]");
         const glm::vec2 by(px[0].get<float>(), px[1].get<float>());
         if (!std::isfinite(by.x) || !std::isfinite(by.y)) return std::string("field 'pixels' is not finite");
-        const int node = app_.gizmo_.targetNode(app_.editor_);
-        if (node < 0) return std::string("no handles: pick move, rotate or scale and select a node first");
+        const std::vector<int> node = app_.gizmo_.targetNodes(app_.editor_);
+        if (node.empty())
+            return std::string("no handles: pick move, rotate or scale and select a node first");
         const ImVec2 size = app_.viewportSize_;
         const ViewCamera cam = app_.viewCamera(static_cast<int>(size.x), static_cast<int>(size.y));
         auto g = app_.gizmo_.geometry(app_.scene_, node, cam);
@@ -411,17 +639,13 @@ class AppScriptHost : public ScriptHost {
         if (!press) return "handle '" + h + "' cannot be picked in this view";
         const glm::vec2 origin(app_.viewportOrigin_.x, app_.viewportOrigin_.y), extent(size.x, size.y);
         const glm::vec2 start = origin + *press * extent;
-        glfwFocusWindow(app_.window_.window());
-        glfwPollEvents();
-        glfwSetCursorPos(app_.window_.window(), start.x, start.y);
-        glfwPollEvents();
-        app_.pointerQueue_.clear();
-        app_.queuePointer(PointerEvent::Kind::Press, start.x, start.y);
+        std::vector<SyntheticEvent> real = {moveTo(start.x, start.y), button(1, true)};
         for (int k = 1; k <= 4; ++k) {
             glm::vec2 p = start + by * (static_cast<float>(k) / 4.0f);
-            app_.queuePointer(k < 4 ? PointerEvent::Kind::Move : PointerEvent::Kind::Release, p.x, p.y);
+            real.push_back(moveTo(p.x, p.y));
         }
-        return std::nullopt;
+        real.push_back(button(1, false));
+        return postAfterHover(real);
     }
 
     // {"op":"slide","param":NAME,"values":[v, ...]}: a style (or framework) parameter's slider dragged

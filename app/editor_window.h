@@ -13,6 +13,7 @@
 #include "edit/editor.h"
 #include "edit/gizmo.h"
 #include "edit/pointer_stroke.h"
+#include "editor_settings.h"
 #include "file_browser.h"
 #include "gpu/context.h"
 #include "io/preset/preset_file.h"
@@ -177,6 +178,25 @@ class EditorApp {
     bool askDiscard_ = false, askOverwrite_ = false, askStopRender_ = false, quit_ = false;
     std::string title_;
     float leftW_ = 300.0f, rightW_ = 390.0f; // side panel widths (the artist can drag them)
+    // Preferences kept between runs (editor_settings.h): written when one changed and no button is held.
+    EditorSettings settings_, savedSettings_;
+    std::string settingsPath_;
+    void syncSettings();
+    // Where a file dialog opens: the scene's folder, else the last folder a file was opened from or saved
+    // to, else the home folder.
+    std::string startFolder() const;
+    // The outliner's click (plain, Ctrl toggles, Shift extends from the anchor) as the new selection.
+    std::vector<int> outlinerSelection(const ui::OutlinerActions& a);
+    int outlinerAnchor_ = -1;
+    // View > Shading: what the viewport shows (a view setting; the scene is unchanged).
+    enum class Shading { Style, Framework, FlatColour, Controls };
+    Shading shading_ = Shading::Style;
+    void setShading(Shading s);
+    static const char* shadingName(Shading s);
+    // View > Bookmarks: named editor views saved with the scene (each add or delete one undo step).
+    void addBookmark();
+    void goToBookmark(size_t index);
+    void drawBookmarksMenu();
     bool showHelp_ = false, showWarnings_ = false;
     std::deque<float> frameTimes_;              // the last rendered frames, for the debug panel's graph
     size_t redraws_ = 0;                        // frames that rendered or re-presented the viewport
@@ -196,6 +216,8 @@ class EditorApp {
         double x, y;
     };
     std::vector<RawPointer> pointerQueue_;
+    double pointerX_ = 0.0, pointerY_ = 0.0; // where the last cursor motion event put the pointer
+    bool pointerSeen_ = false;
     PointerStroke pointerStroke_;
     TransformGizmo gizmo_;                       // W / E / R handles on the active node (Q: select)
     GizmoHandle gizmoHover_ = GizmoHandle::None; // the handle under the cursor, drawn highlighted

@@ -1,5 +1,7 @@
 #include "file_browser.h"
 
+#include "item_rects.h"
+
 #include <imgui.h>
 
 #include <algorithm>
@@ -98,8 +100,10 @@ std::optional<std::string> FileBrowser::draw() {
         std::string enter;
         for (const auto& [name, folder] : entries_) {
             std::string label = folder ? "[" + name + "]" : name;
-            if (ImGui::Selectable(label.c_str(), !folder && name == name_,
-                                  ImGuiSelectableFlags_AllowDoubleClick)) {
+            const bool clicked = ImGui::Selectable(label.c_str(), !folder && name == name_,
+                                                   ImGuiSelectableFlags_AllowDoubleClick);
+            noteItem("file/" + label);
+            if (clicked) {
                 if (folder) {
                     enter = (fs::path(dir_) / name).string();
                     break;
@@ -113,16 +117,26 @@ std::optional<std::string> FileBrowser::draw() {
         char buf[512];
         std::strncpy(buf, name_.c_str(), sizeof buf - 1);
         buf[sizeof buf - 1] = '\0';
-        if (ImGui::InputText("File name", buf, sizeof buf)) name_ = buf;
+        if (ImGui::IsWindowAppearing() && saving_) ImGui::SetKeyboardFocusHere(); // type a name at once
+        // Enter confirms, in the name field or anywhere in the dialog but the path field (which goes there).
+        bool confirm = ImGui::InputText("File name", buf, sizeof buf, ImGuiInputTextFlags_EnterReturnsTrue);
+        name_ = buf;
+        noteItem("file/name");
         if (!error_.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", error_.c_str());
-        if (ImGui::Button(saving_ ? "Save" : "Open") && !name_.empty()) {
+        confirm |= ImGui::Button(saving_ ? "Save" : "Open");
+        noteItem("file/confirm");
+        confirm |= !entered && !ImGui::IsAnyItemActive() &&
+                   (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter)) ||
+                    ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_KeyPadEnter)));
+        if (confirm && !name_.empty()) {
             // A typed absolute path is taken as it is; a name is in the folder shown.
             fs::path typed(name_);
             chosen = (typed.is_absolute() ? typed : fs::path(dir_) / typed).lexically_normal().string();
         }
         ImGui::SameLine();
-        if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape)))
-            visible_ = false;
+        const bool cancel = ImGui::Button("Cancel");
+        noteItem("file/cancel");
+        if (cancel || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) visible_ = false;
         if (chosen) visible_ = false;
         if (!visible_) ImGui::CloseCurrentPopup();
         ImGui::EndPopup();

@@ -1,5 +1,7 @@
 #include "material_panel.h"
 
+#include "item_rects.h"
+
 #include <algorithm>
 #include <set>
 
@@ -131,6 +133,7 @@ void MaterialPanel::drawPresets(Editor& editor, int index, const MaterialPanelHo
                               : ImTextureID{};
         bool clicked = tex ? ImGui::ImageButton(tex, ImVec2(cell, cell))
                            : ImGui::Button(e.name.c_str(), ImVec2(cell + 8, cell + 8));
+        ui::noteItem("material-preset/" + e.name);
         if (ImGui::IsItemHovered())
             ImGui::SetTooltip("%s [%s]%s\nclick: apply to the selection (Ctrl+Z undoes it)\nright-click: "
                               "re-render, rename, "

@@ -84,8 +84,11 @@ void drawSceneControls(const StyleDecl& style, const Stylization::Controls& cont
 
 // ---- scene ----
 struct OutlinerActions {
+    // A row clicked: alone it selects the node only; with Ctrl it toggles the node in the selection; with
+    // Shift it selects every row from the last row clicked without Shift (the anchor) to this one.
     std::optional<int> select;
-    bool additive = false;
+    bool toggle = false, range = false;
+    std::vector<int> rows; // the nodes in the order their rows are shown
     std::optional<int> toggleVisible;
     std::optional<std::pair<int, std::string>> rename;
     std::optional<int> frame;

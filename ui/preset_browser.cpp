@@ -1,5 +1,7 @@
 #include "preset_browser.h"
 
+#include "item_rects.h"
+
 #include "style/style.h"
 
 #include <algorithm>
@@ -43,6 +45,7 @@ void PresetBrowser::draw(Editor& editor, const PresetBrowserHooks& hooks) {
         bool clicked =
             tex ? ImGui::ImageButton(tex, ImVec2(cell - 8, cell - 8))
                 : ImGui::Button(e.error.empty() ? "(no thumbnail)" : "(refused)", ImVec2(cell, cell));
+        ui::noteItem("preset/" + e.name);
         // One behaviour for style and material presets: a click applies (one undo step) and selects.
         if (clicked) {
             selected_ = e.id;

@@ -1,3 +1,4 @@
+#include "item_rects.h"
 #include "panels.h"
 
 #include <glm/gtc/quaternion.hpp>
@@ -26,9 +27,12 @@ void drawNode(const Scene& scene, int n, const std::vector<int>& selection, Outl
                                           : "";
     std::string label = (node.name.empty() ? "node " + std::to_string(n) : node.name) + kind;
     bool open = ImGui::TreeNodeEx("##node", flags, "%s", label.c_str());
+    noteItem("outliner/" + label);
+    a.rows.push_back(n);
     if (ImGui::IsItemClicked() && !ImGui::IsItemToggledOpen()) {
         a.select = n;
-        a.additive = ImGui::GetIO().KeyCtrl || ImGui::GetIO().KeyShift;
+        a.toggle = ImGui::GetIO().KeyCtrl;
+        a.range = ImGui::GetIO().KeyShift;
     }
     if (ImGui::IsItemHovered() && ImGui::IsMouseDoubleClicked(0)) a.frame = n;
     if (ImGui::BeginPopupContextItem("ctx")) {
@@ -69,6 +73,7 @@ std::optional<TransformEdit> drawTransform(const Scene& scene, int node) {
     }
     bool changed = false, commit = false;
     changed |= ImGui::DragFloat3("Translate", &t.translation.x, 0.01f);
+    noteItem("attributes/translate");
     commit |= ImGui::IsItemDeactivatedAfterEdit();
     glm::vec3 euler = glm::degrees(glm::eulerAngles(t.rotation));
     if (ImGui::DragFloat3("Rotate (deg)", &euler.x, 0.5f)) {

@@ -1,5 +1,7 @@
 #include "timeline_panel.h"
 
+#include "item_rects.h"
+
 #include "scene/keyframes.h"
 
 #include <imgui.h>
@@ -133,6 +135,13 @@ void TimelinePanel::draw(Editor& editor, const std::string& paramTarget, const s
     ImGui::SetNextItemWidth(90);
     ImGui::Combo("##interp", &interpolation_, interps, 3);
     auto interp = static_cast<Interpolation>(interpolation_);
+    sameLineIfFits(buttonWidth("Auto key") + ImGui::GetFrameHeight());
+    ImGui::Checkbox("Auto key", &editor.autoKey);
+    ui::noteItem("timeline/autokey");
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip(
+            "On: painting a control map that has keys also keys it at this frame (one undo step).\n"
+            "Off: such paint lasts only until the frame changes, unless you key it.");
     sameLineIfFits(buttonWidth("Key paint"));
     if (ImGui::Button("Key paint")) {
         auto err = editor.setPaintKeys(std::nullopt, interp);
@@ -155,6 +164,11 @@ void TimelinePanel::draw(Editor& editor, const std::string& paramTarget, const s
             auto err = editor.deleteParamKey(paramTarget, paramName);
             message_ = err ? *err : "";
         }
+    }
+    if (!editor.unkeyedPaint().empty()) {
+        const char* warn = "Unkeyed paint: changing the frame loses it (Key paint keeps it)";
+        sameLineIfFits(ImGui::CalcTextSize(warn).x);
+        ImGui::TextColored(ImVec4(1, 0.35f, 0.3f, 1), "%s", warn);
     }
     if (!message_.empty()) {
         sameLineIfFits(ImGui::CalcTextSize(message_.c_str()).x);

@@ -81,6 +81,23 @@ class NodeCommand : public StateCommand<NodeState> {
     int node_;
 };
 
+// The scene's view bookmarks (View > Bookmarks: add, rename, delete).
+class BookmarksCommand : public StateCommand<std::vector<Scene::ViewBookmark>> {
+  public:
+    using StateCommand::StateCommand;
+    size_t bytes() const override {
+        size_t b = sizeof(*this) + label_.capacity();
+        for (const auto* v : {&before_, &after_})
+            for (const auto& m : *v) b += sizeof(m) + m.name.capacity();
+        return b;
+    }
+
+  private:
+    void put(Scene& scene, SceneChanges&, const std::vector<Scene::ViewBookmark>& marks) override {
+        scene.viewBookmarks = marks;
+    }
+};
+
 // Sets, replaces or deletes one paint key (nullopt = no key at that time).
 class PaintKeyCommand : public StateCommand<std::optional<PaintKey>> {
   public:

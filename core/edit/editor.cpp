@@ -165,8 +165,8 @@ bool Editor::endStroke() {
     lastPx_.reset();
     auto deltas = recorder_.finish(scene_);
     if (deltas.empty()) return false;
-    history_.record(std::make_unique<PaintCommand>("Paint " + std::string(controlChannelName(brush.channel)),
-                                                   std::move(deltas)));
+    recordPaint(std::make_unique<PaintCommand>("Paint " + std::string(controlChannelName(brush.channel)),
+                                               std::move(deltas)));
     return true;
 }
 
@@ -191,7 +191,7 @@ EditError Editor::flood(ControlChannel channel, float value) {
                                 scene_.meshes[static_cast<size_t>(d.mesh)]
                                     .primitives[static_cast<size_t>(d.primitive)]
                                     .vertexCount());
-    history_.record(std::move(cmd));
+    recordPaint(std::move(cmd));
     return std::nullopt;
 }
 
@@ -246,10 +246,55 @@ EditError Editor::setVertexValues(int node, ControlChannel channel, const std::v
         if (!d.vertices.empty()) deltas.push_back(std::move(d));
     }
     if (deltas.empty()) return std::nullopt;
-    history_.execute(std::make_unique<PaintCommand>("Paint " + std::string(controlChannelName(channel)),
-                                                    std::move(deltas)),
-                     scene_, changes_);
+    auto cmd = std::make_unique<PaintCommand>("Paint " + std::string(controlChannelName(channel)),
+                                              std::move(deltas));
+    cmd->apply(scene_, changes_);
+    recordPaint(std::move(cmd));
     return std::nullopt;
+}
+
+std::vector<Editor::UnkeyedPaint> Editor::keyedMapsOf(const std::vector<PaintDelta>& deltas) const {
+    std::vector<UnkeyedPaint> out;
+    for (const PaintDelta& d : deltas) {
+        const Primitive& prim =
+            scene_.meshes[static_cast<size_t>(d.mesh)].primitives[static_cast<size_t>(d.primitive)];
+        if (prim.keys.maps[static_cast<size_t>(d.map)].empty()) continue;
+        UnkeyedPaint u{d.mesh, d.primitive, d.map};
+        if (std::find(out.begin(), out.end(), u) == out.end()) out.push_back(u);
+    }
+    return out;
+}
+
+void Editor::recordPaint(std::unique_ptr<PaintCommand> cmd) {
+    // The paint is in the scene already. Maps that have keys lose an unkeyed change at the next frame
+    // change: auto-key keys them at the current time in the same step, or the change is reported.
+    const std::vector<UnkeyedPaint> keyed = keyedMapsOf(cmd->deltas());
+    if (keyed.empty()) {
+        history_.record(std::move(cmd));
+        return;
+    }
+    if (!autoKey) {
+        for (const UnkeyedPaint& u : keyed)
+            if (std::find(unkeyed_.begin(), unkeyed_.end(), u) == unkeyed_.end()) unkeyed_.push_back(u);
+        history_.record(std::move(cmd));
+        return;
+    }
+    const double t = scene_.timeline.time;
+    auto all = std::make_unique<CompositeCommand>(cmd->label() + " (auto-key)");
+    all->add(std::move(cmd));
+    for (const UnkeyedPaint& u : keyed) {
+        const Primitive& prim =
+            scene_.meshes[static_cast<size_t>(u.mesh)].primitives[static_cast<size_t>(u.primitive)];
+        const auto& keys = prim.keys.maps[static_cast<size_t>(u.map)];
+        std::optional<PaintKey> before;
+        Interpolation interp = Interpolation::Linear;
+        if (auto i = findPaintKey(keys, t)) before = keys[*i], interp = keys[*i].interpolation;
+        auto key = std::make_unique<PaintKeyCommand>(u.mesh, u.primitive, u.map, t, std::move(before),
+                                                     makePaintKey(prim, u.map, t, interp));
+        key->apply(scene_, changes_);
+        all->add(std::move(key));
+    }
+    history_.record(std::move(all));
 }
 
 EditError Editor::reset(ControlChannel channel) {
@@ -260,7 +305,7 @@ EditError Editor::reset(ControlChannel channel) {
     auto cmd = std::make_unique<PaintCommand>("Reset " + std::string(controlChannelName(channel)),
                                               std::move(deltas));
     for (const auto& d : cmd->deltas()) changes_.markPainted(d.range());
-    history_.record(std::move(cmd));
+    recordPaint(std::move(cmd));
     return std::nullopt;
 }
 
@@ -361,6 +406,35 @@ EditError Editor::setTransform(int node, const Transform& t) {
                                                    NodeCommand::State{n.transform, n.visible},
                                                    NodeCommand::State{t, n.visible}),
                      scene_, changes_);
+    return std::nullopt;
+}
+
+EditError Editor::setViewBookmarks(std::vector<Scene::ViewBookmark> marks, const std::string& label) {
+    for (const auto& m : marks)
+        if (m.name.empty()) return std::string("a bookmark needs a name");
+    history_.execute(std::make_unique<BookmarksCommand>(label, scene_.viewBookmarks, std::move(marks)),
+                     scene_, changes_);
+    return std::nullopt;
+}
+
+EditError Editor::setTransforms(const std::vector<std::pair<int, Transform>>& edits,
+                                const std::string& label) {
+    if (edits.empty()) return std::nullopt;
+    for (const auto& [node, t] : edits) {
+        if (node < 0 || static_cast<size_t>(node) >= scene_.nodes.size())
+            return "no node " + std::to_string(node);
+        if (!finiteTransform(t)) return std::string("transform has a non-finite component");
+    }
+    const std::string name = edits.size() == 1 ? scene_.nodes[static_cast<size_t>(edits.front().first)].name
+                                               : std::to_string(edits.size()) + " objects";
+    auto cmd = std::make_unique<CompositeCommand>(label + " " + name);
+    for (const auto& [node, t] : edits) {
+        const Node& n = scene_.nodes[static_cast<size_t>(node)];
+        cmd->add(std::make_unique<NodeCommand>(label + " " + n.name, node,
+                                               NodeCommand::State{n.transform, n.visible},
+                                               NodeCommand::State{t, n.visible}));
+    }
+    history_.execute(std::move(cmd), scene_, changes_);
     return std::nullopt;
 }
 
@@ -580,6 +654,10 @@ EditError Editor::setPaintKeys(std::optional<ControlMap> map, Interpolation inte
         }
     }
     history_.execute(std::move(cmd), scene_, changes_);
+    std::erase_if(unkeyed_, [&](const UnkeyedPaint& u) {
+        return std::find(done.begin(), done.end(), std::make_pair(u.mesh, u.primitive)) != done.end() &&
+               (!map || *map == u.map);
+    });
     return std::nullopt;
 }
 
@@ -650,6 +728,7 @@ EditError Editor::deleteParamKey(const std::string& target, const std::string& n
 
 void Editor::setTime(double seconds) {
     if (!std::isfinite(seconds)) return;
+    if (seconds != scene_.timeline.time) unkeyed_.clear(); // the keys' values replace the unkeyed paint
     scene_.timeline.time = seconds;
     changes_.markTime();
     evaluateKeys();

@@ -19,11 +19,14 @@
 #include "scene/camera_view.h"
 #include "scene/scene.h"
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 namespace easel {
+
+class PaintCommand;
 
 struct StylePreset;
 
@@ -93,6 +96,11 @@ class Editor {
     EditError setMaterialParam(int index, const std::string& name, ParamValue value,
                                std::string* warning = nullptr);
     EditError setTransform(int node, const Transform& t);
+    // The scene's view bookmarks, replaced as one step (names must not be empty).
+    EditError setViewBookmarks(std::vector<Scene::ViewBookmark> marks, const std::string& label);
+    // Several nodes' transforms as one step (a handle dragged on a multiple selection), labelled
+    // "<label> <node>" for one node and "<label> N objects" for more.
+    EditError setTransforms(const std::vector<std::pair<int, Transform>>& edits, const std::string& label);
     EditError setVisible(int node, bool visible);
     // Deletes the nodes and everything under them (one step; later nodes are renumbered, meshes and
     // materials stay so that undo is exact). Clears the selection.
@@ -111,6 +119,18 @@ class Editor {
                  Material material = {});
 
     // ---- keys (at the timeline's current time) ----
+    // Auto-key (on by default, as in Maya): a paint edit (stroke, flood, reset, vertex values) on a control
+    // map that has keys also keys that map at the current time, in the same undo step. Maps without keys
+    // are not animated and keep their paint either way.
+    bool autoKey = true;
+    struct UnkeyedPaint {
+        int mesh = -1, primitive = -1;
+        ControlMap map = ControlMap::Pigment;
+        friend bool operator==(const UnkeyedPaint&, const UnkeyedPaint&) = default;
+    };
+    // With auto-key off: keyed maps painted since the last frame change and not keyed since. The next frame
+    // change replaces their paint with the keys' values (the editor warns while this is not empty).
+    const std::vector<UnkeyedPaint>& unkeyedPaint() const { return unkeyed_; }
     // Keys the painted values of the selection: `map` only, or every map that is painted or keyed.
     EditError setPaintKeys(std::optional<ControlMap> map, Interpolation interp = Interpolation::Linear);
     EditError deletePaintKeys(std::optional<ControlMap> map);
@@ -131,6 +151,10 @@ class Editor {
 
   private:
     std::vector<PaintTarget> targetsFor(int hitNode) const;
+    std::vector<UnkeyedPaint> keyedMapsOf(const std::vector<PaintDelta>& deltas) const;
+    // Records a paint edit already in the scene, with its auto-keys (see autoKey).
+    void recordPaint(std::unique_ptr<PaintCommand> cmd);
+    std::vector<UnkeyedPaint> unkeyed_;
     void markDab(const DabResult& r);
     Scene& scene_;
     History history_;

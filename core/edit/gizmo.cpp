@@ -106,19 +106,44 @@ int TransformGizmo::targetNode(const Editor& editor) const {
     return n >= 0 && static_cast<size_t>(n) < editor.scene().nodes.size() ? n : -1;
 }
 
-std::optional<GizmoGeometry> TransformGizmo::geometry(const Scene& scene, int node,
+std::vector<int> TransformGizmo::targetNodes(const Editor& editor) const {
+    if (mode == GizmoMode::Select) return {};
+    const Scene& scene = editor.scene();
+    const auto& sel = editor.selection(); // sorted
+    std::vector<int> parent(scene.nodes.size(), -1);
+    for (size_t p = 0; p < scene.nodes.size(); ++p)
+        for (int c : scene.nodes[p].children)
+            if (c >= 0 && static_cast<size_t>(c) < parent.size())
+                parent[static_cast<size_t>(c)] = static_cast<int>(p);
+    std::vector<int> out;
+    for (int n : sel) {
+        if (n < 0 || static_cast<size_t>(n) >= scene.nodes.size()) continue;
+        bool under = false;
+        for (int p = parent[static_cast<size_t>(n)], depth = 0; p >= 0 && depth < 1024 && !under;
+             p = parent[static_cast<size_t>(p)], ++depth)
+            under = std::binary_search(sel.begin(), sel.end(), p);
+        if (!under) out.push_back(n);
+    }
+    return out;
+}
+
+std::optional<GizmoGeometry> TransformGizmo::geometry(const Scene& scene, const std::vector<int>& nodes,
                                                       const ViewCamera& camera) const {
-    if (node < 0 || static_cast<size_t>(node) >= scene.nodes.size()) return std::nullopt;
+    if (nodes.empty()) return std::nullopt;
+    for (int n : nodes)
+        if (n < 0 || static_cast<size_t>(n) >= scene.nodes.size()) return std::nullopt;
     std::vector<glm::mat4> world = scene.worldMatrices();
-    const glm::mat4& m = world[static_cast<size_t>(node)];
     GizmoGeometry g;
-    g.origin = glm::vec3(m[3]);
+    g.origin = glm::vec3(0.0f);
+    for (int n : nodes)
+        g.origin += glm::vec3(world[static_cast<size_t>(n)][3]) / static_cast<float>(nodes.size());
     if (!finite(g.origin)) return std::nullopt;
     auto p = camera.project(g.origin);
     if (!p) return std::nullopt;
+    const glm::mat4& m = world[static_cast<size_t>(nodes.front())];
     for (int i = 0; i < 3; ++i) {
         glm::vec3 a(i == 0, i == 1, i == 2);
-        if (mode == GizmoMode::Scale) {
+        if (mode == GizmoMode::Scale && nodes.size() == 1) {
             glm::vec3 local(m[i]);
             float l = glm::length(local);
             if (l > 1e-20f && finite(local)) a = local / l;
@@ -130,9 +155,10 @@ std::optional<GizmoGeometry> TransformGizmo::geometry(const Scene& scene, int no
     return g;
 }
 
-GizmoHandle TransformGizmo::hit(const Scene& scene, int node, const ViewCamera& camera, glm::vec2 uv) const {
+GizmoHandle TransformGizmo::hit(const Scene& scene, const std::vector<int>& nodes, const ViewCamera& camera,
+                                glm::vec2 uv) const {
     if (mode == GizmoMode::Select || !finite(uv)) return GizmoHandle::None;
-    auto g = geometry(scene, node, camera);
+    auto g = geometry(scene, nodes, camera);
     if (!g) return GizmoHandle::None;
     auto o = camera.project(g->origin);
     if (!o) return GizmoHandle::None;
@@ -169,85 +195,128 @@ GizmoHandle TransformGizmo::hit(const Scene& scene, int node, const ViewCamera& 
 Transform TransformGizmo::dragged(const Scene& scene, int node, const ViewCamera& camera, GizmoHandle handle,
                                   glm::vec2 fromUv, glm::vec2 toUv) const {
     if (node < 0 || static_cast<size_t>(node) >= scene.nodes.size()) return {};
-    const Transform original = scene.nodes[static_cast<size_t>(node)].transform;
-    auto g = geometry(scene, node, camera);
-    if (!g || handle == GizmoHandle::None || !finite(fromUv) || !finite(toUv)) return original;
-    Transform t = asTrs(original);
-    std::vector<glm::mat4> world = scene.worldMatrices();
-    const glm::mat4 parent = parentWorld(scene, node, world);
+    return dragged(scene, std::vector<int>{node}, camera, handle, fromUv, toUv).front();
+}
+
+std::vector<Transform> TransformGizmo::dragged(const Scene& scene, const std::vector<int>& nodes,
+                                               const ViewCamera& camera, GizmoHandle handle, glm::vec2 fromUv,
+                                               glm::vec2 toUv) const {
+    std::vector<Transform> out;
+    for (int n : nodes) {
+        if (n < 0 || static_cast<size_t>(n) >= scene.nodes.size()) return {};
+        out.push_back(scene.nodes[static_cast<size_t>(n)].transform);
+    }
+    auto g = geometry(scene, nodes, camera);
+    if (!g || handle == GizmoHandle::None || !finite(fromUv) || !finite(toUv)) return out;
+    const std::vector<glm::mat4> world = scene.worldMatrices();
     const Ray r0 = camera.rayThrough(fromUv), r1 = camera.rayThrough(toUv);
     const int axis =
         handle == GizmoHandle::Centre ? -1 : static_cast<int>(handle) - static_cast<int>(GizmoHandle::X);
     const float limit = 1e4f * g->length; // a ray nearly parallel to the axis must not fling the node away
 
+    // What the drag does in world space, about the pivot g->origin: a displacement, a turn, or a scale.
+    glm::vec3 delta(0.0f);
+    glm::quat turn(1.0f, 0.0f, 0.0f, 0.0f);
+    float factor = 1.0f;
     if (mode == GizmoMode::Move) {
-        glm::vec3 delta(0.0f);
         if (axis >= 0) {
             auto t0 = lineParam(g->origin, g->axes[axis], r0), t1 = lineParam(g->origin, g->axes[axis], r1);
-            if (!t0 || !t1) return original;
+            if (!t0 || !t1) return out;
             delta = std::clamp(*t1 - *t0, -limit, limit) * g->axes[axis];
         } else {
             auto p0 = planeHit(g->origin, camera.forward(), r0),
                  p1 = planeHit(g->origin, camera.forward(), r1);
-            if (!p0 || !p1) return original;
+            if (!p0 || !p1) return out;
             delta = *p1 - *p0;
             float l = glm::length(delta);
             if (l > limit) delta *= limit / l;
         }
-        // A world displacement in the parent's space.
-        glm::mat3 lin(parent);
-        glm::vec3 local = std::abs(glm::determinant(lin)) > 1e-30f ? glm::inverse(lin) * delta : delta;
-        if (!finite(local)) return original;
-        t.translation += local;
     } else if (mode == GizmoMode::Rotate) {
-        if (axis < 0) return original;
+        if (axis < 0) return out;
         auto o = camera.project(g->origin);
-        if (!o) return original;
+        if (!o) return out;
         glm::vec2 c = toPixels(camera, glm::vec2(*o)), a0 = toPixels(camera, fromUv) - c,
                   a1 = toPixels(camera, toUv) - c;
-        if (glm::length(a0) < 1.0f || glm::length(a1) < 1.0f) return original;
+        if (glm::length(a0) < 1.0f || glm::length(a1) < 1.0f) return out;
         // Screen y points down: a counter-clockwise turn on screen turns about the axis toward the viewer.
         float angle = std::atan2(-a1.y, a1.x) - std::atan2(-a0.y, a0.x);
-        glm::vec3 ax = g->axes[axis];
-        if (glm::dot(ax, -camera.forward()) < 0.0f) angle = -angle;
-        glm::quat pr = parentRotation(parent);
-        glm::quat q = glm::angleAxis(angle, ax);
-        glm::quat local = glm::inverse(pr) * q * pr * t.rotation;
-        float l = glm::length(local);
-        if (!(l > 1e-6f) || !std::isfinite(l)) return original;
-        t.rotation = local / l;
+        if (glm::dot(g->axes[axis], -camera.forward()) < 0.0f) angle = -angle;
+        turn = glm::angleAxis(angle, g->axes[axis]);
     } else if (mode == GizmoMode::Scale) {
         constexpr float kMin = 1e-4f, kMax = 1e4f;
         if (axis >= 0) {
             auto t0 = lineParam(g->origin, g->axes[axis], r0), t1 = lineParam(g->origin, g->axes[axis], r1);
-            if (!t0 || !t1 || std::abs(*t0) < 1e-3f * g->length) return original;
-            float f = std::clamp(*t1 / *t0, kMin, kMax);
-            t.scale[axis] *= f;
+            if (!t0 || !t1 || std::abs(*t0) < 1e-3f * g->length) return out;
+            factor = std::clamp(*t1 / *t0, kMin, kMax);
         } else {
             float dx = (toUv.x - fromUv.x) * static_cast<float>(camera.width);
-            float f = std::clamp(1.0f + dx / kHandlePixels, kMin, kMax);
-            t.scale *= f;
+            factor = std::clamp(1.0f + dx / kHandlePixels, kMin, kMax);
         }
-        if (!finite(t.scale)) return original;
     }
-    return t;
+
+    for (size_t i = 0; i < nodes.size(); ++i) {
+        const int node = nodes[i];
+        const Transform original = out[i];
+        Transform t = asTrs(original);
+        const glm::mat4 parent = parentWorld(scene, node, world);
+        const glm::vec3 at(world[static_cast<size_t>(node)][3]);
+        // The node's new world origin about the pivot.
+        glm::vec3 moved = at + delta;
+        if (mode == GizmoMode::Rotate) moved = g->origin + turn * (at - g->origin);
+        if (mode == GizmoMode::Scale) {
+            glm::vec3 off = at - g->origin;
+            if (axis >= 0)
+                off += (factor - 1.0f) * glm::dot(off, g->axes[axis]) * g->axes[axis];
+            else
+                off *= factor;
+            moved = g->origin + off;
+        }
+        // A world displacement in the parent's space.
+        glm::mat3 lin(parent);
+        glm::vec3 d = moved - at;
+        glm::vec3 local = std::abs(glm::determinant(lin)) > 1e-30f ? glm::inverse(lin) * d : d;
+        if (!finite(local)) continue;
+        t.translation += local;
+        if (mode == GizmoMode::Rotate) {
+            glm::quat pr = parentRotation(parent);
+            glm::quat r = glm::inverse(pr) * turn * pr * t.rotation;
+            float l = glm::length(r);
+            if (!(l > 1e-6f) || !std::isfinite(l)) continue;
+            t.rotation = r / l;
+        } else if (mode == GizmoMode::Scale) {
+            if (axis >= 0)
+                t.scale[axis] *= factor;
+            else
+                t.scale *= factor;
+            if (!finite(t.scale)) continue;
+        }
+        out[i] = t;
+    }
+    return out;
+}
+
+bool TransformGizmo::valid(const Scene& scene) const {
+    for (int n : nodes_)
+        if (n < 0 || static_cast<size_t>(n) >= scene.nodes.size()) return false;
+    return !nodes_.empty();
 }
 
 bool TransformGizmo::feed(Editor& editor, const ViewCamera& camera, const std::vector<PointerEvent>& events,
                           bool mayStart) {
     bool used = false;
     Scene& scene = editor.scene();
-    if (dragging() && (node_ < 0 || static_cast<size_t>(node_) >= scene.nodes.size())) reset();
+    if (dragging() && !valid(scene)) reset();
     for (const PointerEvent& e : events) {
         switch (e.kind) {
         case PointerEvent::Kind::Press: {
             if (dragging() || !mayStart) break;
-            int n = targetNode(editor);
-            GizmoHandle h = hit(scene, n, camera, e.uv);
+            std::vector<int> nodes = targetNodes(editor);
+            GizmoHandle h = hit(scene, nodes, camera, e.uv);
             if (h == GizmoHandle::None) break;
             handle_ = h;
-            node_ = n;
-            start_ = scene.nodes[static_cast<size_t>(n)].transform;
+            nodes_ = nodes;
+            start_.clear();
+            for (int n : nodes) start_.push_back(scene.nodes[static_cast<size_t>(n)].transform);
             startUv_ = e.uv;
             used = true;
             break;
@@ -256,16 +325,19 @@ bool TransformGizmo::feed(Editor& editor, const ViewCamera& camera, const std::v
         case PointerEvent::Kind::Release: {
             if (!dragging()) break;
             used = true;
-            // Every motion is measured from the press, against the transform from before the drag.
-            Transform& live = scene.nodes[static_cast<size_t>(node_)].transform;
-            live = start_;
-            Transform next = dragged(scene, node_, camera, handle_, startUv_, e.uv);
+            // Every motion is measured from the press, against the transforms from before the drag.
+            for (size_t i = 0; i < nodes_.size(); ++i)
+                scene.nodes[static_cast<size_t>(nodes_[i])].transform = start_[i];
+            std::vector<Transform> next = dragged(scene, nodes_, camera, handle_, startUv_, e.uv);
+            editor.changes().markTransforms();
             if (e.kind == PointerEvent::Kind::Move) {
-                live = next;
-                editor.changes().markTransforms();
+                for (size_t i = 0; i < nodes_.size() && i < next.size(); ++i)
+                    scene.nodes[static_cast<size_t>(nodes_[i])].transform = next[i];
             } else {
-                editor.changes().markTransforms();
-                if (!sameTransform(next, start_)) editor.setTransform(node_, next); // one step per drag
+                std::vector<std::pair<int, Transform>> edits;
+                for (size_t i = 0; i < nodes_.size() && i < next.size(); ++i)
+                    if (!sameTransform(next[i], start_[i])) edits.emplace_back(nodes_[i], next[i]);
+                if (!edits.empty()) editor.setTransforms(edits, std::string(gizmoModeName(mode))); // one step
                 reset();
             }
             break;
@@ -278,8 +350,9 @@ bool TransformGizmo::feed(Editor& editor, const ViewCamera& camera, const std::v
 void TransformGizmo::cancel(Editor& editor) {
     if (!dragging()) return;
     Scene& scene = editor.scene();
-    if (node_ >= 0 && static_cast<size_t>(node_) < scene.nodes.size()) {
-        scene.nodes[static_cast<size_t>(node_)].transform = start_;
+    if (valid(scene)) {
+        for (size_t i = 0; i < nodes_.size(); ++i)
+            scene.nodes[static_cast<size_t>(nodes_[i])].transform = start_[i];
         editor.changes().markTransforms();
     }
     reset();

@@ -1,10 +1,15 @@
 #pragma once
-// Move, rotate and scale handles (W / E / R as in Maya; Q selects) for the active node: the last selected
-// one. GL-free: the app draws geometry() and feeds the same pointer events the brush gets. A press on a
-// handle starts a drag, motion previews the transform live (no history), the release makes the whole drag
-// one undo step through Editor::setTransform, and Esc (cancel) restores the transform from before it.
+// Move, rotate and scale handles (W / E / R as in Maya; Q selects) for the selection. GL-free: the app draws
+// geometry() and feeds the same pointer events the brush gets. A press on a handle starts a drag, motion
+// previews the transform live (no history), the release makes the whole drag one undo step through
+// Editor::setTransform, and Esc (cancel) restores the transform from before it.
 //
-// Axes: move and rotate use world X / Y / Z; scale uses the node's own axes. The centre handle moves in the
+// The handles sit at the selection's pivot (the mean of the world origins of the selected nodes that have no
+// selected ancestor; one node's own origin) and a drag transforms every such node about it, as one undo
+// step: a move displaces each by the same world vector, a rotation turns each about the pivot (position and
+// orientation), a scale scales each and its distance from the pivot.
+// Axes: move and rotate use world X / Y / Z; scale uses the node's own axes (world axes for several nodes,
+// each node then scaling along its own axis of the same index). The centre handle moves in the
 // view plane (move) or scales uniformly (scale; drag right to grow). Rotation follows the cursor's angle
 // around the handle's centre on screen, so it stays usable when a ring is seen edge-on.
 #include "edit/editor.h"
@@ -38,10 +43,21 @@ class TransformGizmo {
 
     // The node the handles act on: the last selected one, or -1 (nothing selected, or Select mode).
     int targetNode(const Editor& editor) const;
-    // Where the handles are, or nullopt when there is no target or its origin is behind the camera.
-    std::optional<GizmoGeometry> geometry(const Scene& scene, int node, const ViewCamera& camera) const;
+    // The nodes a drag transforms: the selected ones without a selected ancestor (none in Select mode).
+    std::vector<int> targetNodes(const Editor& editor) const;
+    // Where the handles are for these nodes, or nullopt when there are none or the pivot is behind the
+    // camera.
+    std::optional<GizmoGeometry> geometry(const Scene& scene, const std::vector<int>& nodes,
+                                          const ViewCamera& camera) const;
+    std::optional<GizmoGeometry> geometry(const Scene& scene, int node, const ViewCamera& camera) const {
+        return geometry(scene, std::vector<int>{node}, camera);
+    }
     // The handle under a viewport point (normalised, top left), nearest first.
-    GizmoHandle hit(const Scene& scene, int node, const ViewCamera& camera, glm::vec2 uv) const;
+    GizmoHandle hit(const Scene& scene, const std::vector<int>& nodes, const ViewCamera& camera,
+                    glm::vec2 uv) const;
+    GizmoHandle hit(const Scene& scene, int node, const ViewCamera& camera, glm::vec2 uv) const {
+        return hit(scene, std::vector<int>{node}, camera, uv);
+    }
 
     // One frame's pointer events. A press starts a drag only on a handle and when `mayStart` (the viewport
     // has the mouse). Returns whether the gizmo consumed any event (the press then does not select).
@@ -52,17 +68,22 @@ class TransformGizmo {
     // Esc: ends a drag and restores the transform from before it.
     void cancel(Editor& editor);
     // Forget a drag whose node no longer exists (the scene was replaced).
-    void reset() { handle_ = GizmoHandle::None, node_ = -1; }
+    void reset() { handle_ = GizmoHandle::None, nodes_.clear(), start_.clear(); }
 
-    // The transform a drag from `fromUv` to `toUv` gives (what feed previews); exposed for tests.
+    // The transforms a drag from `fromUv` to `toUv` gives the nodes (what feed previews), in their order;
+    // exposed for tests.
+    std::vector<Transform> dragged(const Scene& scene, const std::vector<int>& nodes,
+                                   const ViewCamera& camera, GizmoHandle handle, glm::vec2 fromUv,
+                                   glm::vec2 toUv) const;
     Transform dragged(const Scene& scene, int node, const ViewCamera& camera, GizmoHandle handle,
                       glm::vec2 fromUv, glm::vec2 toUv) const;
 
   private:
     GizmoHandle handle_ = GizmoHandle::None;
-    int node_ = -1;
-    Transform start_;
+    std::vector<int> nodes_;
+    std::vector<Transform> start_;
     glm::vec2 startUv_{0.0f};
+    bool valid(const Scene& scene) const;
 };
 
 } // namespace easel

@@ -123,8 +123,9 @@ void Renderer::ensureGraph(const StyleDecl& style, Extent scaled, Extent output)
 }
 
 void Renderer::render(const Scene& scene, const ViewCamera& camera, Extent viewport, float renderScale) {
-    const StyleDecl* style = findStyle(scene.stylization.style);
-    if (!style) throw std::runtime_error("unknown style '" + scene.stylization.style + "'");
+    const std::string& styleName = styleOverride_.empty() ? scene.stylization.style : styleOverride_;
+    const StyleDecl* style = findStyle(styleName);
+    if (!style) throw std::runtime_error("unknown style '" + styleName + "'");
     if (scene.serial.value() != sceneSerial_) { // another scene (maybe at a freed scene's address)
         invalidateScene();
         sceneSerial_ = scene.serial.value();

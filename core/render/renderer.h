@@ -61,6 +61,11 @@ class Renderer {
     // Throws std::runtime_error (naming the style) when the style is unknown.
     void render(const Scene& scene, const ViewCamera& camera, Extent viewport, float renderScale = 0.0f);
 
+    // Renders every scene in this style instead of the scene's own (the editor's viewport shading: the
+    // framework without a style); empty: the scene's style. The scene and its parameters are unchanged.
+    void setStyleOverride(std::string style) { styleOverride_ = std::move(style); }
+    const std::string& styleOverride() const { return styleOverride_; }
+
     // Editor-only drawing over the presented image (render targets never contain it).
     struct EditorOverlay {
         const Scene* scene = nullptr;
@@ -170,6 +175,7 @@ class Renderer {
     glm::vec2 depthRange_{0.0f, 1.0f};
     glm::mat4 previousViewProj_{1.0f};
     std::string styleName_;
+    std::string styleOverride_;
     size_t frames_ = 0, graphBuilds_ = 0;
     uint64_t sceneSerial_ = 0; // Scene::serial of the last frame's scene
     size_t bytesUploadedBefore_ = 0, frameBytesUploaded_ = 0;

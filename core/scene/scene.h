@@ -153,6 +153,12 @@ struct Scene {
     // The editor's orbit view when the scene was saved (EASEL extension "editorView"); the editor opens
     // with it instead of framing the scene.
     std::optional<OrbitCamera> editorView;
+    // Named editor views (View > Bookmarks; EASEL extension "viewBookmarks"), saved with the scene.
+    struct ViewBookmark {
+        std::string name;
+        OrbitCamera camera;
+    };
+    std::vector<ViewBookmark> viewBookmarks;
     std::vector<Animation> animations; // glTF node animations (scene/animation.h)
 
     // glTF extensions Easel does not interpret, written back as they were: the file's root `extensions`

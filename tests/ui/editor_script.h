@@ -37,12 +37,15 @@ inline int shellStatus(int rc) {
 }
 
 // Runs the editor (the demo scene) with a script, its own state folder (no recovery offers from other
-// runs) and its output in dir/log.txt. Returns the exit status (shellStatus).
-inline int runScript(const std::filesystem::path& dir, const std::string& lines) {
+// runs), its own X server (tests/ui/own_display.sh: the real input events a script posts reach no other
+// test's window) and its output in dir/log.txt. Returns the exit status (shellStatus).
+inline int runScript(const std::filesystem::path& dir, const std::string& lines,
+                     const std::string& args = "") {
     const std::filesystem::path script = dir / "script.jsonl";
     std::ofstream(script) << lines;
-    const std::string cmd = "XDG_STATE_HOME=" + (dir / "state").string() + " " + easelBinary() +
-                            " --script " + script.string() + " > " + (dir / "log.txt").string() + " 2>&1";
+    const std::string cmd = "XDG_STATE_HOME=" + (dir / "state").string() + " " + EASEL_TEST_DATA +
+                            "/../ui/own_display.sh " + easelBinary() + " --script " + script.string() + " " +
+                            args + " > " + (dir / "log.txt").string() + " 2>&1";
     return shellStatus(std::system(cmd.c_str()));
 }
 

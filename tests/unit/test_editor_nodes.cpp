@@ -1,8 +1,11 @@
 // Node edits through the Editor: delete (with the subtree, renumbering), duplicate (own mesh copy at the
-// same world placement), timeline range and rate; each one undo step, undone exactly.
+// same world placement), timeline range and rate, the handles on a multiple selection, view bookmarks and
+// auto-key; each one undo step, undone exactly.
 #include "edit/editor.h"
+#include "edit/gizmo.h"
 #include "grid_mesh.h"
 
+#include <glm/gtc/quaternion.hpp>
 #include <gtest/gtest.h>
 
 using namespace easel;
@@ -170,4 +173,123 @@ TEST(EditorNodes, UndoingADeleteReselectsItsNodes) {
     ASSERT_TRUE(ed.redo());
     EXPECT_TRUE(ed.selection().empty()) << "index 0 is now another node";
     EXPECT_EQ(s.nodes[0].name, "b");
+}
+
+// Handles on a multiple selection: the pivot is the mean of the selected roots' origins (a child of a
+// selected node moves with it, not twice); a move displaces each by the same world vector, a rotation turns
+// each about the pivot, a uniform scale scales each and its distance from the pivot; one undo step.
+TEST(EditorNodes, HandlesTransformTheSelectionAboutItsPivotAsOneStep) {
+    Scene s = threeNodes(); // a (1,0,0); b (0,2,0) with child c
+    Editor ed(s);
+    TransformGizmo g;
+    g.mode = GizmoMode::Move;
+    ed.setSelection({0, 1, 2});
+    EXPECT_EQ(g.targetNodes(ed), (std::vector<int>{0, 1})) << "c is under the selected b";
+    OrbitCamera orbit;
+    orbit.distance = 12.0f;
+    const ViewCamera cam = orbit.view(800, 600, 5.0f);
+    auto geo = g.geometry(s, g.targetNodes(ed), cam);
+    ASSERT_TRUE(geo);
+    EXPECT_NEAR(geo->origin.x, 0.5f, 1e-6f);
+    EXPECT_NEAR(geo->origin.y, 1.0f, 1e-6f);
+    const glm::vec2 o(*cam.project(geo->origin));
+    const glm::vec2 tip(*cam.project(geo->origin + geo->length * geo->axes[0]));
+    const glm::vec2 from = o + 0.8f * (tip - o), to = from + (tip - o);
+    ASSERT_EQ(g.hit(s, g.targetNodes(ed), cam, from), GizmoHandle::X);
+    ASSERT_TRUE(
+        g.feed(ed, cam, {{PointerEvent::Kind::Press, from}, {PointerEvent::Kind::Release, to}}, true));
+    const float dx = s.nodes[0].transform.translation.x - 1.0f;
+    EXPECT_GT(dx, 0.1f);
+    EXPECT_NEAR(s.nodes[1].transform.translation.x, dx, 1e-5f) << "the same world vector";
+    EXPECT_EQ(s.nodes[2].transform.translation, glm::vec3(0, 0, 3)) << "the child moves with its parent only";
+    EXPECT_EQ(ed.history().undoLabel(), "Move 2 objects");
+    ed.undo();
+    EXPECT_EQ(s.nodes[0].transform.translation, glm::vec3(1, 0, 0));
+    EXPECT_EQ(s.nodes[1].transform.translation, glm::vec3(0, 2, 0));
+
+    // Rotate about Y by the drag's angle: each origin turns about the pivot, each orientation turns too.
+    g.mode = GizmoMode::Rotate;
+    ed.setSelection({0, 1});
+    const std::vector<int> nodes = g.targetNodes(ed);
+    auto ring = g.geometry(s, nodes, cam);
+    ASSERT_TRUE(ring);
+    const glm::vec2 c(*cam.project(ring->origin));
+    const auto turned =
+        g.dragged(s, nodes, cam, GizmoHandle::Y, c + glm::vec2(0.1f, 0.0f), c + glm::vec2(0.0f, -0.1f));
+    ASSERT_EQ(turned.size(), 2u);
+    const glm::quat q = turned[0].rotation;
+    EXPECT_GT(std::abs(glm::angle(q)), 0.1f);
+    EXPECT_NEAR(glm::dot(q, turned[1].rotation), 1.0f, 1e-5f) << "both turn by the same rotation";
+    const glm::vec3 pivot = ring->origin;
+    for (int i = 0; i < 2; ++i) {
+        const glm::vec3 was = s.nodes[static_cast<size_t>(i)].transform.translation;
+        const glm::vec3 expect = pivot + q * (was - pivot);
+        EXPECT_NEAR(glm::distance(turned[static_cast<size_t>(i)].translation, expect), 0.0f, 1e-4f) << i;
+    }
+
+    // Uniform scale x2 about the pivot.
+    g.mode = GizmoMode::Scale;
+    auto box = g.geometry(s, nodes, cam);
+    ASSERT_TRUE(box);
+    const glm::vec2 m(*cam.project(box->origin));
+    const float px = TransformGizmo::kHandlePixels / 800.0f; // +1 handle length: factor 2
+    const auto scaled = g.dragged(s, nodes, cam, GizmoHandle::Centre, m, m + glm::vec2(px, 0.0f));
+    for (int i = 0; i < 2; ++i) {
+        const glm::vec3 was = s.nodes[static_cast<size_t>(i)].transform.translation;
+        EXPECT_NEAR(glm::distance(scaled[static_cast<size_t>(i)].translation,
+                                  box->origin + 2.0f * (was - box->origin)),
+                    0.0f, 1e-4f);
+        EXPECT_NEAR(scaled[static_cast<size_t>(i)].scale.x, 2.0f, 1e-4f) << "and its own scale";
+    }
+}
+
+// View bookmarks are scene data: replaced as one undo step, a nameless one refused.
+TEST(EditorNodes, ViewBookmarksAreOneUndoStep) {
+    Scene s = threeNodes();
+    Editor ed(s);
+    OrbitCamera view;
+    view.yaw = 1.25f;
+    ASSERT_FALSE(ed.setViewBookmarks({{"Front", view}}, "Add bookmark Front"));
+    ASSERT_EQ(s.viewBookmarks.size(), 1u);
+    EXPECT_EQ(s.viewBookmarks[0].camera.yaw, 1.25f);
+    EXPECT_TRUE(ed.setViewBookmarks({{"", view}}, "Add bookmark"));
+    EXPECT_EQ(s.viewBookmarks.size(), 1u);
+    ed.undo();
+    EXPECT_TRUE(s.viewBookmarks.empty());
+}
+
+// Auto-key: paint on a map that has keys is keyed at the current time in the same step; a map without keys
+// is not animated and gets none. Off, the keyed map's change is listed as unkeyed until the time changes.
+TEST(EditorNodes, AutoKeyKeysPaintOnKeyedMapsInTheSameStep) {
+    Scene s = threeNodes();
+    Editor ed(s);
+    ed.setSelection({0});
+    const ControlChannel density = *parseControlChannel("pigment.density");
+    const ControlChannel edge = *parseControlChannel("edge.intensity");
+    ASSERT_FALSE(ed.flood(density, 0.5f));
+    ed.setTime(0.0);
+    ASSERT_FALSE(ed.setPaintKeys(density.map));
+    ed.setTime(1.0);
+    const size_t steps = ed.history().undoCount();
+    ASSERT_FALSE(ed.setVertexValues(0, density, {4}, {0.9f}));
+    EXPECT_EQ(ed.history().undoCount(), steps + 1) << "the paint and its key are one step";
+    EXPECT_EQ(ed.history().undoLabel(), "Paint pigment.density (auto-key)");
+    const auto& keys = s.meshes[0].primitives[0].keys.maps[static_cast<size_t>(ControlMap::Pigment)];
+    ASSERT_EQ(keys.size(), 2u);
+    ed.setTime(0.0);
+    ed.setTime(1.0);
+    EXPECT_FLOAT_EQ(s.meshes[0].primitives[0].painted.value(ControlMap::Pigment, 4)[density.component], 0.9f)
+        << "the keyed stroke survives a time change";
+    ASSERT_FALSE(ed.setVertexValues(0, edge, {4}, {0.7f}));
+    EXPECT_EQ(ed.history().undoLabel(), "Paint edge.intensity") << "edge has no keys: no key made";
+    ed.undo();
+    ed.undo();
+    EXPECT_EQ(keys.size(), 1u) << "undo removes the auto-key with the paint";
+
+    ed.autoKey = false;
+    ASSERT_FALSE(ed.setVertexValues(0, density, {4}, {0.3f}));
+    EXPECT_EQ(ed.unkeyedPaint().size(), 1u);
+    EXPECT_EQ(keys.size(), 1u);
+    ed.setTime(2.0);
+    EXPECT_TRUE(ed.unkeyedPaint().empty());
 }

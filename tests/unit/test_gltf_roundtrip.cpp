@@ -224,6 +224,31 @@ TEST_F(RoundTrip, TheEditorViewIsSavedWithTheScene) {
     EXPECT_TRUE(warned);
 }
 
+TEST_F(RoundTrip, ViewBookmarksAreSavedWithTheSceneAndABrokenOneIsDropped) {
+    Scene s = art(handMade());
+    OrbitCamera front, top;
+    front.yaw = 0.0f, front.distance = 4.5f;
+    top.pitch = -1.5f, top.target = {1.0f, 2.0f, -3.0f}, top.orthographic = true;
+    s.viewBookmarks = {{"Front", front}, {"Top", top}};
+    const std::string path = dir + "/marks.gltf";
+    saveScene(s, path);
+    Scene again = loadScene(path);
+    ASSERT_EQ(again.viewBookmarks.size(), 2u);
+    EXPECT_EQ(again.viewBookmarks[0].name, "Front");
+    EXPECT_EQ(again.viewBookmarks[0].camera.distance, 4.5f);
+    EXPECT_EQ(again.viewBookmarks[1].camera.target, top.target);
+    EXPECT_TRUE(again.viewBookmarks[1].camera.orthographic);
+    json doc = json::parse(std::ifstream(path));
+    doc["extensions"]["EASEL_stylization"]["viewBookmarks"][0]["view"]["pitch"] = 9;
+    std::ofstream(path) << doc.dump();
+    Scene broken = loadScene(path);
+    ASSERT_EQ(broken.viewBookmarks.size(), 1u) << "the other bookmark stays";
+    EXPECT_EQ(broken.viewBookmarks[0].name, "Top");
+    bool warned = false;
+    for (const auto& w : broken.warnings) warned |= w.find("viewBookmarks/0/view/pitch") != std::string::npos;
+    EXPECT_TRUE(warned);
+}
+
 TEST_F(RoundTrip, AssimpModelsRoundTripAndPassTheValidator) {
     if (!fs::exists(kModels)) GTEST_SKIP() << "assimp-testmodels not installed";
     // Inputs the validator finds no errors in; their saved copies must have none either.

@@ -447,27 +447,50 @@ void readSceneExtension(const json& ext, const std::string& ptr, Scene& s) {
             s.paramTracks.push_back(std::move(track));
         }
     }
+    // An orbit view (the editor's, a bookmark's).
+    const auto orbitView = [&](const json& v, const std::string& vp) {
+        requireObject(v, vp);
+        OrbitCamera c;
+        const json& t = member(v, "target", vp);
+        if (!t.is_array() || t.size() != 3) bad(vp + "/target", "expected [x, y, z]");
+        for (int i = 0; i < 3; ++i) c.target[i] = numberF(t[static_cast<size_t>(i)], vp + "/target");
+        c.distance = numberF(member(v, "distance", vp), vp + "/distance");
+        if (!(c.distance > 0.0f)) bad(vp + "/distance", "must be positive");
+        c.yaw = numberF(member(v, "yaw", vp), vp + "/yaw");
+        c.pitch = numberF(member(v, "pitch", vp), vp + "/pitch");
+        if (std::fabs(c.pitch) > 1.5708f) bad(vp + "/pitch", "must be within +-pi/2 radians");
+        c.yfov = numberF(member(v, "yfov", vp), vp + "/yfov");
+        if (!(c.yfov > 0.0f && c.yfov < 3.1f)) bad(vp + "/yfov", "must be between 0 and pi radians");
+        if (v.contains("orthographic")) c.orthographic = boolean(v["orthographic"], vp + "/orthographic");
+        return c;
+    };
     if (ext.contains("editorView")) {
         // A view that does not read is dropped with a warning: the scene itself is fine.
-        const std::string vp = ptr + "/editorView";
         try {
-            const json& v = ext["editorView"];
-            requireObject(v, vp);
-            OrbitCamera c;
-            const json& t = member(v, "target", vp);
-            if (!t.is_array() || t.size() != 3) bad(vp + "/target", "expected [x, y, z]");
-            for (int i = 0; i < 3; ++i) c.target[i] = numberF(t[static_cast<size_t>(i)], vp + "/target");
-            c.distance = numberF(member(v, "distance", vp), vp + "/distance");
-            if (!(c.distance > 0.0f)) bad(vp + "/distance", "must be positive");
-            c.yaw = numberF(member(v, "yaw", vp), vp + "/yaw");
-            c.pitch = numberF(member(v, "pitch", vp), vp + "/pitch");
-            if (std::fabs(c.pitch) > 1.5708f) bad(vp + "/pitch", "must be within +-pi/2 radians");
-            c.yfov = numberF(member(v, "yfov", vp), vp + "/yfov");
-            if (!(c.yfov > 0.0f && c.yfov < 3.1f)) bad(vp + "/yfov", "must be between 0 and pi radians");
-            if (v.contains("orthographic")) c.orthographic = boolean(v["orthographic"], vp + "/orthographic");
-            s.editorView = c;
+            s.editorView = orbitView(ext["editorView"], ptr + "/editorView");
         } catch (const std::exception& e) {
             s.warnings.push_back(std::string(e.what()) + " (the editor frames the scene instead)");
+        }
+    }
+    if (ext.contains("viewBookmarks")) {
+        // So is a bookmark that does not read; the others stay.
+        const json& marks = ext["viewBookmarks"];
+        const std::string bp = ptr + "/viewBookmarks";
+        if (!marks.is_array()) {
+            s.warnings.push_back(bp + ": expected an array of bookmarks (the bookmarks are dropped)");
+        } else {
+            for (size_t i = 0; i < marks.size(); ++i) {
+                const std::string mp = bp + "/" + std::to_string(i);
+                try {
+                    requireObject(marks[i], mp);
+                    const json& name = member(marks[i], "name", mp);
+                    if (!name.is_string()) bad(mp + "/name", "expected a string");
+                    s.viewBookmarks.push_back(
+                        {name.get<std::string>(), orbitView(member(marks[i], "view", mp), mp + "/view")});
+                } catch (const std::exception& e) {
+                    s.warnings.push_back(std::string(e.what()) + " (that bookmark is dropped)");
+                }
+            }
         }
     }
     if (ext.contains("lightShadows")) {
@@ -498,14 +521,20 @@ json writeSceneExtension(const Scene& s) {
         }
         j["paramTracks"] = tracks;
     }
-    if (s.editorView) {
-        const OrbitCamera& c = *s.editorView;
-        j["editorView"] = {{"target", {c.target.x, c.target.y, c.target.z}},
-                           {"distance", c.distance},
-                           {"yaw", c.yaw},
-                           {"pitch", c.pitch},
-                           {"yfov", c.yfov},
-                           {"orthographic", c.orthographic}};
+    const auto orbitJson = [](const OrbitCamera& c) {
+        return json{{"target", {c.target.x, c.target.y, c.target.z}},
+                    {"distance", c.distance},
+                    {"yaw", c.yaw},
+                    {"pitch", c.pitch},
+                    {"yfov", c.yfov},
+                    {"orthographic", c.orthographic}};
+    };
+    if (s.editorView) j["editorView"] = orbitJson(*s.editorView);
+    if (!s.viewBookmarks.empty()) {
+        json marks = json::array();
+        for (const auto& b : s.viewBookmarks)
+            marks.push_back({{"name", b.name}, {"view", orbitJson(b.camera)}});
+        j["viewBookmarks"] = marks;
     }
     bool anyNoShadow = false;
     for (const auto& l : s.lights) anyNoShadow |= !l.castShadows;
