@@ -56,7 +56,9 @@ void EditorApp::drawMenu() {
         if (ImGui::MenuItem(r.c_str(), "Ctrl+Shift+Z", false, editor_.history().canRedo())) editor_.redo();
         ImGui::EndMenu();
     }
-    if (ImGui::BeginMenu("View")) {
+    const bool viewMenu = ImGui::BeginMenu("View");
+    ui::noteItem("menu/View");
+    if (viewMenu) {
         if (ImGui::MenuItem("Frame selection (or scene)", "F")) frameNodes(editor_.selection());
         for (double scale : {0.5, 1.0, 2.0}) {
             std::string label = "Render scale " + std::string(scale == 0.5   ? "0.5"
@@ -67,7 +69,9 @@ void EditorApp::drawMenu() {
         }
         ImGui::TextDisabled("(any value 0.25..2: Style > Framework > Output)");
         drawQualityMenu();
-        if (ImGui::MenuItem("Camera from view")) cameraFromView();
+        const bool fromView = ImGui::MenuItem("Camera from view");
+        ui::noteItem("menu/Camera from view");
+        if (fromView) cameraFromView();
         if (ImGui::IsItemHovered())
             ImGui::SetTooltip(
                 "A scene camera (a glTF camera node) where the viewport looks from; F12 renders it");

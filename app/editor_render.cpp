@@ -1,5 +1,7 @@
 #include "editor_window.h"
 
+#include "item_rects.h"
+
 #include "sequence.h"
 
 #include <algorithm>
@@ -42,7 +44,7 @@ void EditorApp::openRenderDialog() {
         renderRequest_.last = std::max(t.lastFrame, t.firstFrame);
         if (renderPath_[0] == '\0') {
             namespace fs = std::filesystem;
-            const fs::path dir = path_.empty() ? fs::current_path() : fs::absolute(path_).parent_path();
+            const fs::path dir = startFolder(); // the scene's folder, else the last used, else home
             const std::string stem = path_.empty() ? "render" : fs::path(path_).stem().string();
             std::snprintf(renderPath_, sizeof renderPath_, "%s",
                           withFormat((dir / stem).string(), renderExr_, renderSequence_).c_str());
@@ -201,7 +203,9 @@ void EditorApp::drawRenderDialog() {
     const auto problem = checkRenderRequest(request);
     if (problem) ImGui::TextColored(ImVec4(1.0f, 0.5f, 0.4f, 1.0f), "%s", problem->c_str());
     ImGui::BeginDisabled(problem.has_value());
-    if (ImGui::Button("Render")) {
+    const bool go = ImGui::Button("Render");
+    ui::noteItem("render/go");
+    if (go) {
         if (auto err = startRender(request)) renderResult_ = *err;
     }
     ImGui::EndDisabled();

@@ -168,6 +168,13 @@ class AppScriptHost : public ScriptHost {
                 j["lookThrough"] = app_.lookThrough_;
                 j["fileDialog"] = app_.browser_.isOpen() ? app_.browser_.folder() : std::string();
                 j["brush"] = app_.brushPanel_.active();
+                j["renderDialog"] = app_.showRender_;
+                {
+                    RenderRequest r = app_.renderRequest_;
+                    app_.setRenderCamera(r);
+                    j["renderCamera"] = app_.renderCameraLabel(r);
+                }
+                j["renderOutput"] = std::string(app_.renderPath_);
                 j["widgets"] = ui::itemNames();
                 for (const std::string& w : ui::itemNames())
                     if (auto r = ui::itemRect(w))

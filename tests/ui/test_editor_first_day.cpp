@@ -372,3 +372,39 @@ TEST(FirstDay, DeleteUndoDuplicateAndPresetClicksWithTheKeyboardAndMouse) {
         << "the duplicate shows its Translate field: " << widgets.dump();
     EXPECT_EQ(readJson(d)["undoLabel"], "Preset Bold edges") << "one click applied the preset";
 }
+
+// Alt+drag away from the default view, View > Camera from view (clicked), F12 and the dialog's Render button
+// (clicked): the dialog says it renders through the new camera, and its picture is the command line's
+// through that camera. (tests/ui/test_viewport_render.cpp shows that camera's render equals the viewport.)
+TEST(FirstDay, F12RendersThroughTheCameraMadeFromTheView) {
+    const fs::path dir = freshDir("easel_first_day_f12");
+    const HomeFolder home(dir / "home");
+    const fs::path a = dir / "a.json", b = dir / "b.json", scene = dir / "shot.gltf";
+    std::string s = "{\"op\":\"input\",\"events\":[{\"move\":[0.5,0.5]},{\"frames\":1}]}\n";
+    s += viewportDrag("left", 0.15, {"Alt_L"});
+    s += "{\"op\":\"save\",\"path\":" + q(scene) + "}\n";
+    s += clickOn("menu/View") + clickOn("menu/Camera from view") + stats(a);
+    s += "{\"op\":\"save\"}\n";
+    s += keys({}, "F12") + stats(b) + clickOn("render/go") + "{\"op\":\"wait\"}\n";
+    ASSERT_TRUE(run(dir, s));
+    const json ja = readJson(a), jb = readJson(b);
+    EXPECT_EQ(ja["lookThrough"].get<int>() >= 0, true) << "the new camera is looked through";
+    EXPECT_EQ(jb["renderDialog"], true) << "F12 opened the render dialog";
+    EXPECT_EQ(jb["renderCamera"], "'Camera'") << "it renders through the camera made from the view";
+    const std::string output = jb["renderOutput"];
+    EXPECT_EQ(fs::path(output).parent_path(), dir) << "the render goes beside the scene";
+    ASSERT_TRUE(fs::exists(output)) << fileText(dir / "log.txt");
+    const easel::Image gui = easel::readImage(output);
+    const fs::path cli = dir / "cli.png";
+    const std::string cmd = easel::testing::easelBinary() + " render " + scene.string() +
+                            " --camera Camera --output " + cli.string() + " --size " +
+                            std::to_string(gui.width) + "x" + std::to_string(gui.height) + " > " +
+                            (dir / "render.log").string() + " 2>&1";
+    ASSERT_EQ(easel::testing::shellStatus(std::system(cmd.c_str())), 0) << fileText(dir / "render.log");
+    const easel::Image ref = easel::readImage(cli.string());
+    ASSERT_EQ(ref.pixels.size(), gui.pixels.size());
+    float worst = 0.0f;
+    for (size_t i = 0; i < ref.pixels.size(); ++i)
+        worst = std::max(worst, std::abs(ref.pixels[i] - gui.pixels[i]));
+    EXPECT_LE(worst * 255.0f, 1.01f) << "F12's picture is the command line's through the same camera";
+}
