@@ -254,7 +254,9 @@ void EditorApp::drawLeftPanel(float top, float height) {
                         materialPanel_.drawNoise(editor_, findStyle(scene_.stylization.style), mi);
                         ImGui::TreePop();
                     }
-                    if (ImGui::TreeNode("Material presets")) {
+                    const bool presetsOpen = ImGui::TreeNode("Material presets");
+                    ui::noteItem("tree/Material presets");
+                    if (presetsOpen) {
                         MaterialPanelHooks hooks{[this](const std::string& p) { return thumbnailTexture(p); },
                                                  [this](const Material& mat, const std::string& p) {
                                                      renderMaterialThumbnail(mat, p);

@@ -355,13 +355,19 @@ TEST(FirstDay, ViewBookmarksComeBackAndAreSavedWithTheScene) {
 // on a style preset's thumbnail applies it (one undo step).
 TEST(FirstDay, DeleteUndoDuplicateAndPresetClicksWithTheKeyboardAndMouse) {
     const fs::path dir = freshDir("easel_first_day_small");
-    const fs::path a = dir / "a.json", b = dir / "b.json", c = dir / "c.json", d = dir / "d.json";
+    const fs::path a = dir / "a.json", b = dir / "b.json", c = dir / "c.json", d = dir / "d.json",
+                   e = dir / "e.json";
     std::string s = clickOn("outliner/Torus");
     s += "{\"op\":\"input\",\"events\":[{\"move\":[0.5,0.5]},{\"key\":\"Delete\"},{\"frames\":2}]}\n" +
          stats(a);
     s += keys({"Control_L"}, "z") + stats(b);
     s += keys({"Control_L"}, "d") + stats(c);
     s += clickOn("tab/Presets") + clickOn("preset/Bold edges") + stats(d);
+    // A material preset: the same single click, on the selected object's material.
+    const std::string scroll = "{\"op\":\"input\",\"events\":[{\"move\":\"panel/left\"},{\"frames\":1},"
+                               "{\"scroll\":-40},{\"frames\":3}]}\n";
+    s += clickOn("outliner/Sphere") + scroll + clickOn("tree/Material presets") + scroll +
+         "{\"op\":\"idle\",\"frames\":30}\n" + clickOn("material-preset/Cangiante") + stats(e);
     ASSERT_TRUE(run(dir, s));
     EXPECT_EQ(readJson(a)["selection"], json::array());
     EXPECT_EQ(readJson(b)["selection"], json({"Torus"})) << "undoing the delete selects it again";
@@ -371,6 +377,7 @@ TEST(FirstDay, DeleteUndoDuplicateAndPresetClicksWithTheKeyboardAndMouse) {
     EXPECT_NE(std::find(widgets.begin(), widgets.end(), "attributes/translate"), widgets.end())
         << "the duplicate shows its Translate field: " << widgets.dump();
     EXPECT_EQ(readJson(d)["undoLabel"], "Preset Bold edges") << "one click applied the preset";
+    EXPECT_EQ(readJson(e)["undoLabel"], "Apply material preset Cangiante") << "one click applied it";
 }
 
 // Alt+drag away from the default view, View > Camera from view (clicked), F12 and the dialog's Render button
