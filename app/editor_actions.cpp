@@ -8,8 +8,10 @@
 #include <GLFW/glfw3.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 
 namespace easel::app {
@@ -20,7 +22,7 @@ void EditorApp::replaceScene(Scene scene, const std::string& path) {
     renderer_.invalidateScene();
     editor_.evaluateKeys();
     path_ = path;
-    savedRevision_ = editor_.history().revision();
+    savedRevision_ = editor_.history().stateId();
     camera_ = scene_.editorView.value_or(framedCamera(scene_));
     // Nothing of the previous scene's session state carries over: the debug view goes back to the output
     // (a control target of the old scene would leave the viewport black), half-done edits and messages go.
@@ -88,6 +90,10 @@ void EditorApp::leaveLookThrough() {
                 camera_.yfov = scene_.cameras[static_cast<size_t>(n.camera)].yfov;
         }
     }
+    if (lookThrough_ >= 0 && static_cast<size_t>(lookThrough_) < scene_.nodes.size())
+        setMessage("Back to the editor camera, from where " +
+                   scene_.nodes[static_cast<size_t>(lookThrough_)].name +
+                   " looked (View > Look through returns to it)");
     lookThrough_ = -1;
 }
 
@@ -167,6 +173,19 @@ void EditorApp::setShading(Shading s) {
     // shows its albedo target. The scene keeps its style: this is how the viewport looks, not an edit.
     renderer_.setStyleOverride(s == Shading::Framework || s == Shading::FlatColour ? "framework" : "");
     sceneDirty_ = presentDirty_ = true;
+}
+
+void EditorApp::setStandardView(int view, bool opposite) {
+    if (lookThrough_ >= 0) leaveLookThrough();
+    constexpr float kHalfPi = 1.5707963f, kTop = 1.55f; // the orbit camera's pitch limit
+    if (view == 2) {
+        camera_.yaw = 0.0f;
+        camera_.pitch = opposite ? kTop : -kTop;
+    } else {
+        camera_.pitch = 0.0f;
+        camera_.yaw = (view == 1 ? kHalfPi : 0.0f) + (opposite ? 2.0f * kHalfPi : 0.0f);
+    }
+    sceneDirty_ = true;
 }
 
 void EditorApp::addBookmark() {
@@ -252,11 +271,21 @@ void EditorApp::playheadIntoRange() {
 void EditorApp::recover() {
     const std::string file = recovery_.path(), source = recovery_.crashedScenePath();
     try {
+        // When the autosave was made: changes after it (its last seconds) are not in it.
+        std::string when = "its last autosave";
+        std::error_code ec;
+        const auto written = std::filesystem::last_write_time(file, ec);
+        if (!ec) {
+            const auto t = std::chrono::system_clock::to_time_t(std::chrono::file_clock::to_sys(written));
+            char buf[32];
+            if (std::strftime(buf, sizeof buf, "%H:%M:%S", std::localtime(&t)))
+                when = std::string("its last autosave, at ") + buf;
+        }
         replaceScene(loadScene(file), source);
         savedRevision_ = ~0ull; // the recovered changes are not in any file yet
         if (!source.empty()) recent_.add(source);
-        setMessage("Recovered " + (source.empty() ? std::string("an untitled scene") : source) +
-                   " with the changes it had when Easel stopped; save to keep them");
+        setMessage("Recovered " + (source.empty() ? std::string("an untitled scene") : source) + " as of " +
+                   when + " (Easel autosaves within seconds of each change); save to keep it");
     } catch (const std::exception& e) {
         setMessage(std::string("Recovery failed: ") + e.what());
     }
@@ -288,7 +317,7 @@ void EditorApp::saveTo(const std::string& path) {
         scene_.editorView = camera_; // the view is saved with the scene and restored on open
         saveScene(scene_, path);
         path_ = path;
-        savedRevision_ = editor_.history().revision();
+        savedRevision_ = editor_.history().stateId();
         recent_.add(path);
         recovery_.discard();
         setMessage("Saved " + path);

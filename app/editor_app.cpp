@@ -270,6 +270,8 @@ void EditorApp::frame() {
     glClear(GL_COLOR_BUFFER_BIT);
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
     pointerQueue_.clear(); // this frame's input is consumed
+    keyTaps_.clear();
+    if (modified()) recovery_.maybeAutosave(scene_, path_, editor_.history().revision());
     syncSettings();
 }
 
@@ -305,7 +307,6 @@ int EditorApp::run() {
         if (Clock::now() - lastReloadCheck_ > std::chrono::milliseconds(500)) {
             lastReloadCheck_ = Clock::now();
             if (shaders_.reloadChanged() > 0) sceneDirty_ = true;
-            if (modified()) recovery_.maybeAutosave(scene_, path_);
         }
         frame();
         ++framesRun_;

@@ -33,6 +33,11 @@ void EditorApp::installInputCallbacks() {
         app->queuePointer(action == GLFW_PRESS ? PointerEvent::Kind::Press : PointerEvent::Kind::Release,
                           app->pointerX_, app->pointerY_);
     });
+    glfwSetKeyCallback(window_.window(), [](GLFWwindow* w, int key, int, int action, int mods) {
+        // Every press, with its modifiers: a key pressed and released between two slow frames never shows
+        // as held to ImGui, which samples the keyboard once a frame.
+        if (action == GLFW_PRESS) appOf(w)->keyTaps_.push_back({key, mods});
+    });
     glfwSetWindowCloseCallback(window_.window(), [](GLFWwindow* w) {
         // Never close with unsaved work: the frame loop asks Save / Discard / Cancel first.
         glfwSetWindowShouldClose(w, GLFW_FALSE);
@@ -131,10 +136,32 @@ void EditorApp::handleViewportInput(ImVec2 origin, ImVec2 size) {
         auto saved = editor_.selection();
         editor_.setSelection(none);
         auto hit = editor_.pick(cam.rayThrough(uv));
+        const bool add = io.KeyShift || io.KeyCtrl;
         if (hit) {
-            std::vector<int> sel = io.KeyShift || io.KeyCtrl ? saved : std::vector<int>{};
+            std::vector<int> sel = add ? saved : std::vector<int>{};
             sel.push_back(hit->node);
             editor_.setSelection(sel);
+        }
+        // A drag from here draws a marquee instead: what it touches is selected on release.
+        marquee_ = Marquee{true, false, add, uv, std::move(saved)};
+    }
+    if (marquee_.armed) {
+        const glm::vec2 px = (uv - marquee_.from) * glm::vec2(size.x, size.y);
+        if (glm::length(px) > 5.0f) marquee_.dragging = true;
+        if (marquee_.dragging) {
+            const ImVec2 a(origin.x + marquee_.from.x * size.x, origin.y + marquee_.from.y * size.y),
+                b(origin.x + uv.x * size.x, origin.y + uv.y * size.y);
+            ImDrawList* dl = ImGui::GetWindowDrawList();
+            dl->AddRectFilled(a, b, IM_COL32(255, 160, 60, 40));
+            dl->AddRect(a, b, IM_COL32(255, 160, 60, 220));
+        }
+        if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
+            if (marquee_.dragging) {
+                std::vector<int> sel = marquee_.add ? marquee_.before : std::vector<int>{};
+                for (int n : nodesInRect(scene_, cam, marquee_.from, uv, showProxies_)) sel.push_back(n);
+                editor_.setSelection(sel);
+            }
+            marquee_ = Marquee{};
         }
     }
 }
@@ -151,41 +178,65 @@ void EditorApp::handleShortcuts() {
     // Typing, or a dialog open (file browser, unsaved changes, loading): the keys are the dialog's, and the
     // scene behind it must not change under it.
     if (io.WantTextInput || ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId)) return;
-    bool ctrl = io.KeyCtrl;
-    if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_Z)) io.KeyShift ? editor_.redo() : editor_.undo();
-    if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_Y)) editor_.redo();
-    if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_S)) io.KeyShift ? saveAs() : save();
-    if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_O)) requestDiscard([this] { showOpenBrowser(); });
-    if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_N)) requestDiscard([this] { newScene(); });
-    if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_Q)) requestQuit();
-    if (ImGui::IsKeyPressed(GLFW_KEY_F1)) showHelp_ = !showHelp_;
-    if (ImGui::IsKeyPressed(GLFW_KEY_F12)) openRenderDialog();
-    if (!ctrl && ImGui::IsKeyPressed(GLFW_KEY_F)) frameNodes(editor_.selection());
+    // A key pressed in this frame, or tapped (down and up) since the last one, with the modifiers it was
+    // pressed with: a quick shortcut on a slow frame is not lost.
+    struct Press {
+        bool hit = false, ctrl = false, shift = false;
+    };
+    auto key = [&](int k) {
+        if (ImGui::IsKeyPressed(k)) return Press{true, io.KeyCtrl, io.KeyShift};
+        for (const KeyTap& t : keyTaps_)
+            if (t.key == k)
+                return Press{true, (t.mods & GLFW_MOD_CONTROL) != 0, (t.mods & GLFW_MOD_SHIFT) != 0};
+        return Press{};
+    };
+    auto plain = [&](int k) {
+        const Press p = key(k);
+        return p.hit && !p.ctrl;
+    };
+    auto withCtrl = [&](int k) {
+        const Press p = key(k);
+        return p.hit && p.ctrl;
+    };
+    if (const Press z = key(GLFW_KEY_Z); z.hit && z.ctrl) z.shift ? editor_.redo() : editor_.undo();
+    if (withCtrl(GLFW_KEY_Y)) editor_.redo();
+    if (const Press s = key(GLFW_KEY_S); s.hit && s.ctrl) s.shift ? saveAs() : save();
+    if (withCtrl(GLFW_KEY_O)) requestDiscard([this] { showOpenBrowser(); });
+    if (withCtrl(GLFW_KEY_N)) requestDiscard([this] { newScene(); });
+    if (withCtrl(GLFW_KEY_Q)) requestQuit();
+    if (key(GLFW_KEY_F1).hit) showHelp_ = !showHelp_;
+    if (key(GLFW_KEY_F12).hit) openRenderDialog();
+    if (plain(GLFW_KEY_F)) frameNodes(editor_.selection());
+    if (key(GLFW_KEY_F2).hit && editor_.selection().size() == 1) renameRequested_ = true;
+    if (plain(GLFW_KEY_SPACE)) timeline_.togglePlay(); // play / pause, as in Blender
     // Not while a handle drag or a stroke holds a node: deleting or duplicating renumbers the nodes.
     const bool holding = gizmo_.dragging() || editor_.inStroke();
-    if (!holding && ImGui::IsKeyPressed(GLFW_KEY_DELETE) && !editor_.selection().empty()) {
+    if (!holding && key(GLFW_KEY_DELETE).hit && !editor_.selection().empty()) {
         if (auto err = editor_.deleteNodes(editor_.selection())) setMessage(*err);
     }
-    if (!holding && ctrl && ImGui::IsKeyPressed(GLFW_KEY_D) && !editor_.selection().empty()) {
+    if (!holding && withCtrl(GLFW_KEY_D) && !editor_.selection().empty()) {
         if (auto err = editor_.duplicateNodes(editor_.selection())) setMessage(*err);
     }
-    if (!ctrl && ImGui::IsKeyPressed(GLFW_KEY_B)) brushPanel_.toggle();
-    if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_B)) addBookmark();
+    if (plain(GLFW_KEY_B)) brushPanel_.toggle();
+    if (withCtrl(GLFW_KEY_B)) addBookmark();
     for (int k = 1; k <= 9; ++k)
-        if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_0 + k)) goToBookmark(static_cast<size_t>(k - 1));
+        if (withCtrl(GLFW_KEY_0 + k)) goToBookmark(static_cast<size_t>(k - 1));
     // Viewport shading, as Maya's number keys: 5 the style, 6 the framework alone, 7 flat colour, 8 the
     // control overlay.
     for (int k = 5; k <= 8; ++k)
-        if (!ctrl && ImGui::IsKeyPressed(GLFW_KEY_0 + k)) setShading(static_cast<Shading>(k - 5));
-    if (!ctrl && ImGui::IsKeyPressed(GLFW_KEY_Q)) setTool(GizmoMode::Select);
-    if (!ctrl && ImGui::IsKeyPressed(GLFW_KEY_W)) setTool(GizmoMode::Move);
-    if (!ctrl && ImGui::IsKeyPressed(GLFW_KEY_E)) setTool(GizmoMode::Rotate);
-    if (!ctrl && ImGui::IsKeyPressed(GLFW_KEY_R)) setTool(GizmoMode::Scale);
-    if (ImGui::IsKeyPressed(GLFW_KEY_ESCAPE) && gizmo_.dragging()) gizmo_.cancel(editor_), sceneDirty_ = true;
-    if (ImGui::IsKeyPressed(GLFW_KEY_LEFT_BRACKET)) brushPanel_.scaleRadius(editor_, 1.0f / 1.2f);
-    if (ImGui::IsKeyPressed(GLFW_KEY_RIGHT_BRACKET)) brushPanel_.scaleRadius(editor_, 1.2f);
-    if (ImGui::IsKeyPressed(GLFW_KEY_ESCAPE) && editor_.inStroke())
-        editor_.cancelStroke(), pointerStroke_.reset(), painting_ = false;
+        if (plain(GLFW_KEY_0 + k)) setShading(static_cast<Shading>(k - 5));
+    // Standard views, as Blender's numpad: 1 front, 3 right, 7 top; with Ctrl the opposite side.
+    for (auto [k, view] : {std::pair{GLFW_KEY_KP_1, 0}, {GLFW_KEY_KP_3, 1}, {GLFW_KEY_KP_7, 2}})
+        if (const Press p = key(k); p.hit) setStandardView(view, p.ctrl);
+    if (plain(GLFW_KEY_Q)) setTool(GizmoMode::Select);
+    if (plain(GLFW_KEY_W)) setTool(GizmoMode::Move);
+    if (plain(GLFW_KEY_E)) setTool(GizmoMode::Rotate);
+    if (plain(GLFW_KEY_R)) setTool(GizmoMode::Scale);
+    const bool escape = key(GLFW_KEY_ESCAPE).hit;
+    if (escape && gizmo_.dragging()) gizmo_.cancel(editor_), sceneDirty_ = true;
+    if (key(GLFW_KEY_LEFT_BRACKET).hit) brushPanel_.scaleRadius(editor_, 1.0f / 1.2f);
+    if (key(GLFW_KEY_RIGHT_BRACKET).hit) brushPanel_.scaleRadius(editor_, 1.2f);
+    if (escape && editor_.inStroke()) editor_.cancelStroke(), pointerStroke_.reset(), painting_ = false;
 }
 
 } // namespace easel::app

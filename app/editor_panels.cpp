@@ -54,6 +54,13 @@ void EditorApp::drawMenu() {
         std::string u = "Undo " + editor_.history().undoLabel(), r = "Redo " + editor_.history().redoLabel();
         if (ImGui::MenuItem(u.c_str(), "Ctrl+Z", false, editor_.history().canUndo())) editor_.undo();
         if (ImGui::MenuItem(r.c_str(), "Ctrl+Shift+Z", false, editor_.history().canRedo())) editor_.redo();
+        ImGui::Separator();
+        const bool holding = gizmo_.dragging() || editor_.inStroke(), any = !editor_.selection().empty();
+        if (ImGui::MenuItem("Duplicate", "Ctrl+D", false, any && !holding))
+            if (auto err = editor_.duplicateNodes(editor_.selection())) setMessage(*err);
+        if (ImGui::MenuItem("Delete", "Delete", false, any && !holding))
+            if (auto err = editor_.deleteNodes(editor_.selection())) setMessage(*err);
+        if (ImGui::MenuItem("Rename", "F2", false, editor_.selection().size() == 1)) renameRequested_ = true;
         ImGui::EndMenu();
     }
     const bool viewMenu = ImGui::BeginMenu("View");
@@ -91,6 +98,15 @@ void EditorApp::drawMenu() {
         }
         if (ImGui::MenuItem("Orthographic", nullptr, camera_.orthographic))
             camera_.orthographic = !camera_.orthographic, sceneDirty_ = true;
+        if (ImGui::BeginMenu("Standard views")) {
+            const char* names[3][2] = {{"Front", "Back"}, {"Right", "Left"}, {"Top", "Bottom"}};
+            const char* keysOf[3][2] = {
+                {"Numpad 1", "Ctrl+Numpad 1"}, {"Numpad 3", "Ctrl+Numpad 3"}, {"Numpad 7", "Ctrl+Numpad 7"}};
+            for (int v = 0; v < 3; ++v)
+                for (int o = 0; o < 2; ++o)
+                    if (ImGui::MenuItem(names[v][o], keysOf[v][o])) setStandardView(v, o == 1);
+            ImGui::EndMenu();
+        }
         drawBookmarksMenu();
         if (ImGui::BeginMenu("Shading")) {
             for (Shading sh : {Shading::Style, Shading::Framework, Shading::FlatColour, Shading::Controls}) {
@@ -204,7 +220,10 @@ void EditorApp::drawLeftPanel(float top, float height) {
     ui::noteWindow("panel/left");
     if (ImGui::IsWindowHovered() || ImGui::IsWindowFocused()) leftW_ = ImGui::GetWindowWidth();
     if (ImGui::CollapsingHeader("Outliner", ImGuiTreeNodeFlags_DefaultOpen)) {
-        ui::OutlinerActions a = ui::drawOutliner(scene_, editor_.selection());
+        ui::OutlinerActions a = ui::drawOutliner(
+            scene_, editor_.selection(),
+            renameRequested_ && editor_.selection().size() == 1 ? editor_.selection().front() : -1);
+        renameRequested_ = false;
         if (a.select) editor_.setSelection(outlinerSelection(a));
         if (a.toggleVisible)
             editor_.setVisible(*a.toggleVisible,
@@ -460,6 +479,28 @@ void EditorApp::drawViewport(float left, float top, float width, float height) {
         if (auto g = gizmo_.geometry(scene_, gizmo_.targetNodes(editor_), cam))
             ui::drawGizmo(ImGui::GetWindowDrawList(), viewportOrigin_, avail, cam, gizmo_.mode, *g,
                           gizmoHover_);
+    }
+    {
+        // What the viewport shows when it is not the plain picture: the shading mode, and paint that the next
+        // frame change will lose (top right, over the picture; never in the rendered image).
+        std::vector<std::pair<std::string, ImU32>> lines;
+        if (shading_ != Shading::Style)
+            lines.emplace_back(std::string("Shading: ") + shadingName(shading_) + " (5 shows the style)",
+                               IM_COL32(240, 240, 240, 255));
+        if (!editor_.unkeyedPaint().empty())
+            lines.emplace_back(
+                "Unkeyed paint: changing the frame loses it (Key paint keeps it, or turn on Auto key)",
+                IM_COL32(255, 110, 90, 255));
+        float y = viewportOrigin_.y + 8;
+        ImDrawList* dl = ImGui::GetWindowDrawList();
+        for (const auto& [text, colour] : lines) {
+            const ImVec2 size = ImGui::CalcTextSize(text.c_str());
+            const ImVec2 p(viewportOrigin_.x + avail.x - size.x - 14, y);
+            dl->AddRectFilled(ImVec2(p.x - 6, p.y - 3), ImVec2(p.x + size.x + 6, p.y + size.y + 3),
+                              IM_COL32(20, 20, 20, 210), 4);
+            dl->AddText(p, colour, text.c_str());
+            y += size.y + 10;
+        }
     }
     ImGui::SetCursorPos(ImVec2(8, 8));
     ui::drawShaderErrors(report());

@@ -66,7 +66,10 @@ void EditorApp::setRenderCamera(RenderRequest& r) const {
 
 std::string EditorApp::renderCameraLabel(const RenderRequest& r) const {
     if (r.cameraNode >= 0) return "'" + scene_.nodes[static_cast<size_t>(r.cameraNode)].name + "'";
-    return "the editor's view (make a scene camera from it with View > Camera from view)";
+    const bool cameras =
+        std::any_of(scene_.nodes.begin(), scene_.nodes.end(), [](const Node& n) { return n.camera >= 0; });
+    return cameras ? "the editor's view (pick a scene camera above, or look through one: View > Look through)"
+                   : "the editor's view (make a scene camera from it with View > Camera from view)";
 }
 
 std::optional<std::string> EditorApp::startRender(const RenderRequest& request) {
@@ -215,7 +218,7 @@ void EditorApp::drawRenderDialog() {
         request.width, request.height,
         request.cameraNode >= 0
             ? (" --camera '" + scene_.nodes[static_cast<size_t>(request.cameraNode)].name + "'").c_str()
-            : "");
+            : " (the editor's view is no scene camera: the command line needs one, View > Camera from view)");
     if (!renderResult_.empty()) ImGui::TextWrapped("%s", renderResult_.c_str());
     ImGui::End();
 }

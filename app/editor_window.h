@@ -130,7 +130,9 @@ class EditorApp {
     // Navigation while looking through a scene camera continues from that camera's pose in the orbit camera.
     void leaveLookThrough();
     ui::RenderReport report() const;
-    bool modified() { return editor_.history().revision() != savedRevision_; }
+    bool modified() {
+        return editor_.history().stateId() != savedRevision_;
+    } // undo back to the save: not modified
 
     Options options_;
     gpu::WindowContext window_;
@@ -188,6 +190,15 @@ class EditorApp {
     // The outliner's click (plain, Ctrl toggles, Shift extends from the anchor) as the new selection.
     std::vector<int> outlinerSelection(const ui::OutlinerActions& a);
     int outlinerAnchor_ = -1;
+    // The select tool's marquee: a left drag from empty space or an object selects what the box touches
+    // (Shift/Ctrl: added to the selection from before the press).
+    struct Marquee {
+        bool armed = false, dragging = false, add = false;
+        glm::vec2 from{0.0f};
+        std::vector<int> before;
+    };
+    Marquee marquee_;
+    bool renameRequested_ = false; // F2 / Edit > Rename: the outliner opens the selected node's name field
     // View > Shading: what the viewport shows (a view setting; the scene is unchanged).
     enum class Shading { Style, Framework, FlatColour, Controls };
     Shading shading_ = Shading::Style;
@@ -195,6 +206,8 @@ class EditorApp {
     static const char* shadingName(Shading s);
     // View > Bookmarks: named editor views saved with the scene (each add or delete one undo step).
     void addBookmark();
+    // Front (0), right (1) or top (2), or the opposite side: the orbit camera turned about its target.
+    void setStandardView(int view, bool opposite);
     void goToBookmark(size_t index);
     void drawBookmarksMenu();
     bool showHelp_ = false, showWarnings_ = false;
@@ -216,6 +229,11 @@ class EditorApp {
         double x, y;
     };
     std::vector<RawPointer> pointerQueue_;
+    // Keys pressed since the last frame (GLFW key callback), with their modifiers; cleared each frame.
+    struct KeyTap {
+        int key, mods;
+    };
+    std::vector<KeyTap> keyTaps_;
     double pointerX_ = 0.0, pointerY_ = 0.0; // where the last cursor motion event put the pointer
     bool pointerSeen_ = false;
     PointerStroke pointerStroke_;

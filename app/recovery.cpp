@@ -108,12 +108,16 @@ void Recovery::discard() {
     pending_ = false;
 }
 
-void Recovery::maybeAutosave(const Scene& scene, const std::string& scenePath) {
+void Recovery::maybeAutosave(const Scene& scene, const std::string& scenePath, uint64_t revision) {
     auto now = std::chrono::steady_clock::now();
-    if (now - last_ < kInterval) return;
+    if (revision == savedRevision_ ||
+        now - last_ < std::max<std::chrono::steady_clock::duration>(kInterval, 20 * lastTook_))
+        return;
     last_ = now;
+    savedRevision_ = revision;
     try {
         saveScene(scene, own_.file);
+        lastTook_ = std::chrono::steady_clock::now() - now;
         std::error_code ec;
         writeTextFileAtomically(own_.file + ".path", scenePath.empty()
                                                          ? std::string()

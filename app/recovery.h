@@ -1,9 +1,9 @@
 #pragma once
 // Crash recovery, one session per running editor: a lock file (session-<pid>.lock) marks it, and while the
-// scene has unsaved changes it is autosaved to its own recovery file (recovery-<pid>.glb) every few
-// minutes. A start that finds the lock of a session whose process is gone, with its recovery file, offers
-// to open it; the locks and files of editors still running are never touched, so two editors at once keep
-// each other's autosaves.
+// scene has unsaved changes it is autosaved to its own recovery file (recovery-<pid>.glb) soon after each
+// change (see maybeAutosave). A start that finds the lock of a session whose process is gone, with its
+// recovery file, offers to open it; the locks and files of editors still running are never touched, so two
+// editors at once keep each other's autosaves.
 #include "scene/scene.h"
 
 #include <chrono>
@@ -32,11 +32,13 @@ class Recovery {
     std::string crashedScenePath() const;
     // This session's recovery file.
     const std::string& ownPath() const { return own_.file; }
-    // Every kInterval: the scene to this session's recovery file, with `scenePath` (the scene's own file,
-    // empty when untitled) beside it (recovery-<pid>.glb.path).
-    void maybeAutosave(const Scene& scene, const std::string& scenePath);
+    // When the scene changed (`revision` differs from the last autosave's) and kInterval has passed since
+    // the last autosave, or 20 times as long as that save took (a large scene is not saved more than 5% of
+    // the time): the scene to this session's recovery file, with `scenePath` (the scene's own file, empty
+    // when untitled) beside it (recovery-<pid>.glb.path).
+    void maybeAutosave(const Scene& scene, const std::string& scenePath, uint64_t revision);
 
-    static constexpr std::chrono::minutes kInterval{3};
+    static constexpr std::chrono::seconds kInterval{10};
 
   private:
     struct Session {
@@ -47,6 +49,8 @@ class Recovery {
     Session own_, crashed_;
     bool pending_ = false, asked_ = false;
     std::chrono::steady_clock::time_point last_;
+    std::chrono::steady_clock::duration lastTook_{};
+    uint64_t savedRevision_ = ~0ull;
 };
 
 // The last files opened or saved (newest first): recovery files and files that no longer exist are never

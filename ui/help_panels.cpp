@@ -15,9 +15,14 @@ constexpr Shortcut kShortcuts[] = {
     {"Alt + MMB drag", "pan"},
     {"Alt + RMB drag, wheel", "zoom (dolly)"},
     {"MMB drag (View > Middle-drag orbits)", "orbit as in Blender; Shift pans, Ctrl dollies"},
-    {"Ctrl+B, Ctrl+1..9", "bookmark the view, go back to bookmark 1..9 (View > Bookmarks; saved with the scene)"},
+    {"Ctrl+B, Ctrl+1..9",
+     "bookmark the view, go back to bookmark 1..9 (View > Bookmarks; saved with the scene)"},
     {"5 / 6 / 7 / 8", "viewport shading: the style / the framework alone / flat colour / control overlay"},
     {"F", "frame the selection (the whole scene when nothing is selected)"},
+    {"Space", "play / pause the timeline"},
+    {"Numpad 1 / 3 / 7 (Ctrl: opposite)", "front / right / top view (View > Standard views)"},
+    {"Left drag in the viewport (select tool)", "marquee: select what the box touches (Shift/Ctrl adds)"},
+    {"F2, double-click in the outliner", "rename the selected node"},
     {"Click / Shift+click", "select / add to the selection (empty space clears it)"},
     {"Outliner: Ctrl+click / Shift+click", "add or remove one node / select the rows from the last clicked"},
     {"B", "brush on or off (LMB paints the chosen channel)"},
@@ -39,6 +44,9 @@ constexpr Shortcut kShortcuts[] = {
 void drawHelpWindow(bool& open, const std::string& docsFolder) {
     if (!open) return;
     ImGui::SetNextWindowSize(ImVec2(560, 0), ImGuiCond_Appearing);
+    ImGui::SetNextWindowSize(ImVec2(760, 620), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowPos(ImGui::GetMainViewport()->GetCenter(), ImGuiCond_FirstUseEver,
+                            ImVec2(0.5f, 0.5f));
     if (ImGui::Begin("Keyboard shortcuts and help", &open, ImGuiWindowFlags_NoCollapse)) {
         if (ImGui::BeginTable("shortcuts", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp)) {
             for (const Shortcut& s : kShortcuts) {

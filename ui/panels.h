@@ -93,7 +93,8 @@ struct OutlinerActions {
     std::optional<std::pair<int, std::string>> rename;
     std::optional<int> frame;
 };
-OutlinerActions drawOutliner(const Scene& scene, const std::vector<int>& selection);
+// `renameNode` (>= 0): open that node's rename field (F2, Edit > Rename).
+OutlinerActions drawOutliner(const Scene& scene, const std::vector<int>& selection, int renameNode = -1);
 
 struct TransformEdit {
     int node = -1;

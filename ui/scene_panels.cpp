@@ -9,7 +9,8 @@
 namespace easel::ui {
 namespace {
 
-void drawNode(const Scene& scene, int n, const std::vector<int>& selection, OutlinerActions& a, int depth) {
+void drawNode(const Scene& scene, int n, const std::vector<int>& selection, OutlinerActions& a, int depth,
+              int renameNode) {
     if (n < 0 || static_cast<size_t>(n) >= scene.nodes.size() || depth > 64) return;
     const Node& node = scene.nodes[static_cast<size_t>(n)];
     ImGui::PushID(n);
@@ -34,15 +35,20 @@ void drawNode(const Scene& scene, int n, const std::vector<int>& selection, Outl
         a.toggle = ImGui::GetIO().KeyCtrl;
         a.range = ImGui::GetIO().KeyShift;
     }
-    if (ImGui::IsItemHovered() && ImGui::IsMouseDoubleClicked(0)) a.frame = n;
+    // Double-click or F2 (the selected node) renames, as in Maya's and Blender's outliners.
+    if ((ImGui::IsItemHovered() && ImGui::IsMouseDoubleClicked(0)) || n == renameNode)
+        ImGui::OpenPopup("ctx");
     if (ImGui::BeginPopupContextItem("ctx")) {
         static char buf[256];
-        if (ImGui::IsWindowAppearing()) {
+        const bool appearing = ImGui::IsWindowAppearing();
+        if (appearing) {
             std::strncpy(buf, node.name.c_str(), sizeof buf - 1);
             buf[sizeof buf - 1] = '\0';
         }
         ImGui::TextUnformatted("Rename");
-        if (ImGui::InputText("##rename", buf, sizeof buf, ImGuiInputTextFlags_EnterReturnsTrue)) {
+        if (appearing) ImGui::SetKeyboardFocusHere(); // type the new name at once; Enter takes it
+        if (ImGui::InputText("##rename", buf, sizeof buf,
+                             ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_AutoSelectAll)) {
             a.rename = std::make_pair(n, std::string(buf));
             ImGui::CloseCurrentPopup();
         }
@@ -50,7 +56,7 @@ void drawNode(const Scene& scene, int n, const std::vector<int>& selection, Outl
         ImGui::EndPopup();
     }
     if (open) {
-        for (int c : node.children) drawNode(scene, c, selection, a, depth + 1);
+        for (int c : node.children) drawNode(scene, c, selection, a, depth + 1, renameNode);
         ImGui::TreePop();
     }
     ImGui::PopID();
@@ -58,9 +64,9 @@ void drawNode(const Scene& scene, int n, const std::vector<int>& selection, Outl
 
 } // namespace
 
-OutlinerActions drawOutliner(const Scene& scene, const std::vector<int>& selection) {
+OutlinerActions drawOutliner(const Scene& scene, const std::vector<int>& selection, int renameNode) {
     OutlinerActions a;
-    for (int r : scene.roots) drawNode(scene, r, selection, a, 0);
+    for (int r : scene.roots) drawNode(scene, r, selection, a, 0, renameNode);
     return a;
 }
 

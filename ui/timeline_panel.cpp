@@ -147,6 +147,9 @@ void TimelinePanel::draw(Editor& editor, const std::string& paramTarget, const s
         auto err = editor.setPaintKeys(std::nullopt, interp);
         message_ = err ? *err : "";
     }
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("Keys the painted control values of the selected objects at this frame\n"
+                          "(every control they have painted or keyed).");
     sameLineIfFits(buttonWidth("Delete paint key"));
     if (ImGui::Button("Delete paint key")) {
         auto err = editor.deletePaintKeys(std::nullopt);

@@ -13,6 +13,7 @@ class TimelinePanel {
     // Advances playback by wall-clock seconds; returns true while playing (the app keeps rendering).
     bool advance(Editor& editor, double seconds);
     bool playing() const { return playing_; }
+    void togglePlay() { playing_ = !playing_, accumulated_ = 0.0; } // Space
     const std::string& message() const { return message_; }
 
   private:

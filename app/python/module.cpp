@@ -457,14 +457,14 @@ class HeadlessScriptHost : public ScriptHost {
                 s_.editor->sceneReplaced();
                 s_.editor->evaluateKeys();
                 s_.path = readable(path(cmd));
-                s_.savedRevision = s_.editor->history().revision();
+                s_.savedRevision = s_.editor->history().stateId();
                 return std::nullopt;
             }
             if (op == "save") {
                 const std::string p = writable(path(cmd));
                 saveScene(*s_.scene, p);
                 s_.path = p;
-                s_.savedRevision = s_.editor->history().revision();
+                s_.savedRevision = s_.editor->history().stateId();
                 return std::nullopt;
             }
             if (op == "render") return render(cmd, writable(path(cmd)));
@@ -660,7 +660,7 @@ PYBIND11_MODULE(_easel, m) {
         "open",
         [](const std::string& path) {
             auto s = std::make_shared<PyScene>(easel::app::openScene(path), path);
-            s->savedRevision = s->editor->history().revision();
+            s->savedRevision = s->editor->history().stateId();
             return s;
         },
         arg("path"), "A scene file (glTF, GLB, OBJ, PLY, OFF, STL); empty: the bundled demo.");

@@ -317,11 +317,11 @@ void bindScene(pyb::module_& m) {
                 const std::string p = pyb::str(path).cast<std::string>();
                 saveScene(*s.scene, p);
                 s.path = p;
-                s.savedRevision = s.editor->history().revision();
+                s.savedRevision = s.editor->history().stateId();
             },
             arg("path"), "Writes .gltf (+ .bin) or .glb with the painted values, keys and stylization.")
         .def_property_readonly(
-            "modified", [](const PyScene& s) { return s.editor->history().revision() != s.savedRevision; })
+            "modified", [](const PyScene& s) { return s.editor->history().stateId() != s.savedRevision; })
         .def(
             "info",
             [](const PyScene& s) {

@@ -14,6 +14,7 @@ void History::record(std::unique_ptr<Command> cmd) {
     size_t b = cmd->bytes();
     steps_.push_back(std::move(cmd));
     stepBytes_.push_back(b);
+    serials_.push_back(nextSerial_++);
     bytes_ += b;
     ++undoCount_;
     ++revision_;
@@ -49,6 +50,8 @@ void History::setCap(size_t capBytes) {
 void History::clear() {
     steps_.clear();
     stepBytes_.clear();
+    serials_.clear();
+    base_ = nextSerial_++;
     undoCount_ = 0;
     bytes_ = 0;
 }
@@ -58,6 +61,7 @@ void History::dropRedo() {
         bytes_ -= stepBytes_.back();
         steps_.pop_back();
         stepBytes_.pop_back();
+        serials_.pop_back();
     }
 }
 
@@ -67,12 +71,15 @@ void History::enforceCap() {
         bytes_ -= stepBytes_.back();
         steps_.pop_back();
         stepBytes_.pop_back();
+        serials_.pop_back();
     }
     size_t drop = 0, freed = 0;
     while (bytes_ - freed > cap_ && drop < steps_.size()) freed += stepBytes_[drop++];
     if (drop == 0) return;
     steps_.erase(steps_.begin(), steps_.begin() + static_cast<std::ptrdiff_t>(drop));
     stepBytes_.erase(stepBytes_.begin(), stepBytes_.begin() + static_cast<std::ptrdiff_t>(drop));
+    base_ = serials_[drop - 1];
+    serials_.erase(serials_.begin(), serials_.begin() + static_cast<std::ptrdiff_t>(drop));
     bytes_ -= freed;
     undoCount_ -= drop;
 }

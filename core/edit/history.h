@@ -53,14 +53,19 @@ class History {
     size_t cap() const { return cap_; }
     void setCap(size_t capBytes);
     void clear();
-    // Increases with every execute, record, undo and redo ("document modified" tracking).
+    // Increases with every execute, record, undo and redo (something changed).
     uint64_t revision() const { return revision_; }
+    // Names the state the history is at: each recorded step gets its own id, and undo or redo back to a
+    // step gives its id again ("document modified" tracking: undoing back to the saved state is unmodified).
+    uint64_t stateId() const { return undoCount_ ? serials_[undoCount_ - 1] : base_; }
 
   private:
     void dropRedo();
     void enforceCap();
     std::vector<std::unique_ptr<Command>> steps_; // oldest first; [0, undoCount_) are done
     std::vector<size_t> stepBytes_;
+    std::vector<uint64_t> serials_;      // each step's id (stateId)
+    uint64_t nextSerial_ = 1, base_ = 0; // base_: the state before the oldest step kept
     size_t undoCount_ = 0;
     size_t bytes_ = 0;
     size_t cap_;

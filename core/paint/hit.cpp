@@ -102,4 +102,37 @@ bool OcclusionTester::occluded(const glm::vec3& from, const glm::vec3& to, float
     return false;
 }
 
+std::vector<int> nodesInRect(const Scene& scene, const ViewCamera& camera, glm::vec2 a, glm::vec2 b,
+                             bool includeProxies) {
+    std::vector<int> out;
+    const glm::vec2 lo = glm::min(a, b), hi = glm::max(a, b);
+    if (!(lo.x <= hi.x && lo.y <= hi.y)) return out; // NaN corners select nothing
+    const auto world = scene.worldMatrices();
+    const glm::mat4 viewProj = camera.projection * camera.view;
+    for (size_t n = 0; n < scene.nodes.size(); ++n) {
+        const Node& node = scene.nodes[n];
+        if (!node.visible || node.mesh < 0 || static_cast<size_t>(node.mesh) >= scene.meshes.size()) continue;
+        const glm::mat4 m = viewProj * world[n];
+        bool inside = false;
+        for (const Primitive& p : scene.meshes[static_cast<size_t>(node.mesh)].primitives) {
+            const bool proxy = p.material >= 0 && static_cast<size_t>(p.material) < scene.materials.size() &&
+                               scene.materials[static_cast<size_t>(p.material)].kind == MaterialKind::Proxy;
+            if (proxy && !includeProxies) continue;
+            for (auto v : p.mesh.vertices()) {
+                const auto q = p.mesh.point(v);
+                const glm::vec4 c = m * glm::vec4(q[0], q[1], q[2], 1.0f);
+                if (!(c.w > 0.0f)) continue; // behind the camera (or not finite)
+                const glm::vec2 uv(c.x / c.w * 0.5f + 0.5f, 0.5f - c.y / c.w * 0.5f);
+                if (uv.x >= lo.x && uv.x <= hi.x && uv.y >= lo.y && uv.y <= hi.y) {
+                    inside = true;
+                    break;
+                }
+            }
+            if (inside) break;
+        }
+        if (inside) out.push_back(static_cast<int>(n));
+    }
+    return out;
+}
+
 } // namespace easel

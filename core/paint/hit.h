@@ -28,6 +28,12 @@ struct HitOptions {
 std::optional<SceneHit> hitTest(const Scene& scene, SceneIndex& index, const Ray& ray,
                                 const HitOptions& opt = {});
 
+// The visible nodes with a mesh (proxies too when `includeProxies`) any of whose vertices projects inside the
+// viewport rectangle between the corners `a` and `b` (normalised, top left; any order): the marquee
+// selection, which picks what the box touches, seen or hidden behind others.
+std::vector<int> nodesInRect(const Scene& scene, const ViewCamera& camera, glm::vec2 a, glm::vec2 b,
+                             bool includeProxies = true);
+
 // Tests world-space segments against every visible, non-proxy primitive (proxies are invisible and hide
 // nothing). Prepared once per dab: inverse matrices and indices are looked up in the constructor.
 class OcclusionTester {

@@ -415,3 +415,77 @@ TEST(FirstDay, F12RendersThroughTheCameraMadeFromTheView) {
         worst = std::max(worst, std::abs(ref.pixels[i] - gui.pixels[i]));
     EXPECT_LE(worst * 255.0f, 1.01f) << "F12's picture is the command line's through the same camera";
 }
+
+// On a loaded machine (frames of 0.8 s) a key tapped faster than a frame still acts, with the modifier it
+// was pressed with: ImGui samples the keyboard once a frame, the editor also takes the presses between.
+TEST(FirstDay, QuickKeyTapsDuringSlowFramesAreNotLost) {
+    const fs::path dir = freshDir("easel_first_day_taps");
+    const fs::path a = dir / "a.json", b = dir / "b.json";
+    std::string s = kSelectSphere;
+    s += "{\"op\":\"flood\",\"channel\":\"pigment.density\",\"value\":1}\n";
+    s += "{\"op\":\"input\",\"frame_ms\":800,\"events\":[{\"move\":[0.5,0.5]},{\"wait\":900},{\"key_down\":"
+         "\"6\"},"
+         "{\"key_up\":\"6\"},{\"wait\":1000}]}\n" +
+         stats(a);
+    s += "{\"op\":\"input\",\"frame_ms\":800,\"events\":[{\"key_down\":\"Control_L\"},{\"key_down\":\"z\"},"
+         "{\"key_up\":\"z\"},{\"key_up\":\"Control_L\"},{\"wait\":1000}]}\n" +
+         stats(b);
+    ASSERT_TRUE(run(dir, s));
+    EXPECT_EQ(readJson(a)["shading"], "Framework (no style)") << "the tap of 6 between two frames acted";
+    EXPECT_EQ(readJson(b)["undoSteps"], 0) << "the quick Ctrl+Z undid the flood";
+}
+
+// F2 opens the selected node's name field with its name selected: typing replaces it, Enter renames (one
+// undo step). Saving, editing and undoing back to the save leaves the scene unmodified.
+TEST(FirstDay, F2RenamesAndUndoingBackToTheSaveIsUnmodified) {
+    const fs::path dir = freshDir("easel_first_day_rename");
+    const fs::path a = dir / "a.json", b = dir / "b.json", c = dir / "c.json";
+    std::string s = clickOn("outliner/Torus") + keys({}, "F2");
+    s += "{\"op\":\"input\",\"events\":[{\"key\":\"r\"},{\"key\":\"i\"},{\"key\":\"n\"},{\"key\":\"g\"},"
+         "{\"key\":\"Return\"},{\"frames\":2}]}\n" +
+         stats(a);
+    s += "{\"op\":\"save\",\"path\":" + q(dir / "saved.glb") + "}\n";
+    s += "{\"op\":\"flood\",\"channel\":\"pigment.density\",\"value\":1}\n" + stats(b);
+    s += keys({"Control_L"}, "z") + stats(c);
+    ASSERT_TRUE(run(dir, s));
+    EXPECT_EQ(readJson(a)["selection"], json({"ring"}));
+    EXPECT_EQ(readJson(b)["modified"], true);
+    EXPECT_EQ(readJson(c)["modified"], false) << "undone back to the saved state";
+}
+
+// The autosave follows a change within seconds (not minutes): after an edit and ten seconds, the
+// recovery file holds it. (A clean exit with unsaved changes keeps the file.)
+TEST(FirstDay, TheAutosaveFollowsEachChangeWithinSeconds) {
+    const fs::path dir = freshDir("easel_first_day_autosave");
+    const fs::path a = dir / "a.json";
+    std::string s = kSelectSphere;
+    s += "{\"op\":\"flood\",\"channel\":\"pigment.density\",\"value\":1}\n{\"op\":\"idle\",\"frames\":2}\n";
+    s += "{\"op\":\"flood\",\"channel\":\"edge.intensity\",\"value\":1}\n";
+    s += "{\"op\":\"input\",\"events\":[{\"wait\":6000},{\"wait\":4600},{\"frames\":2}]}\n" + stats(a);
+    ASSERT_TRUE(run(dir, s));
+    const std::string file = readJson(a)["recoveryFile"];
+    ASSERT_TRUE(fs::exists(file)) << file;
+    const easel::Scene saved = easel::loadScene(file);
+    EXPECT_FALSE(painted(saved, "Sphere", easel::ControlMap::Pigment, 2).empty()) << "the first edit";
+    EXPECT_FALSE(painted(saved, "Sphere", easel::ControlMap::Edge, 0).empty()) << "the edit ten seconds ago";
+}
+
+// A left drag over the whole viewport selects every object it touches; Shift+drag over part adds; numpad
+// 1 and 7 turn the view to the front and the top.
+TEST(FirstDay, MarqueeSelectionAndStandardViews) {
+    const fs::path dir = freshDir("easel_first_day_marquee");
+    const fs::path a = dir / "a.json", b = dir / "b.json", c = dir / "c.json";
+    std::string s =
+        "{\"op\":\"input\",\"events\":[{\"move\":[0.01,0.01]},{\"frames\":1},{\"press\":\"left\"},"
+        "{\"frames\":1},{\"move\":[0.5,0.5]},{\"frames\":1},{\"move\":[0.99,0.99]},{\"frames\":1},"
+        "{\"release\":\"left\"},{\"frames\":2}]}\n" +
+        stats(a);
+    s += keys({}, "KP_1") + stats(b) + keys({}, "KP_7") + stats(c);
+    ASSERT_TRUE(run(dir, s));
+    const json sel = readJson(a)["selection"];
+    for (const char* n : {"Ground", "Sphere", "Torus", "Box", "Cylinder"})
+        EXPECT_NE(std::find(sel.begin(), sel.end(), n), sel.end()) << n << " in " << sel.dump();
+    EXPECT_NEAR(readJson(b)["camera"]["yaw"].get<double>(), 0.0, 1e-6);
+    EXPECT_NEAR(readJson(b)["camera"]["pitch"].get<double>(), 0.0, 1e-6);
+    EXPECT_NEAR(readJson(c)["camera"]["pitch"].get<double>(), -1.55, 1e-6) << "looking down from the top";
+}

@@ -4,9 +4,12 @@
 #include "edit/editor.h"
 #include "edit/gizmo.h"
 #include "grid_mesh.h"
+#include "paint/hit.h"
 
 #include <glm/gtc/quaternion.hpp>
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 using namespace easel;
 using namespace easel::testing;
@@ -292,4 +295,19 @@ TEST(EditorNodes, AutoKeyKeysPaintOnKeyedMapsInTheSameStep) {
     EXPECT_EQ(keys.size(), 1u);
     ed.setTime(2.0);
     EXPECT_TRUE(ed.unkeyedPaint().empty());
+}
+
+// The marquee selects the nodes any of whose vertices falls inside the box, hidden ones excepted; NaN
+// corners select nothing.
+TEST(EditorNodes, TheMarqueeSelectsWhatTheBoxTouches) {
+    Scene s = threeNodes(); // a: x 0..2, y -1..1; b: y 1..3; c under b, nearer the camera
+    OrbitCamera orbit;
+    orbit.yaw = 0.0f, orbit.pitch = 0.0f, orbit.distance = 12.0f;
+    const ViewCamera cam = orbit.view(800, 600, 5.0f);
+    EXPECT_EQ(nodesInRect(s, cam, {0.0f, 0.0f}, {1.0f, 1.0f}), (std::vector<int>{0, 1, 2}));
+    EXPECT_EQ(nodesInRect(s, cam, {1.0f, 1.0f}, {0.0f, 0.55f}), (std::vector<int>{0}))
+        << "corners in any order";
+    s.nodes[0].visible = false;
+    EXPECT_TRUE(nodesInRect(s, cam, {0.0f, 0.55f}, {1.0f, 1.0f}).empty());
+    EXPECT_TRUE(nodesInRect(s, cam, {NAN, 0.0f}, {1.0f, 1.0f}).empty());
 }

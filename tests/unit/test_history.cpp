@@ -1,5 +1,6 @@
 #include "edit/commands.h"
 #include "edit/editor.h"
+#include "edit/rename_command.h"
 #include "grid_mesh.h"
 #include "io/preset/preset_file.h"
 #include "style/style.h"
@@ -237,4 +238,29 @@ TEST(History, NewEditDropsRedo) {
     f.stroke({{0.6f, 0.5f}});
     EXPECT_FALSE(f.editor.history().canRedo());
     EXPECT_EQ(f.editor.history().size(), 2u);
+}
+
+// The state id names where the history is: undoing back to a step gives its id again (an editor that saved
+// there is unmodified again), a new step after an undo gets a new id, and dropping old steps under the cap
+// keeps the id of the state before the oldest step kept.
+TEST(History, StateIdsComeBackWithUndoAndRedo) {
+    Scene s;
+    SceneChanges ch;
+    History h;
+    const uint64_t empty = h.stateId();
+    h.record(std::make_unique<RenameNodeCommand>(0, "a", "b"));
+    const uint64_t one = h.stateId();
+    EXPECT_NE(one, empty);
+    h.record(std::make_unique<RenameNodeCommand>(0, "b", "c"));
+    const uint64_t two = h.stateId();
+    h.undo(s, ch);
+    EXPECT_EQ(h.stateId(), one);
+    h.redo(s, ch);
+    EXPECT_EQ(h.stateId(), two);
+    h.undo(s, ch);
+    h.undo(s, ch);
+    EXPECT_EQ(h.stateId(), empty);
+    h.record(std::make_unique<RenameNodeCommand>(0, "a", "d"));
+    EXPECT_NE(h.stateId(), one) << "another edit is another state";
+    EXPECT_NE(h.stateId(), two);
 }
