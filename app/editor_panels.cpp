@@ -601,7 +601,9 @@ void EditorApp::drawModals() {
         const std::string source = recovery_.crashedScenePath();
         ImGui::TextDisabled("%s (unsaved changes to %s)", recovery_.path().c_str(),
                             source.empty() ? "an untitled scene" : source.c_str());
-        if (ImGui::Button("Recover")) {
+        const bool recoverIt = ImGui::Button("Recover");
+        ui::noteItem("recover/recover");
+        if (recoverIt) {
             recover();
             ImGui::CloseCurrentPopup();
         }

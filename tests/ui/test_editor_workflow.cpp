@@ -312,8 +312,13 @@ TEST(EditorWorkflow, ARecoveredSceneKeepsItsOwnPathAndSavesBackToIt) {
     std::ofstream(state / "recent.txt") << autosave << "\n" << (dir / "deleted.glb").string() << "\n";
 
     const std::string stats = (dir / "stats.json").string();
-    ASSERT_EQ(runScript(dir, "{\"op\":\"recover\"}\n{\"op\":\"stats\",\"path\":\"" + stats +
-                                 "\"}\n{\"op\":\"save\"}\n{\"op\":\"quit\"}\n"),
+    // The offer's Recover button clicked, then Ctrl+S, as real mouse and keyboard events.
+    const std::string click = "{\"op\":\"input\",\"events\":[{\"move\":\"recover/recover\"},{\"frames\":1},"
+                              "{\"click\":\"left\"},{\"frames\":2}]}\n",
+                      ctrlS = "{\"op\":\"input\",\"events\":[{\"key_down\":\"Control_L\"},{\"key\":\"s\"},"
+                              "{\"key_up\":\"Control_L\"},{\"frames\":2}]}\n";
+    ASSERT_EQ(runScript(dir, click + "{\"op\":\"stats\",\"path\":\"" + stats + "\"}\n" + ctrlS +
+                                 "{\"op\":\"quit\"}\n"),
               0)
         << "see " << (dir / "log.txt");
     std::ifstream in(stats);
