@@ -62,8 +62,40 @@ int EditorApp::cameraFromView(const std::string& name) {
     return node;
 }
 
+void EditorApp::followCameraNodes() {
+    // Deleting a node (or undoing that) renumbers the nodes after it: the camera looked through and the
+    // render dialog's camera are found again by their glTF camera, which edits never renumber.
+    const auto follow = [&](int& node, int& camera) {
+        if (node < 0) return true;
+        const auto holds = [&](int n) {
+            return n >= 0 && static_cast<size_t>(n) < scene_.nodes.size() &&
+                   scene_.nodes[static_cast<size_t>(n)].camera >= 0 &&
+                   (camera < 0 || scene_.nodes[static_cast<size_t>(n)].camera == camera);
+        };
+        if (holds(node)) {
+            camera = scene_.nodes[static_cast<size_t>(node)].camera;
+            return true;
+        }
+        node = -1;
+        for (size_t n = 0; n < scene_.nodes.size() && camera >= 0; ++n)
+            if (scene_.nodes[n].camera == camera) node = static_cast<int>(n);
+        return node >= 0;
+    };
+    if (!follow(lookThrough_, lookCamera_)) {
+        setMessage("The camera looked through is gone: the view is the editor camera's");
+        sceneDirty_ = true;
+    } else if (lookThrough_ >= 0 && lookThrough_ != lookThroughShown_) {
+        sceneDirty_ = true;
+    }
+    lookThroughShown_ = lookThrough_;
+    follow(renderCamera_, renderCameraIndex_);
+}
+
 void EditorApp::setLookThrough(int node) {
     lookThrough_ = node;
+    lookCamera_ = node >= 0 && static_cast<size_t>(node) < scene_.nodes.size()
+                      ? scene_.nodes[static_cast<size_t>(node)].camera
+                      : -1;
     sceneDirty_ = true;
     if (node >= 0)
         setMessage("Looking through " + scene_.nodes[static_cast<size_t>(node)].name +
@@ -185,6 +217,9 @@ void EditorApp::setStandardView(int view, bool opposite) {
         camera_.pitch = 0.0f;
         camera_.yaw = (view == 1 ? kHalfPi : 0.0f) + (opposite ? 2.0f * kHalfPi : 0.0f);
     }
+    // Orthographic, as Maya's front/side/top cameras and Blender's auto perspective: orbiting away returns
+    // to perspective.
+    if (!camera_.orthographic) camera_.orthographic = standardOrtho_ = true;
     sceneDirty_ = true;
 }
 

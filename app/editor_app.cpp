@@ -212,6 +212,7 @@ void EditorApp::frame() {
     ImGui_ImplGlfw_NewFrame();
     ImGui::NewFrame();
     ui::beginItemFrame();
+    followCameraNodes();
     // Escape closes open menus and pop-ups first (the modal dialogs answer it themselves: Cancel).
     if (ImGui::IsKeyPressed(GLFW_KEY_ESCAPE) && ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId))
         ImGui::ClosePopupsExceptModals();

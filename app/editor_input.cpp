@@ -78,7 +78,7 @@ void EditorApp::handleViewportInput(ImVec2 origin, ImVec2 size) {
     if (hovered && (io.KeyAlt || io.MouseWheel != 0.0f) && lookThrough_ >= 0) leaveLookThrough();
     if (hovered && io.KeyAlt) {
         if (ImGui::IsMouseDown(ImGuiMouseButton_Left))
-            camera_.orbit(-io.MouseDelta.x * 0.01f, -io.MouseDelta.y * 0.01f);
+            orbitView(-io.MouseDelta.x * 0.01f, -io.MouseDelta.y * 0.01f);
         else if (ImGui::IsMouseDown(ImGuiMouseButton_Middle))
             camera_.pan(io.MouseDelta.x, io.MouseDelta.y, static_cast<int>(size.y));
         else if (ImGui::IsMouseDown(ImGuiMouseButton_Right))
@@ -94,7 +94,7 @@ void EditorApp::handleViewportInput(ImVec2 origin, ImVec2 size) {
         else if (io.KeyCtrl)
             camera_.dolly(-io.MouseDelta.y * 0.01f);
         else
-            camera_.orbit(-io.MouseDelta.x * 0.01f, -io.MouseDelta.y * 0.01f);
+            orbitView(-io.MouseDelta.x * 0.01f, -io.MouseDelta.y * 0.01f);
         if (io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f) sceneDirty_ = true;
         return;
     }
@@ -164,6 +164,12 @@ void EditorApp::handleViewportInput(ImVec2 origin, ImVec2 size) {
             marquee_ = Marquee{};
         }
     }
+}
+
+void EditorApp::orbitView(float dx, float dy) {
+    if (dx == 0.0f && dy == 0.0f) return;
+    camera_.orbit(dx, dy);
+    if (standardOrtho_) camera_.orthographic = standardOrtho_ = false; // a standard view's orthographic ends
 }
 
 void EditorApp::setTool(GizmoMode mode) {

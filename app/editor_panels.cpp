@@ -97,7 +97,7 @@ void EditorApp::drawMenu() {
             ImGui::EndMenu();
         }
         if (ImGui::MenuItem("Orthographic", nullptr, camera_.orthographic))
-            camera_.orthographic = !camera_.orthographic, sceneDirty_ = true;
+            camera_.orthographic = !camera_.orthographic, standardOrtho_ = false, sceneDirty_ = true;
         if (ImGui::BeginMenu("Standard views")) {
             const char* names[3][2] = {{"Front", "Back"}, {"Right", "Left"}, {"Top", "Bottom"}};
             const char* keysOf[3][2] = {

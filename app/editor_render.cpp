@@ -163,11 +163,12 @@ void EditorApp::drawRenderDialog() {
                            ")"
                      : scene_.nodes[static_cast<size_t>(renderCamera_)].name;
         if (ImGui::BeginCombo("Camera", now.c_str())) {
-            if (ImGui::Selectable("Viewport (what the viewport shows)", viewport)) renderCamera_ = -1;
+            if (ImGui::Selectable("Viewport (what the viewport shows)", viewport))
+                renderCamera_ = renderCameraIndex_ = -1;
             for (size_t n = 0; n < scene_.nodes.size(); ++n)
                 if (scene_.nodes[n].camera >= 0 &&
                     ImGui::Selectable(scene_.nodes[n].name.c_str(), renderCamera_ == static_cast<int>(n)))
-                    renderCamera_ = static_cast<int>(n);
+                    renderCamera_ = static_cast<int>(n), renderCameraIndex_ = -1;
             ImGui::EndCombo();
         }
         if (renderCamera_ >= static_cast<int>(scene_.nodes.size())) renderCamera_ = -1;

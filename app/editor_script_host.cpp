@@ -165,7 +165,12 @@ class AppScriptHost : public ScriptHost {
                                {"distance", view.distance},
                                {"yaw", view.yaw},
                                {"pitch", view.pitch}};
+                j["orthographic"] = app_.camera_.orthographic;
                 j["lookThrough"] = app_.lookThrough_;
+                j["lookThroughName"] = app_.lookThrough_ >= 0 && static_cast<size_t>(app_.lookThrough_) <
+                                                                     app_.scene_.nodes.size()
+                                           ? app_.scene_.nodes[static_cast<size_t>(app_.lookThrough_)].name
+                                           : std::string();
                 j["fileDialog"] = app_.browser_.isOpen() ? app_.browser_.folder() : std::string();
                 j["brush"] = app_.brushPanel_.active();
                 j["renderDialog"] = app_.showRender_;
@@ -332,12 +337,12 @@ class AppScriptHost : public ScriptHost {
                 if (app_.scene_.nodes[n].name == name && app_.scene_.nodes[n].camera >= 0)
                     found = static_cast<int>(n);
             if (found < 0) return "field 'camera': no camera node named '" + name + "'";
-            app_.renderCamera_ = found;
+            app_.renderCamera_ = found, app_.renderCameraIndex_ = -1;
         } else {
             app_.renderCamera_ = -1;
         }
         app_.setRenderCamera(r);
-        app_.renderCamera_ = chosen;
+        app_.renderCamera_ = chosen, app_.renderCameraIndex_ = -1;
         if (auto err = app_.startRender(r)) return err;
         if (command.value("background", false)) return std::nullopt;
         return waitRender();

@@ -125,7 +125,10 @@ class EditorApp {
     // The view: through a scene camera node when looking through one (as `easel render` sees the scene),
     // else the editor's orbit camera.
     ViewCamera viewCamera(int w, int h) const;
-    int lookThrough_ = -1; // node with a glTF camera, or -1
+    int lookThrough_ = -1;                                                 // node with a glTF camera, or -1
+    int lookCamera_ = -1, lookThroughShown_ = -1, renderCameraIndex_ = -1; // see followCameraNodes
+    // Once a frame: the camera nodes the view and the render dialog use, found again after a renumbering.
+    void followCameraNodes();
     void setLookThrough(int node);
     // Navigation while looking through a scene camera continues from that camera's pose in the orbit camera.
     void leaveLookThrough();
@@ -208,6 +211,8 @@ class EditorApp {
     void addBookmark();
     // Front (0), right (1) or top (2), or the opposite side: the orbit camera turned about its target.
     void setStandardView(int view, bool opposite);
+    bool standardOrtho_ = false; // the orthographic projection is a standard view's, not the artist's choice
+    void orbitView(float dx, float dy); // Alt+left or middle drag
     void goToBookmark(size_t index);
     void drawBookmarksMenu();
     bool showHelp_ = false, showWarnings_ = false;

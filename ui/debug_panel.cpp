@@ -150,6 +150,8 @@ void drawStatusBar(const StatusInfo& s, float height) {
         s.viewportW, s.viewportH, s.internalW, s.internalH, s.renderScale, s.frameMs, s.gpuMs, s.targetCount,
         formatBytes(s.targetBytes).c_str(), s.style.c_str(), s.modified ? " (modified)" : "",
         s.message.c_str());
+    // A long message runs past a narrow window: the whole of it on hover.
+    if (!s.message.empty() && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", s.message.c_str());
     ImGui::End();
 }
 

@@ -265,6 +265,15 @@ std::vector<Editor::UnkeyedPaint> Editor::keyedMapsOf(const std::vector<PaintDel
     return out;
 }
 
+void Editor::noteUnkeyed(const Command& undoneOrRedone) {
+    // Paint on keyed maps put back or taken away by undo or redo (auto-key's steps carry their keys) is
+    // again paint the keys do not hold: the next frame change replaces it, so it is reported.
+    const auto* paint = dynamic_cast<const PaintCommand*>(&undoneOrRedone);
+    if (!paint) return;
+    for (const UnkeyedPaint& u : keyedMapsOf(paint->deltas()))
+        if (std::find(unkeyed_.begin(), unkeyed_.end(), u) == unkeyed_.end()) unkeyed_.push_back(u);
+}
+
 void Editor::recordPaint(std::unique_ptr<PaintCommand> cmd) {
     // The paint is in the scene already. Maps that have keys lose an unkeyed change at the next frame
     // change: auto-key keys them at the current time in the same step, or the change is reported.
@@ -763,6 +772,7 @@ void Editor::evaluateKeys() {
 bool Editor::undo() {
     if (stroking_) endStroke();
     bool done = history_.undo(scene_, changes_);
+    if (const Command* c = done ? history_.nextRedo() : nullptr) noteUnkeyed(*c);
     if (const Command* c = done ? history_.nextRedo() : nullptr; c && c->selectionBefore())
         setSelection(*c->selectionBefore()); // an undone delete selects its nodes again
     else if (changes_.structure)
@@ -774,6 +784,7 @@ bool Editor::redo() {
     if (stroking_) endStroke();
     const Command* next = history_.nextRedo();
     bool done = history_.redo(scene_, changes_);
+    if (done && next) noteUnkeyed(*next);
     if (done && next && next->selectionBefore())
         setSelection({}); // a redone delete removes the nodes it selected again
     else if (changes_.structure)

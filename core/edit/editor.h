@@ -154,6 +154,7 @@ class Editor {
     std::vector<UnkeyedPaint> keyedMapsOf(const std::vector<PaintDelta>& deltas) const;
     // Records a paint edit already in the scene, with its auto-keys (see autoKey).
     void recordPaint(std::unique_ptr<PaintCommand> cmd);
+    void noteUnkeyed(const Command& undoneOrRedone);
     std::vector<UnkeyedPaint> unkeyed_;
     void markDab(const DabResult& r);
     Scene& scene_;

@@ -470,17 +470,18 @@ TEST(FirstDay, TheAutosaveFollowsEachChangeWithinSeconds) {
     EXPECT_FALSE(painted(saved, "Sphere", easel::ControlMap::Edge, 0).empty()) << "the edit ten seconds ago";
 }
 
-// A left drag over the whole viewport selects every object it touches; Shift+drag over part adds; numpad
-// 1 and 7 turn the view to the front and the top.
+// A left drag over the whole viewport selects every object it touches; numpad 1 and 7 turn the view to
+// the front and the top, orthographic until an orbit.
 TEST(FirstDay, MarqueeSelectionAndStandardViews) {
     const fs::path dir = freshDir("easel_first_day_marquee");
-    const fs::path a = dir / "a.json", b = dir / "b.json", c = dir / "c.json";
+    const fs::path a = dir / "a.json", b = dir / "b.json", c = dir / "c.json", d = dir / "d.json";
     std::string s =
         "{\"op\":\"input\",\"events\":[{\"move\":[0.01,0.01]},{\"frames\":1},{\"press\":\"left\"},"
         "{\"frames\":1},{\"move\":[0.5,0.5]},{\"frames\":1},{\"move\":[0.99,0.99]},{\"frames\":1},"
         "{\"release\":\"left\"},{\"frames\":2}]}\n" +
         stats(a);
-    s += keys({}, "KP_1") + stats(b) + keys({}, "KP_7") + stats(c);
+    s += keys({}, "KP_1") + stats(b) + keys({}, "KP_7") + stats(c) + viewportDrag("left", 0.1, {"Alt_L"}) +
+         stats(d);
     ASSERT_TRUE(run(dir, s));
     const json sel = readJson(a)["selection"];
     for (const char* n : {"Ground", "Sphere", "Torus", "Box", "Cylinder"})
@@ -488,4 +489,25 @@ TEST(FirstDay, MarqueeSelectionAndStandardViews) {
     EXPECT_NEAR(readJson(b)["camera"]["yaw"].get<double>(), 0.0, 1e-6);
     EXPECT_NEAR(readJson(b)["camera"]["pitch"].get<double>(), 0.0, 1e-6);
     EXPECT_NEAR(readJson(c)["camera"]["pitch"].get<double>(), -1.55, 1e-6) << "looking down from the top";
+    EXPECT_EQ(readJson(c)["orthographic"], true) << "a standard view is orthographic";
+    EXPECT_EQ(readJson(d)["orthographic"], false) << "orbiting away returns to perspective";
+}
+
+// Deleting an object listed before the camera looked through renumbers the nodes: the view stays through
+// that camera, and so does F12; undo and redo keep it too.
+TEST(FirstDay, TheCameraLookedThroughSurvivesDeletingOtherObjects) {
+    const fs::path dir = freshDir("easel_first_day_camera_follow");
+    const fs::path a = dir / "a.json", b = dir / "b.json", c = dir / "c.json";
+    std::string s = "{\"op\":\"camera_from_view\",\"name\":\"Shot\"}\n" + stats(a);
+    s += clickOn("outliner/Ground") + "{\"op\":\"look\",\"node\":\"Shot\"}\n";
+    s += "{\"op\":\"input\",\"events\":[{\"move\":\"outliner/"
+         "Ground\"},{\"key\":\"Delete\"},{\"frames\":2}]}\n" +
+         stats(b);
+    s += keys({"Control_L"}, "z") + keys({"Control_L"}, "y") + keys({}, "F12") + stats(c);
+    ASSERT_TRUE(run(dir, s));
+    EXPECT_EQ(readJson(a)["lookThroughName"], "Shot");
+    EXPECT_EQ(readJson(b)["lookThroughName"], "Shot") << "after the delete";
+    EXPECT_NE(readJson(b)["lookThrough"], readJson(a)["lookThrough"]) << "the camera's node was renumbered";
+    EXPECT_EQ(readJson(c)["lookThroughName"], "Shot") << "after undo and redo";
+    EXPECT_EQ(readJson(c)["renderCamera"], "'Shot'");
 }

@@ -295,6 +295,12 @@ TEST(EditorNodes, AutoKeyKeysPaintOnKeyedMapsInTheSameStep) {
     EXPECT_EQ(keys.size(), 1u);
     ed.setTime(2.0);
     EXPECT_TRUE(ed.unkeyedPaint().empty());
+    ed.redo(); // nothing to redo: the unkeyed stroke stays the last step
+    ed.undo(); // the unkeyed stroke taken back: the map again differs from its keys
+    EXPECT_EQ(ed.unkeyedPaint().size(), 1u) << "undo and redo of unkeyed paint are reported too";
+    ed.setTime(3.0);
+    ed.redo();
+    EXPECT_EQ(ed.unkeyedPaint().size(), 1u);
 }
 
 // The marquee selects the nodes any of whose vertices falls inside the box, hidden ones excepted; NaN
