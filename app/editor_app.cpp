@@ -213,6 +213,9 @@ void EditorApp::frame() {
     ImGui::NewFrame();
     ui::beginItemFrame();
     followCameraNodes();
+    if (const size_t lost = editor_.takeLostUnkeyed())
+        setMessage("The frame change replaced unkeyed paint on " + std::to_string(lost) +
+                   " control map(s) with their keys' values (Auto key keeps such paint)");
     // Escape closes open menus and pop-ups first (the modal dialogs answer it themselves: Cancel).
     if (ImGui::IsKeyPressed(GLFW_KEY_ESCAPE) && ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId))
         ImGui::ClosePopupsExceptModals();

@@ -168,11 +168,6 @@ void TimelinePanel::draw(Editor& editor, const std::string& paramTarget, const s
             message_ = err ? *err : "";
         }
     }
-    if (!editor.unkeyedPaint().empty()) {
-        const char* warn = "Unkeyed paint: changing the frame loses it (Key paint keeps it)";
-        sameLineIfFits(ImGui::CalcTextSize(warn).x);
-        ImGui::TextColored(ImVec4(1, 0.35f, 0.3f, 1), "%s", warn);
-    }
     if (!message_.empty()) {
         sameLineIfFits(ImGui::CalcTextSize(message_.c_str()).x);
         ImGui::TextColored(ImVec4(1, 0.6f, 0.4f, 1), "%s", message_.c_str());

@@ -737,7 +737,8 @@ EditError Editor::deleteParamKey(const std::string& target, const std::string& n
 
 void Editor::setTime(double seconds) {
     if (!std::isfinite(seconds)) return;
-    if (seconds != scene_.timeline.time) unkeyed_.clear(); // the keys' values replace the unkeyed paint
+    if (seconds != scene_.timeline.time && !unkeyed_.empty()) // the keys' values replace the unkeyed paint
+        lostUnkeyed_ = unkeyed_.size(), unkeyed_.clear();
     scene_.timeline.time = seconds;
     changes_.markTime();
     evaluateKeys();

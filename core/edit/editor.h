@@ -22,6 +22,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace easel {
@@ -131,6 +132,8 @@ class Editor {
     // With auto-key off: keyed maps painted since the last frame change and not keyed since. The next frame
     // change replaces their paint with the keys' values (the editor warns while this is not empty).
     const std::vector<UnkeyedPaint>& unkeyedPaint() const { return unkeyed_; }
+    // How many unkeyed maps the last time change replaced with their keys' values (then 0 until the next).
+    size_t takeLostUnkeyed() { return std::exchange(lostUnkeyed_, 0); }
     // Keys the painted values of the selection: `map` only, or every map that is painted or keyed.
     EditError setPaintKeys(std::optional<ControlMap> map, Interpolation interp = Interpolation::Linear);
     EditError deletePaintKeys(std::optional<ControlMap> map);
@@ -156,6 +159,7 @@ class Editor {
     void recordPaint(std::unique_ptr<PaintCommand> cmd);
     void noteUnkeyed(const Command& undoneOrRedone);
     std::vector<UnkeyedPaint> unkeyed_;
+    size_t lostUnkeyed_ = 0;
     void markDab(const DabResult& r);
     Scene& scene_;
     History history_;

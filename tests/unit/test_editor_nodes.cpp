@@ -295,6 +295,8 @@ TEST(EditorNodes, AutoKeyKeysPaintOnKeyedMapsInTheSameStep) {
     EXPECT_EQ(keys.size(), 1u);
     ed.setTime(2.0);
     EXPECT_TRUE(ed.unkeyedPaint().empty());
+    EXPECT_EQ(ed.takeLostUnkeyed(), 1u) << "the editor says what the frame change replaced";
+    EXPECT_EQ(ed.takeLostUnkeyed(), 0u);
     ed.redo(); // nothing to redo: the unkeyed stroke stays the last step
     ed.undo(); // the unkeyed stroke taken back: the map again differs from its keys
     EXPECT_EQ(ed.unkeyedPaint().size(), 1u) << "undo and redo of unkeyed paint are reported too";
